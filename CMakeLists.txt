@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.22)
+project(spinpdr VERSION 0.1.0 LANGUAGES CXX)
+
+# MRPT 2.5's headers need C++17.
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(SPINPDR_WERROR "Treat warnings in spinpdr's own code as errors" OFF)
+option(SPINPDR_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(SPINPDR_BUILD_BENCH "Build the benchmarks under bench/" ON)
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
+set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
+
+# Every third-party dependency is found here, once. MRPT comes in per module through its
+# imported targets, so its headers arrive as system includes and our -Wall -Wextra stays clean.
+foreach(_mrpt_module IN ITEMS mrpt-system mrpt-io mrpt-serialization mrpt-config mrpt-math
+                              mrpt-poses mrpt-obs mrpt-maps mrpt-bayes)
+  find_package(${_mrpt_module} REQUIRED)
+endforeach()
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(ZLIB REQUIRED)
+include(cmake/SpinpdrOpenCV.cmake)
+
+include(cmake/SpinpdrModule.cmake)
+
+add_subdirectory(modules)
+add_subdirectory(app/spinpdr)
+
+if(SPINPDR_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(SPINPDR_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

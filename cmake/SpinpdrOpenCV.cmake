@@ -1,0 +1,26 @@
+# Debian's per-module OpenCV packages (libopencv-core-dev, ...) ship headers and libraries but
+# no CMake package file (that comes only with the libopencv-dev meta package and its 1 GB of
+# dependencies), so build the imported target from the installed files when the package file
+# is absent. Only the render module links it.
+find_package(OpenCV QUIET COMPONENTS core imgproc imgcodecs)
+if(OpenCV_FOUND)
+  add_library(spinpdr_opencv INTERFACE)
+  target_link_libraries(spinpdr_opencv INTERFACE opencv_core opencv_imgproc opencv_imgcodecs)
+else()
+  find_path(SPINPDR_OPENCV_INCLUDE_DIR opencv2/core.hpp PATH_SUFFIXES opencv4)
+  set(_cv_libs)
+  foreach(_cv IN ITEMS core imgproc imgcodecs)
+    find_library(SPINPDR_OPENCV_${_cv}_LIBRARY opencv_${_cv})
+    if(NOT SPINPDR_OPENCV_${_cv}_LIBRARY)
+      message(FATAL_ERROR "OpenCV module ${_cv} not found: install libopencv-${_cv}-dev")
+    endif()
+    list(APPEND _cv_libs ${SPINPDR_OPENCV_${_cv}_LIBRARY})
+  endforeach()
+  if(NOT SPINPDR_OPENCV_INCLUDE_DIR)
+    message(FATAL_ERROR "OpenCV headers not found: install libopencv-core-dev")
+  endif()
+  add_library(spinpdr_opencv INTERFACE)
+  target_include_directories(spinpdr_opencv SYSTEM INTERFACE ${SPINPDR_OPENCV_INCLUDE_DIR})
+  target_link_libraries(spinpdr_opencv INTERFACE ${_cv_libs})
+endif()
+add_library(spinpdr::opencv ALIAS spinpdr_opencv)
