@@ -1,0 +1,16 @@
+spinpdr_add_module(io
+  SOURCES
+    src/errors.cpp
+    src/rawlog_reader.cpp
+    src/imu_reader.cpp
+    src/rawlog_writer.cpp
+    src/rawlog_info.cpp
+  PUBLIC_DEPS
+    Eigen3::Eigen
+    mrpt::obs
+    mrpt::serialization
+    mrpt::io
+    nlohmann_json::nlohmann_json
+  PRIVATE_DEPS
+    mrpt::system
+    ZLIB::ZLIB)
