@@ -1,0 +1,14 @@
+#pragma once
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace spinpdr::app {
+
+/// A subcommand registers its options on `app` and returns the action to run once parsed; the
+/// action's return value is the process exit code.
+using Action = std::function<int()>;
+
+Action add_info_command(CLI::App& app);
+
+}  // namespace spinpdr::app
