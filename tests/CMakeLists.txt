@@ -1,0 +1,23 @@
+include(GoogleTest)
+
+add_library(spinpdr_test_support STATIC support/test_support.cpp)
+target_include_directories(spinpdr_test_support PUBLIC support)
+target_link_libraries(spinpdr_test_support PUBLIC spinpdr::io GTest::gtest)
+target_compile_definitions(spinpdr_test_support PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(spinpdr_test_support)
+
+# One executable per module keeps MRPT's start-up cost (about 0.2 s a process) paid once per
+# module rather than once per test file.
+add_executable(test_io
+  io/test_rawlog_reader.cpp
+  io/test_rawlog_writer.cpp
+  io/test_rawlog_info.cpp
+  io/test_rawlog_edit_interop.cpp
+  io/test_demo_rawlog.cpp)
+target_link_libraries(test_io PRIVATE spinpdr_test_support GTest::gtest_main)
+target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_io)
+gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)
+
+add_subdirectory(tools)
+add_subdirectory(cli)

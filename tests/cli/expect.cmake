@@ -1,0 +1,13 @@
+# Runs EXE with ARGS (words separated by |) and checks its exit code and that stdout+stderr
+# (newlines folded to spaces) match PATTERN.
+string(REPLACE "|" ";" _args "${ARGS}")
+execute_process(COMMAND ${EXE} ${_args} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out
+                ERROR_VARIABLE _out)
+string(REPLACE "\n" " " _flat "${_out}")
+if(NOT _rc STREQUAL "${EXIT}")
+  message(FATAL_ERROR "exit code ${_rc}, expected ${EXIT}; output:\n${_out}")
+endif()
+if(NOT _flat MATCHES "${PATTERN}")
+  message(FATAL_ERROR "output does not match '${PATTERN}':\n${_out}")
+endif()
+message(STATUS "exit ${_rc}, output matches '${PATTERN}'")

@@ -1,0 +1,69 @@
+#include "test_support.h"
+
+#include <mrpt/core/Clock.h>
+#include <unistd.h>
+
+#include <fstream>
+#include <random>
+#include <sstream>
+#include <stdexcept>
+
+namespace spinpdr::test {
+
+TempDir::TempDir() {
+  static int counter = 0;
+  path_ = std::filesystem::temp_directory_path() /
+          ("spinpdr-test-" + std::to_string(::getpid()) + "-" + std::to_string(counter++));
+  std::filesystem::remove_all(path_);
+  std::filesystem::create_directories(path_);
+}
+
+TempDir::~TempDir() {
+  std::error_code ec;
+  std::filesystem::remove_all(path_, ec);
+}
+
+std::vector<io::ImuSample> make_samples(std::size_t n, unsigned seed, double rate_hz) {
+  std::mt19937_64 rng(seed);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  std::vector<io::ImuSample> out(n);
+  const double t0_s = 1700000000.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    auto& s = out[i];
+    s.t_s = t0_s + static_cast<double>(i) / rate_hz;
+    s.acc_mps2 = {noise(rng), noise(rng), 9.81 + noise(rng)};
+    s.gyr_radps = {0.1 * noise(rng), 0.1 * noise(rng), 0.1 * noise(rng)};
+    s.mag_uT = {20.0 + noise(rng), -5.0 + noise(rng), -40.0 + noise(rng)};
+    s.has_acc = s.has_gyr = s.has_mag = true;
+  }
+  return out;
+}
+
+io::ImuSample as_stored(const io::ImuSample& s) {
+  io::ImuSample r = s;
+  r.t_s = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(s.t_s));
+  r.mag_uT = (s.mag_uT / io::kMicroteslaPerGauss) * io::kMicroteslaPerGauss;
+  return r;
+}
+
+void write_bytes(const std::string& path, const std::string& bytes) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  if (!out) throw std::runtime_error("cannot write test file " + path);
+}
+
+std::string read_bytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw std::runtime_error("cannot read test file " + path);
+  std::ostringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+std::string shared_datasets_dir() {
+  const std::filesystem::path dir =
+      std::filesystem::path(SPINPDR_SOURCE_DIR) / ".." / "shared" / "datasets";
+  return std::filesystem::is_directory(dir) ? std::filesystem::canonical(dir).string() : "";
+}
+
+}  // namespace spinpdr::test
