@@ -7,6 +7,7 @@
 // readers take turns, N rounds; the table shows the median time of each.
 #include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/serialization/CArchive.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
@@ -140,7 +141,8 @@ void measure(const std::string& path, const std::string& format, std::size_t n,
 
 int main(int argc, char** argv) try {
   const Args a = parse(argc, argv);
-  const auto dir = std::filesystem::temp_directory_path() / "spinpdr-bench-reader";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("spinpdr-bench-reader-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   std::vector<Method> methods = {{"bare MRPT loop (`archive >> obj`)", bare_mrpt_loop},
                                  {"spinpdr `ImuReader`", spinpdr_reader}};

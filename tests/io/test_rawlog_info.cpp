@@ -3,6 +3,8 @@
 #include <gtest/gtest.h>
 #include <mrpt/obs/CObservation2DRangeScan.h>
 
+#include <limits>
+
 #include "spinpdr/io/rawlog_writer.h"
 #include "test_support.h"
 
@@ -17,6 +19,8 @@ std::string write_irregular(const test::TempDir& dir) {
   samples[700].t_s = samples[699].t_s - 0.005;
   samples[800].t_s = samples[799].t_s;
   for (std::size_t i = 0; i < samples.size(); i += 2) samples[i].has_mag = false;
+  samples[900].acc_mps2.y() = std::numeric_limits<double>::quiet_NaN();
+  samples[901].gyr_radps.z() = std::numeric_limits<double>::infinity();
   const auto path = dir.file("irregular.rawlog");
   RawlogWriter w(path);
   for (const auto& s : samples) w.write(s);
@@ -57,6 +61,7 @@ TEST(RawlogInfo, CountsSpanRateGapsAndNonIncreasingTimestamps) {
   const std::vector<std::pair<std::string, std::uint64_t>> fields = {
       {"acc", 1000}, {"gyr", 1000}, {"mag", 500}};
   EXPECT_EQ(imu.imu_fields, fields);
+  EXPECT_EQ(imu.non_finite, 2u);
   EXPECT_EQ(summary.streams[1].class_name, "CObservation2DRangeScan");
   EXPECT_EQ(summary.streams[1].gaps, 1u * 19);  // 0.5 s apart: every step is a gap
 }
@@ -73,6 +78,8 @@ TEST(RawlogInfo, TextAndJsonReportTheSameFigures) {
             std::string::npos)
       << text;
   EXPECT_EQ(text.find("no IMU observations"), std::string::npos) << text;
+  EXPECT_NE(text.find("2 observations of CObservationIMU 'IMU' hold NaN or Inf"), std::string::npos)
+      << text;
 
   const auto j = summary_to_json(summary);
   EXPECT_EQ(j["file"], path);
@@ -80,6 +87,7 @@ TEST(RawlogInfo, TextAndJsonReportTheSameFigures) {
   EXPECT_EQ(j["streams"][0]["gaps"], 1);
   EXPECT_EQ(j["streams"][0]["non_increasing"], 2);
   EXPECT_EQ(j["streams"][0]["imu_fields"]["mag"], 500);
+  EXPECT_EQ(j["streams"][0]["non_finite"], 2);
   EXPECT_TRUE(j["damage"].is_null());
 }
 

@@ -6,6 +6,7 @@
 #include <mrpt/obs/CObservationIMU.h>
 
 #include <array>
+#include <cmath>
 #include <iomanip>
 #include <sstream>
 
@@ -61,12 +62,17 @@ struct StreamBuilder {
   }
 
   void add_imu_fields(const mrpt::obs::CObservationIMU& imu) {
+    bool finite = true;
     for (std::size_t g = 0; g < kImuGroups.size(); ++g) {
       bool all = true;
-      for (int k = 0; k < kImuGroups[g].size; ++k)
-        all = all && imu.dataIsPresent[kImuGroups[g].first + k];
+      for (int k = 0; k < kImuGroups[g].size; ++k) {
+        const auto idx = static_cast<std::size_t>(kImuGroups[g].first + k);
+        all = all && imu.dataIsPresent[idx];
+        finite = finite && (!imu.dataIsPresent[idx] || std::isfinite(imu.rawMeasurements[idx]));
+      }
       field_counts[g] += all ? 1 : 0;
     }
+    s.non_finite += finite ? 0 : 1;
   }
 
   StreamSummary finish() {
@@ -160,6 +166,9 @@ std::string format_summary(const RawlogSummary& r, const InfoOptions& options) {
       for (const auto& [name, n] : s.imu_fields) o << " " << name << " " << n;
       o << "\n";
     }
+    if (s.non_finite > 0)
+      o << "  " << s.non_finite << " observations of " << s.class_name << " '" << s.label
+        << "' hold NaN or Inf values\n";
     for (const auto& g : s.listed_gaps)
       o << "  gap of " << fixed(g.dt_s, 3) << " s (> " << options.gap_threshold_s << " s) in "
         << s.class_name << " '" << s.label << "' at t = " << fixed(g.t_s, 3) << " s, entry "
@@ -197,7 +206,8 @@ nlohmann::json summary_to_json(const RawlogSummary& r) {
                        {"listed_gaps", gaps_json(s.listed_gaps)},
                        {"non_increasing", s.non_increasing},
                        {"listed_non_increasing", gaps_json(s.listed_non_increasing)},
-                       {"imu_fields", fields}});
+                       {"imu_fields", fields},
+                       {"non_finite", s.non_finite}});
   }
   return {{"file", r.path},
           {"compressed", r.compressed},

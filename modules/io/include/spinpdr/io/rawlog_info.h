@@ -36,6 +36,7 @@ struct StreamSummary {
   std::vector<TimeGap> listed_non_increasing;  ///< dt_s <= 0
   /// IMU only: observations carrying each field group (all three axes where it has three).
   std::vector<std::pair<std::string, std::uint64_t>> imu_fields;
+  std::uint64_t non_finite = 0;  ///< IMU only: observations with a NaN or Inf field
 
   double span_s() const;
   std::optional<double> mean_rate_hz() const;
