@@ -1,7 +1,6 @@
 #include "spinpdr/io/imu_reader.h"
 
 #include <mrpt/core/Clock.h>
-#include <mrpt/obs/CAction.h>
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationIMU.h>
 
