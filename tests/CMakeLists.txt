@@ -19,5 +19,10 @@ target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_
 spinpdr_warnings(test_io)
 gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)
 
+add_executable(test_config config/test_ini.cpp)
+target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_config)
+gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(tools)
 add_subdirectory(cli)

@@ -1,0 +1,4 @@
+spinpdr_add_module(config
+  SOURCES
+    src/ini.cpp
+    src/section.cpp)

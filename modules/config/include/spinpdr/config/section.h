@@ -1,0 +1,60 @@
+#pragma once
+#include <limits>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+
+namespace spinpdr::config {
+
+/// Typed, validated reading of one INI section into an options struct. Each get() leaves the
+/// target untouched when the key is absent (so that defaults stay in the struct), converts
+/// the whole value or throws ConfigError with "file:line: [section] key: ...", and records the
+/// key as known; finish() then rejects every key of the section that no get() asked for.
+///
+///   Section s(ini, "step_detection");
+///   s.get("lowpass_hz", p.lowpass_hz, 0.1, 50.0);
+///   s.finish();
+class Section {
+ public:
+  Section(const Ini& ini, std::string name);
+
+  bool present() const { return ini_.has_section(name_); }
+  const std::string& name() const { return name_; }
+
+  bool get(const std::string& key, double& value,
+           double min = -std::numeric_limits<double>::infinity(),
+           double max = std::numeric_limits<double>::infinity());
+  bool get(const std::string& key, int& value, int min = std::numeric_limits<int>::min(),
+           int max = std::numeric_limits<int>::max());
+  bool get(const std::string& key, bool& value);
+  bool get(const std::string& key, std::string& value);
+  /// One of `choices`, exactly.
+  bool get_choice(const std::string& key, std::string& value,
+                  const std::vector<std::string>& choices);
+  /// A comma-separated list; empty items are errors.
+  bool get_list(const std::string& key, std::vector<std::string>& value);
+  /// A comma-separated list of numbers.
+  bool get_list(const std::string& key, std::vector<double>& value);
+  /// A path, made absolute against the INI file's folder when relative.
+  bool get_path(const std::string& key, std::string& value);
+
+  /// Throws for the first key that no get() asked for, with the nearest known key.
+  void finish() const;
+
+ private:
+  const IniValue* lookup(const std::string& key);
+  [[noreturn]] void fail(const IniValue& v, const std::string& key, const std::string& why) const;
+
+  const Ini& ini_;
+  std::string name_;
+  std::set<std::string> known_;
+};
+
+/// Strict number parsing: the whole text, finite. nullopt otherwise.
+std::optional<double> parse_double(const std::string& text);
+std::optional<long long> parse_integer(const std::string& text);
+
+}  // namespace spinpdr::config
