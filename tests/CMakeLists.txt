@@ -13,7 +13,8 @@ add_executable(test_io
   io/test_rawlog_writer.cpp
   io/test_rawlog_info.cpp
   io/test_rawlog_edit_interop.cpp
-  io/test_demo_rawlog.cpp)
+  io/test_demo_rawlog.cpp
+  io/test_text_files.cpp)
 target_link_libraries(test_io PRIVATE spinpdr_test_support GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(test_io)

@@ -5,11 +5,13 @@ spinpdr_add_module(io
     src/imu_reader.cpp
     src/rawlog_writer.cpp
     src/rawlog_info.cpp
+    src/text_files.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     mrpt::obs
     mrpt::serialization
     mrpt::io
+    mrpt::poses
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     mrpt::system

@@ -1,0 +1,51 @@
+#pragma once
+#include <mrpt/poses/CPose2D.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace spinpdr::io {
+
+/// Writes `content` to a temporary file beside `path` and renames it into place, so that
+/// `path` is either the old file or the complete new one. Throws IoError.
+void write_file_atomically(const std::string& path, const std::string& content);
+
+struct TimedPose {
+  double t_s = 0.0;           ///< [s]
+  mrpt::poses::CPose2D pose;  ///< x, y [m] in the world ENU frame, phi [rad] from east, CCW
+};
+using Track = std::vector<TimedPose>;
+
+/// Track text file: one pose a line, `t x y phi` (the format of MRPT's
+/// CPose2DInterpolator::saveToTextFile), '#' comment lines first. Written atomically.
+void write_track(const std::string& path, const Track& track, const std::string& comment = "");
+/// The same poses as TUM (`t x y z qx qy qz qw`, z = 0) for evo and other trajectory tools.
+void write_track_tum(const std::string& path, const Track& track);
+/// Reads a `t x y phi` file; '#' comments and blank lines allowed, anything else malformed is
+/// an IoError naming "file:line". Times must increase.
+Track read_track(const std::string& path);
+
+/// One true step: its time and, where known, its length.
+struct TrueStep {
+  double t_s = 0.0;
+  std::optional<double> length_m;
+};
+/// Steps file: one step a line, `t_s [length_m]`, '#' comments.
+void write_steps(const std::string& path, const std::vector<TrueStep>& steps,
+                 const std::string& comment = "");
+std::vector<TrueStep> read_steps(const std::string& path);
+
+/// A surveyed point passed at a known time, in local ENU metres.
+struct Waypoint {
+  double t_s = 0.0;
+  double x_m = 0.0;
+  double y_m = 0.0;
+  int floor = 0;
+};
+/// Waypoints file: one a line, `t x y floor`, '#' comments.
+void write_waypoints(const std::string& path, const std::vector<Waypoint>& waypoints,
+                     const std::string& comment = "");
+std::vector<Waypoint> read_waypoints(const std::string& path);
+
+}  // namespace spinpdr::io

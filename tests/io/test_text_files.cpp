@@ -1,0 +1,87 @@
+#include "spinpdr/io/text_files.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "spinpdr/io/errors.h"
+#include "test_support.h"
+
+namespace spinpdr::io {
+namespace {
+
+TEST(TextFiles, TrackRoundTripsExactly) {
+  test::TempDir dir;
+  const Track track = {{1.25, {0.1, -2.0, 0.3}}, {2.5, {1.0 / 3.0, 4.0, -3.0}}};
+  write_track(dir.file("t.txt"), track, "made by a test\nsecond line");
+  const auto back = read_track(dir.file("t.txt"));
+  ASSERT_EQ(back.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    EXPECT_EQ(back[i].t_s, track[i].t_s);
+    EXPECT_EQ(back[i].pose.x(), track[i].pose.x());
+    EXPECT_EQ(back[i].pose.y(), track[i].pose.y());
+    EXPECT_EQ(back[i].pose.phi(), track[i].pose.phi());
+  }
+  EXPECT_EQ(test::read_bytes(dir.file("t.txt")).rfind("# made by a test\n# second line\n", 0), 0u);
+}
+
+TEST(TextFiles, TumHoldsTheYawQuaternion) {
+  test::TempDir dir;
+  write_track_tum(dir.file("t.tum"), {{3.0, {1.0, 2.0, M_PI / 2}}});
+  const auto text = test::read_bytes(dir.file("t.tum"));
+  double t, x, y, z, qx, qy, qz, qw;
+  ASSERT_EQ(std::sscanf(text.substr(text.find('\n') + 1).c_str(), "%lf %lf %lf %lf %lf %lf %lf %lf",
+                        &t, &x, &y, &z, &qx, &qy, &qz, &qw),
+            8);
+  EXPECT_EQ(z, 0.0);
+  EXPECT_NEAR(qz, std::sqrt(0.5), 1e-15);
+  EXPECT_NEAR(qw, std::sqrt(0.5), 1e-15);
+}
+
+TEST(TextFiles, MalformedLinesAreErrorsWithFileAndLine) {
+  test::TempDir dir;
+  const auto p = dir.file("bad.txt");
+  test::write_bytes(p, "# header\n1 0 0 0\n2 0 x 0\n");
+  try {
+    read_track(p);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find(p + ":3: 'x' is not a finite number"), std::string::npos)
+        << e.what();
+  }
+  test::write_bytes(p, "1 0 0 0\n1 0 0 0\n");
+  EXPECT_THROW(read_track(p), IoError);  // time must increase
+  test::write_bytes(p, "1 0 0\n");
+  EXPECT_THROW(read_track(p), IoError);
+  EXPECT_THROW(read_track(dir.file("missing.txt")), IoError);
+}
+
+TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
+  test::TempDir dir;
+  write_steps(dir.file("s.txt"), {{1.0, 0.7}, {1.5, std::nullopt}});
+  const auto steps = read_steps(dir.file("s.txt"));
+  ASSERT_EQ(steps.size(), 2u);
+  EXPECT_EQ(steps[0].length_m, 0.7);
+  EXPECT_FALSE(steps[1].length_m);
+  write_waypoints(dir.file("w.txt"), {{10.0, 1.5, -2.5, 3}});
+  const auto w = read_waypoints(dir.file("w.txt"));
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_EQ(w[0].floor, 3);
+  EXPECT_EQ(w[0].y_m, -2.5);
+}
+
+TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {
+  test::TempDir dir;
+  write_file_atomically(dir.file("a.json"), "{}");
+  write_file_atomically(dir.file("a.json"), "{\"b\": 1}");
+  EXPECT_EQ(test::read_bytes(dir.file("a.json")), "{\"b\": 1}");
+  std::size_t files = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    files += e.is_regular_file();
+  EXPECT_EQ(files, 1u);
+  EXPECT_THROW(write_file_atomically("/nonexistent-spinpdr/a.json", "x"), IoError);
+}
+
+}  // namespace
+}  // namespace spinpdr::io
