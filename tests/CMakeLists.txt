@@ -25,5 +25,19 @@ target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support G
 spinpdr_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
+add_executable(test_pdr
+  pdr/test_biquad.cpp
+  pdr/test_heading.cpp
+  pdr/test_mounting.cpp
+  pdr/test_step_detector.cpp)
+target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_pdr)
+gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)
+
+add_executable(test_eval eval/test_metrics.cpp)
+target_link_libraries(test_eval PRIVATE spinpdr::eval spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_eval)
+gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(tools)
 add_subdirectory(cli)

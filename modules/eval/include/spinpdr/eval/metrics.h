@@ -1,0 +1,41 @@
+#pragma once
+#include <mrpt/poses/CPose2D.h>
+#include <Eigen/Core>
+
+#include <optional>
+#include <vector>
+
+#include "spinpdr/io/text_files.h"
+
+namespace spinpdr::eval {
+
+/// Sum of the distances between consecutive poses [m].
+double path_length_m(const io::Track& track);
+
+/// Distance from the first to the last pose [m]; 0 for fewer than two poses.
+double closure_error_m(const io::Track& track);
+
+/// The pose at t_s by linear interpolation between the two poses around it (heading along the
+/// shorter arc); nullopt outside the track's time span.
+std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t_s);
+
+/// The rigid 2-D motion (rotation, translation; no scale) that best maps `from` onto `to` in
+/// the least-squares sense (Umeyama), or nullopt for fewer than two distinct point pairs.
+struct Se2Alignment {
+  Eigen::Matrix2d rotation = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d translation = Eigen::Vector2d::Zero();
+  Eigen::Vector2d apply(const Eigen::Vector2d& p) const { return rotation * p + translation; }
+};
+std::optional<Se2Alignment> align_se2(const std::vector<Eigen::Vector2d>& from,
+                                      const std::vector<Eigen::Vector2d>& to);
+
+/// A track against ground truth, poses matched by time (the truth interpolated at each
+/// estimated pose's time).
+struct TrackErrors {
+  std::size_t matched = 0;              ///< estimated poses inside the truth's time span
+  std::optional<double> ate_rmse_m;     ///< position RMSE after SE(2) alignment
+  std::optional<double> final_error_m;  ///< last-pose error, track moved to start on the truth
+};
+TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth);
+
+}  // namespace spinpdr::eval

@@ -1,0 +1,13 @@
+spinpdr_add_module(pdr
+  SOURCES
+    src/biquad.cpp
+    src/dead_reckoning.cpp
+    src/heading.cpp
+    src/mounting.cpp
+    src/step_detector.cpp
+    src/step_length.cpp
+  PUBLIC_DEPS
+    spinpdr::io
+    spinpdr::config
+    mrpt::poses
+    Eigen3::Eigen)

@@ -1,0 +1,26 @@
+#pragma once
+#include <cmath>
+
+namespace spinpdr::pdr {
+
+/// The angle in (-pi, pi].
+double wrap_pi(double angle_rad);
+
+/// Circular mean of a stream of angles, via the sums of their sines and cosines.
+class CircularMean {
+ public:
+  void add(double angle_rad) {
+    sin_sum_ += std::sin(angle_rad);
+    cos_sum_ += std::cos(angle_rad);
+    ++count_;
+  }
+  bool empty() const { return count_ == 0; }
+  double mean_rad() const { return std::atan2(sin_sum_, cos_sum_); }
+  void clear() { *this = CircularMean{}; }
+
+ private:
+  double sin_sum_ = 0.0, cos_sum_ = 0.0;
+  long count_ = 0;
+};
+
+}  // namespace spinpdr::pdr

@@ -1,0 +1,54 @@
+#pragma once
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+
+#include "spinpdr/pdr/mounting.h"
+
+namespace spinpdr::pdr {
+
+/// A heading estimator: psi counter-clockwise from east [rad], fed body-frame samples in time
+/// order. All mutable state lives in the implementation's State.
+class HeadingEstimator {
+ public:
+  virtual ~HeadingEstimator() = default;
+  virtual void reset() = 0;
+  virtual void update(const BodySample& sample) = 0;
+  /// nullopt until the estimator has an estimate.
+  virtual std::optional<double> heading_rad() const = 0;
+};
+
+/// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees
+/// the horizontal field H (sin D, cos D) (east, north) as m_forward = H sin(psi + D),
+/// m_left = H cos(psi + D), so psi = atan2(m_forward, m_left) - D.
+double heading_from_field_rad(double m_forward, double m_left, double declination_rad);
+
+/// An affine map of the two horizontal field components (forward, left): h = M (raw - centre).
+struct HorizontalCalibration {
+  Eigen::Matrix2d matrix = Eigen::Matrix2d::Identity();
+  Eigen::Vector2d centre_uT = Eigen::Vector2d::Zero();
+  Eigen::Vector2d apply(const Eigen::Vector2d& raw_uT) const {
+    return matrix * (raw_uT - centre_uT);
+  }
+};
+
+/// Heading straight from the horizontal magnetometer components, through a calibration: the
+/// paper's method (`spincal`) with the spin's ellipse fit, or the raw field (`magnetic`) with
+/// the identity.
+class MagneticHeading : public HeadingEstimator {
+ public:
+  MagneticHeading(const HorizontalCalibration& calibration, double declination_rad);
+  void reset() override { state_ = State{}; }
+  void update(const BodySample& sample) override;
+  std::optional<double> heading_rad() const override { return state_.heading_rad; }
+
+ private:
+  struct State {
+    std::optional<double> heading_rad;
+  };
+  HorizontalCalibration calibration_;
+  double declination_rad_;
+  State state_;
+};
+
+}  // namespace spinpdr::pdr

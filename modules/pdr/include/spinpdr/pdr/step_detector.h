@@ -1,0 +1,52 @@
+#pragma once
+#include <deque>
+#include <optional>
+#include <string>
+#include <utility>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pdr/biquad.h"
+
+namespace spinpdr::pdr {
+
+/// The paper's peak detector (Sec. 5): low-pass |a| at lowpass_hz; a step is a local maximum
+/// above min_peak_mps2, at least min_interval_s after the previous step.
+struct StepDetectionParams {
+  double lowpass_hz = 5.0;      ///< [Hz]
+  double min_peak_mps2 = 11.0;  ///< [m/s^2]
+  double min_interval_s = 0.4;  ///< [s]
+
+  /// Loads [step_detection] (every key optional); throws config::ConfigError.
+  static StepDetectionParams load(const config::Ini& ini);
+};
+
+struct StepEvent {
+  double t_s = 0.0;          ///< time of the peak [s]
+  double peak_mps2 = 0.0;    ///< low-passed |a| at the peak
+  double valley_mps2 = 0.0;  ///< lowest low-passed |a| since the previous step, within 1.5 s
+};
+
+/// Streams |a| samples and reports each step one sample after its peak.
+class StepDetector {
+ public:
+  StepDetector(const StepDetectionParams& params, double sample_rate_hz);
+  void reset();
+  std::optional<StepEvent> update(double t_s, double acc_norm_mps2);
+  /// The low-passed |a| of the last sample.
+  double filtered_mps2() const { return state_.y1; }
+
+ private:
+  struct State {
+    BiquadState lowpass;
+    bool have1 = false, have2 = false;
+    double y1 = 0.0, y2 = 0.0, t1 = 0.0;  ///< the last two filtered values, time of y1
+    double last_step_s = -1e300;
+    /// (t, y) with increasing y: the front is the minimum of the valley window.
+    std::deque<std::pair<double, double>> valley_window;
+  };
+  StepDetectionParams params_;
+  Biquad lowpass_;
+  State state_;
+};
+
+}  // namespace spinpdr::pdr

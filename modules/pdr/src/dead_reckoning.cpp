@@ -1,0 +1,26 @@
+#include "spinpdr/pdr/dead_reckoning.h"
+
+#include <cmath>
+
+namespace spinpdr::pdr {
+
+mrpt::poses::CPose2D advance(const mrpt::poses::CPose2D& pose, double length_m, double psi_rad) {
+  return {pose.x() + length_m * std::cos(psi_rad), pose.y() + length_m * std::sin(psi_rad),
+          psi_rad};
+}
+
+void DeadReckoning::start(double t_s, double psi_rad) {
+  state_ = State{};
+  state_.track.push_back({t_s, mrpt::poses::CPose2D(0.0, 0.0, psi_rad)});
+  state_.last_heading_rad = psi_rad;
+}
+
+void DeadReckoning::step(double t_s, double length_m) {
+  if (!state_.step_heading.empty()) state_.last_heading_rad = state_.step_heading.mean_rad();
+  state_.step_heading.clear();
+  state_.track.push_back(
+      {t_s, advance(state_.track.back().pose, length_m, state_.last_heading_rad)});
+  state_.distance_m += length_m;
+}
+
+}  // namespace spinpdr::pdr

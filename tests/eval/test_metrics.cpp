@@ -1,0 +1,86 @@
+#include "spinpdr/eval/metrics.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace spinpdr::eval {
+namespace {
+
+io::Track square(double side_m, int per_side, double t0 = 0.0) {
+  io::Track t;
+  double x = 0, y = 0, time = t0;
+  t.push_back({time, {x, y, 0.0}});
+  for (int s = 0; s < 4; ++s) {
+    const double psi = s * M_PI / 2;
+    for (int k = 0; k < per_side; ++k) {
+      x += side_m / per_side * std::cos(psi);
+      y += side_m / per_side * std::sin(psi);
+      t.push_back({time += 1.0, {x, y, psi}});
+    }
+  }
+  return t;
+}
+
+TEST(Metrics, PathLengthAndClosure) {
+  const auto t = square(10.0, 5);
+  EXPECT_NEAR(path_length_m(t), 40.0, 1e-9);
+  EXPECT_NEAR(closure_error_m(t), 0.0, 1e-9);
+  io::Track open = {{0, {0, 0, 0}}, {1, {3, 4, 0}}};
+  EXPECT_DOUBLE_EQ(closure_error_m(open), 5.0);
+}
+
+TEST(Metrics, InterpolatesPositionAndHeadingAlongTheShortArc) {
+  io::Track t = {{0.0, {0, 0, M_PI - 0.1}}, {2.0, {2, 4, -M_PI + 0.1}}};
+  const auto p = interpolate(t, 1.0);
+  ASSERT_TRUE(p);
+  EXPECT_NEAR(p->x(), 1.0, 1e-12);
+  EXPECT_NEAR(p->y(), 2.0, 1e-12);
+  EXPECT_NEAR(std::abs(p->phi()), M_PI, 1e-12);
+  EXPECT_FALSE(interpolate(t, 2.5));
+}
+
+TEST(Metrics, AteIsZeroForARigidlyMovedCopyAndFinalErrorSeesTheRotation) {
+  const auto truth = square(10.0, 5);
+  io::Track est;
+  const double rot = 0.3;
+  for (const auto& p : truth) {
+    const double x = std::cos(rot) * p.pose.x() - std::sin(rot) * p.pose.y() + 7.0;
+    const double y = std::sin(rot) * p.pose.x() + std::cos(rot) * p.pose.y() - 2.0;
+    est.push_back({p.t_s, {x, y, p.pose.phi() + rot}});
+  }
+  const auto e = compare_to_ground_truth(est, truth);
+  EXPECT_EQ(e.matched, truth.size());
+  ASSERT_TRUE(e.ate_rmse_m);
+  EXPECT_NEAR(*e.ate_rmse_m, 0.0, 1e-9);
+  ASSERT_TRUE(e.final_error_m);
+  EXPECT_NEAR(*e.final_error_m, 0.0, 1e-9);  // a closed loop ends where it started anyway
+}
+
+TEST(Metrics, AteOfAScaledTrackIsTheKnownRms) {
+  // A 10% scale error on a square of side 10 cannot be aligned away: the RMS over the matched
+  // points is computed independently below.
+  const auto truth = square(10.0, 5);
+  io::Track est;
+  for (const auto& p : truth) est.push_back({p.t_s, {1.1 * p.pose.x(), 1.1 * p.pose.y(), 0.0}});
+  const auto e = compare_to_ground_truth(est, truth);
+  ASSERT_TRUE(e.ate_rmse_m);
+  // The optimal rigid fit of a copy scaled about the origin keeps the rotation and shifts the
+  // centroids together: residuals are 0.1 (p - centroid).
+  double cx = 0.0, cy = 0.0;
+  for (const auto& p : truth) cx += p.pose.x() / truth.size(), cy += p.pose.y() / truth.size();
+  double sum = 0.0;
+  for (const auto& p : truth)
+    sum += 0.01 * (std::pow(p.pose.x() - cx, 2) + std::pow(p.pose.y() - cy, 2));
+  EXPECT_NEAR(*e.ate_rmse_m, std::sqrt(sum / truth.size()), 1e-9);
+}
+
+TEST(Metrics, NoOverlapInTimeGivesNoFigures) {
+  const auto e = compare_to_ground_truth(square(10.0, 5, 100.0), square(10.0, 5, 0.0));
+  EXPECT_EQ(e.matched, 0u);
+  EXPECT_FALSE(e.ate_rmse_m);
+  EXPECT_FALSE(e.final_error_m);
+}
+
+}  // namespace
+}  // namespace spinpdr::eval

@@ -1,0 +1,62 @@
+#include "spinpdr/pdr/step_detector.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "spinpdr/pdr/step_length.h"
+
+namespace spinpdr::pdr {
+namespace {
+
+// |a| = g + amp sin(2 pi f t) for `seconds`, after 2 s of standing; returns the steps.
+std::vector<StepEvent> detect(double amp_mps2, double f_hz, double seconds,
+                              const StepDetectionParams& p = {}) {
+  StepDetector d(p, 100.0);
+  std::vector<StepEvent> steps;
+  for (int i = 0; i < static_cast<int>((2.0 + seconds) * 100.0); ++i) {
+    const double t = i / 100.0;
+    const double a = 9.81 + (t < 2.0 ? 0.0 : amp_mps2 * std::sin(2.0 * M_PI * f_hz * (t - 2.0)));
+    if (auto s = d.update(t, a)) steps.push_back(*s);
+  }
+  return steps;
+}
+
+TEST(StepDetector, OnePeakPerCycleAboveTheThreshold) {
+  // 1.8 Hz for 10 s: 18 cycles; at 1.8 Hz the 5 Hz low-pass keeps ~98% of a 3 m/s^2 swing.
+  const auto steps = detect(3.0, 1.8, 10.0);
+  ASSERT_EQ(steps.size(), 18u);
+  for (std::size_t i = 1; i < steps.size(); ++i) {
+    EXPECT_NEAR(steps[i].t_s - steps[i - 1].t_s, 1.0 / 1.8, 0.011);  // one sample of jitter
+    EXPECT_NEAR(steps[i].peak_mps2, 9.81 + 3.0 * 0.98, 0.1);
+    EXPECT_NEAR(steps[i].valley_mps2, 9.81 - 3.0 * 0.98, 0.1);
+  }
+}
+
+TEST(StepDetector, PeaksBelowTheThresholdAreNotSteps) {
+  EXPECT_TRUE(detect(1.0, 1.8, 10.0).empty());  // peaks at 10.8 < 11 m/s^2
+}
+
+TEST(StepDetector, MinimumIntervalDropsPeaksThatComeTooSoon) {
+  // 3 Hz peaks are 0.333 s apart: the 0.4 s rule keeps every other one.
+  const auto steps = detect(3.0, 3.0, 10.0);
+  EXPECT_EQ(steps.size(), 15u);
+  StepDetectionParams loose;
+  loose.min_interval_s = 0.3;
+  EXPECT_EQ(detect(3.0, 3.0, 10.0, loose).size(), 30u);
+}
+
+TEST(StepLength, LinearAndWeinbergModels) {
+  EXPECT_DOUBLE_EQ(linear_step_length_m(15.0, 7.0, 0.052), 0.416);
+  EXPECT_DOUBLE_EQ(weinberg_step_length_m(13.81, 5.81, 0.5), 0.5 * std::pow(8.0, 0.25));
+  EXPECT_EQ(linear_step_length_m(7.0, 9.0, 0.052), 0.0);  // never negative
+  StepLengthParams w;
+  w.model = "weinberg";
+  EXPECT_DOUBLE_EQ(step_length_m(w, {0.0, 13.81, 5.81}), 0.42 * std::pow(8.0, 0.25));
+  const auto bad = config::Ini::parse("[step_length]\nmodel = wienberg\n", "r.ini", ".");
+  EXPECT_THROW(StepLengthParams::load(bad), config::ConfigError);
+}
+
+}  // namespace
+}  // namespace spinpdr::pdr
