@@ -83,5 +83,22 @@ TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {
   EXPECT_THROW(write_file_atomically("/nonexistent-spinpdr/a.json", "x"), IoError);
 }
 
+TEST(TextFiles, AtomicTextFileAppearsOnlyOnCommit) {
+  test::TempDir dir;
+  {
+    AtomicTextFile f(dir.file("h.txt"));
+    f.stream() << "1 2\n";
+    EXPECT_FALSE(std::filesystem::exists(dir.file("h.txt")));
+    f.commit();
+  }
+  EXPECT_EQ(test::read_bytes(dir.file("h.txt")), "1 2\n");
+  {
+    AtomicTextFile f(dir.file("abandoned.txt"));
+    f.stream() << "partial";
+  }
+  EXPECT_FALSE(std::filesystem::exists(dir.file("abandoned.txt")));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir.path()), {}), 1);
+}
+
 }  // namespace
 }  // namespace spinpdr::io

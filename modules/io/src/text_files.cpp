@@ -56,6 +56,34 @@ void read_rows(const std::string& path, std::size_t expected, bool optional_last
 
 }  // namespace
 
+AtomicTextFile::AtomicTextFile(const std::string& path)
+    : path_(path), tmp_(path + ".tmp-" + std::to_string(::getpid())) {
+  out_.open(tmp_, std::ios::binary | std::ios::trunc);
+  if (!out_) throw IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
+}
+
+AtomicTextFile::~AtomicTextFile() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ec;
+  std::filesystem::remove(tmp_, ec);
+}
+
+void AtomicTextFile::commit() {
+  out_.close();
+  std::error_code ec;
+  if (!out_) {
+    std::filesystem::remove(tmp_, ec);
+    throw IoError(path_, "write failed");
+  }
+  std::filesystem::rename(tmp_, path_, ec);
+  if (ec) {
+    std::filesystem::remove(tmp_, ec);
+    throw IoError(path_, "cannot be moved into place: " + ec.message());
+  }
+  committed_ = true;
+}
+
 void write_file_atomically(const std::string& path, const std::string& content) {
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {

@@ -1,6 +1,7 @@
 #pragma once
 #include <mrpt/poses/CPose2D.h>
 
+#include <fstream>
 #include <optional>
 #include <string>
 #include <vector>
@@ -10,6 +11,24 @@ namespace spinpdr::io {
 /// Writes `content` to a temporary file beside `path` and renames it into place, so that
 /// `path` is either the old file or the complete new one. Throws IoError.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// A text file written through a temporary name beside `path` and renamed into place by
+/// commit(); destroyed without commit(), it leaves nothing behind. For outputs too large to
+/// build in memory first.
+class AtomicTextFile {
+ public:
+  explicit AtomicTextFile(const std::string& path);
+  ~AtomicTextFile();
+  AtomicTextFile(const AtomicTextFile&) = delete;
+  AtomicTextFile& operator=(const AtomicTextFile&) = delete;
+  std::ostream& stream() { return out_; }
+  void commit();  ///< throws IoError
+
+ private:
+  std::string path_, tmp_;
+  std::ofstream out_;
+  bool committed_ = false;
+};
 
 struct TimedPose {
   double t_s = 0.0;           ///< [s]
