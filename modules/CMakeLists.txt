@@ -1,4 +1,6 @@
 add_subdirectory(io)
 add_subdirectory(config)
+add_subdirectory(magcal)
 add_subdirectory(pdr)
 add_subdirectory(eval)
+add_subdirectory(pipeline)

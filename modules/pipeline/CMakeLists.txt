@@ -1,0 +1,16 @@
+spinpdr_add_module(pipeline
+  SOURCES
+    src/algorithms.cpp
+    src/calibration.cpp
+    src/outputs.cpp
+    src/run.cpp
+    src/run_config.cpp
+    src/sample_checks.cpp
+  PUBLIC_DEPS
+    spinpdr::pdr
+    spinpdr::eval
+    spinpdr::io
+    spinpdr::config
+    nlohmann_json::nlohmann_json
+  PRIVATE_DEPS
+    spinpdr::magcal)

@@ -1,0 +1,52 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pdr/mounting.h"
+#include "spinpdr/pdr/step_detector.h"
+#include "spinpdr/pdr/step_length.h"
+
+namespace spinpdr::pipeline {
+
+/// [input]: what to read. Paths are relative to the INI file. Ground truth, true steps and
+/// waypoints default to `<rawlog stem>_gt.txt`, `_steps.txt`, `_waypoints.txt` beside the
+/// rawlog when those files exist.
+struct InputParams {
+  std::string rawlog;
+  std::string ground_truth;  ///< `t x y phi` track; empty: none
+  std::string true_steps;    ///< `t_s [length_m]`; empty: none
+  std::string waypoints;     ///< `t x y floor`; empty: none
+  std::string sensor_label;  ///< IMU label to read; empty: the first one in the file
+
+  static InputParams load(const config::Ini& ini);
+};
+
+/// [heading]: which heading algorithms run, all in one pass.
+struct HeadingParams {
+  std::vector<std::string> algorithms = {"spincal", "magnetic"};
+  std::string reference = "spincal";  ///< for the paper's Table 2 (heading differences)
+
+  static HeadingParams load(const config::Ini& ini);
+};
+
+/// The names `[heading] algorithms` accepts.
+const std::vector<std::string>& known_algorithms();
+
+/// Everything one run needs, from one INI file. Unknown sections and keys are errors.
+struct RunConfig {
+  std::string name;  ///< the run's name: the rawlog's file name without extension
+  InputParams input;
+  pdr::SensorParams sensor;
+  pdr::StepDetectionParams step_detection;
+  pdr::StepLengthParams step_length;
+  HeadingParams heading;
+  config::Ini ini;  ///< kept for sections that estimators load themselves
+
+  static RunConfig load(const config::Ini& ini);
+};
+
+/// The sections a run INI may have.
+const std::vector<std::string>& known_sections();
+
+}  // namespace spinpdr::pipeline

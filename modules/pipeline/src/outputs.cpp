@@ -1,0 +1,168 @@
+#include "spinpdr/pipeline/outputs.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/pdr/step_length.h"
+#include "spinpdr/pipeline/algorithms.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+nlohmann::json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+}
+
+// The part of a ground-truth track from t_s on.
+io::Track truth_from(const io::Track& truth, double t_s) {
+  io::Track out;
+  for (const auto& p : truth)
+    if (p.t_s >= t_s) out.push_back(p);
+  return out;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCalibration& spin,
+                     double rate_hz)
+    : config_(config),
+      out_dir_(std::move(out_dir)),
+      spin_(spin),
+      detector_(config.step_detection, rate_hz) {
+  for (const auto& name : config.heading.algorithms) {
+    auto built = make_estimator(name, config, spin);
+    Algorithm a;
+    a.name = name;
+    a.estimator = std::move(built.estimator);
+    a.error = built.error;
+    if (a.estimator)
+      a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
+    if (a.heading_file) a.heading_file->stream() << "# t psi\n" << std::setprecision(15);
+    algorithms_.push_back(std::move(a));
+  }
+}
+
+void RunWriter::add(const pdr::BodySample& s) {
+  if (samples_++ == 0) walk_start_s_ = s.t_s + (spin_.end_s > 0.0 ? spin_.end_s : 0.0);
+  std::optional<pdr::StepEvent> step;
+  if (s.has_acc) {
+    ++acc_samples_;
+    step = detector_.update(s.t_s, s.acc_mps2.norm());
+  }
+  const bool walking = s.t_s >= walk_start_s_;
+  for (auto& a : algorithms_) {
+    if (!a.estimator) continue;
+    a.estimator->update(s);
+    const auto psi = a.estimator->heading_rad();
+    if (!psi) continue;
+    a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
+    if (!walking) continue;
+    if (!a.dr.started()) {
+      a.dr.start(s.t_s, *psi);
+    } else {
+      a.dr.add_heading(*psi);
+    }
+  }
+  if (step) on_step(*step);
+}
+
+void RunWriter::on_step(const pdr::StepEvent& e) {
+  if (e.t_s < walk_start_s_) {
+    ++spin_steps_;  // turning in place: no displacement
+    return;
+  }
+  const double length = pdr::step_length_m(config_.step_length, e);
+  steps_.push_back({e, length});
+  for (auto& a : algorithms_)
+    if (a.dr.started()) a.dr.step(e.t_s, length);
+}
+
+nlohmann::json RunWriter::steps_metrics() const {
+  nlohmann::json j = {{"detected", steps_.size()}, {"during_spin_ignored", spin_steps_}};
+  j["true"] = nullptr;
+  j["error"] = nullptr;
+  if (!config_.input.true_steps.empty()) {
+    std::size_t n = 0;
+    for (const auto& s : io::read_steps(config_.input.true_steps)) n += s.t_s >= walk_start_s_;
+    j["true"] = n;
+    j["error"] = static_cast<long long>(steps_.size()) - static_cast<long long>(n);
+  }
+  return j;
+}
+
+nlohmann::json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
+                                            double truth_length_m) {
+  nlohmann::json m = {{"status", "ok"},         {"steps", steps_.size()},
+                      {"distance_m", nullptr},  {"closure_error_m", nullptr},
+                      {"closure_pct", nullptr}, {"distance_source", nullptr},
+                      {"ate_rmse_m", nullptr},  {"final_error_m", nullptr}};
+  if (a.error.empty() && !a.dr.started())
+    a.error = "no heading estimate during the walk (no magnetometer samples?)";
+  if (!a.error.empty()) {
+    m["status"] = "error";
+    m["error"] = a.error;
+    return m;
+  }
+  const auto& track = a.dr.track();
+  io::write_track(out_dir_ + "/track_" + a.name + ".txt", track,
+                  "spinpdr " + a.name + " track of run " + config_.name);
+  io::write_track_tum(out_dir_ + "/track_" + a.name + ".tum", track);
+  a.heading_file->commit();
+  const double closure = eval::closure_error_m(track);
+  const bool from_truth = truth && truth_length_m > 0.0;
+  const double distance = from_truth ? truth_length_m : a.dr.distance_m();
+  m["distance_m"] = a.dr.distance_m();
+  m["closure_error_m"] = closure;
+  m["distance_source"] = from_truth ? "ground_truth" : "estimated";
+  m["closure_pct"] = distance > 0.0 ? nlohmann::json(100.0 * closure / distance) : nullptr;
+  if (truth) {
+    const auto e = eval::compare_to_ground_truth(track, *truth);
+    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
+    m["final_error_m"] = or_null(e.final_error_m);
+  }
+  return m;
+}
+
+nlohmann::json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+  std::optional<io::Track> truth;
+  double truth_length_m = 0.0;
+  if (!config_.input.ground_truth.empty()) {
+    truth = truth_from(io::read_track(config_.input.ground_truth), walk_start_s_);
+    truth_length_m = eval::path_length_m(*truth);
+  }
+  nlohmann::json algos = nlohmann::json::object();
+  for (auto& a : algorithms_) {
+    algos[a.name] = algorithm_metrics(a, truth ? &*truth : nullptr, truth_length_m);
+    if (!a.error.empty())
+      warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);
+  }
+  if (acc_samples_ == 0)
+    warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");
+
+  std::ostringstream csv;
+  csv << "t_s,length_m,peak_mps2,valley_mps2\n" << std::setprecision(15);
+  for (const auto& s : steps_)
+    csv << s.event.t_s << ',' << s.length_m << ',' << s.event.peak_mps2 << ','
+        << s.event.valley_mps2 << '\n';
+  io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
+
+  nlohmann::json m = {{"run", config_.name},
+                      {"rawlog", config_.input.rawlog},
+                      {"samples", samples_},
+                      {"t0_s", t0_s},
+                      {"walk_start_s", walk_start_s_},
+                      {"ground_truth", config_.input.ground_truth.empty()
+                                           ? nlohmann::json(nullptr)
+                                           : nlohmann::json(config_.input.ground_truth)},
+                      {"calibration", spin_.report},
+                      {"steps", steps_metrics()},
+                      {"algorithms", algos},
+                      {"warnings", warnings}};
+  io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
+  return m;
+}
+
+}  // namespace spinpdr::pipeline

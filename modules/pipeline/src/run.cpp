@@ -1,0 +1,81 @@
+#include "spinpdr/pipeline/run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/imu_reader.h"
+#include "spinpdr/pipeline/calibration.h"
+#include "spinpdr/pipeline/outputs.h"
+#include "spinpdr/pipeline/sample_checks.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+// Everything the first pass learns: the clock, the rate, the spin calibration.
+struct FirstPass {
+  double t0_s = 0.0;
+  double rate_hz = 0.0;
+  std::uint64_t samples = 0;
+  SpinCalibration spin;
+};
+
+FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sensor) {
+  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
+  FirstPass fp;
+  SpinData data;
+  SampleChecks checks(cfg.input.rawlog);
+  io::ImuSample s;
+  std::vector<double> dts;
+  double last_t = 0.0;
+  while (reader.next(s)) {
+    if (!checks.accept(s)) continue;
+    if (fp.samples == 0) fp.t0_s = s.t_s;
+    if (fp.samples > 0 && dts.size() < 500) dts.push_back(s.t_s - last_t);
+    last_t = s.t_s;
+    ++fp.samples;
+    if (s.t_s - fp.t0_s > kSpinSearch_s) break;
+    const auto b = pdr::to_body(s, body_from_sensor);
+    if (!b.has_gyr || !b.has_mag) continue;
+    data.t_s.push_back(b.t_s);
+    data.yaw_rate_radps.push_back(b.gyr_radps.z());
+    data.mag_uT.emplace_back(b.mag_uT.x(), b.mag_uT.y());
+  }
+  if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_message());
+  if (dts.empty()) throw io::IoError(cfg.input.rawlog, "only one usable IMU sample");
+  std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
+  fp.rate_hz = 1.0 / dts[dts.size() / 2];
+  fp.spin = calibrate_spin(data, fp.t0_s, cfg.ini);
+  return fp;
+}
+
+}  // namespace
+
+RunOutcome run(const RunConfig& cfg, const std::string& out_root) {
+  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  const FirstPass fp = first_pass(cfg, r);
+
+  RunOutcome outcome;
+  outcome.out_dir = (std::filesystem::path(out_root) / cfg.name).string();
+  std::error_code ec;
+  std::filesystem::create_directories(outcome.out_dir, ec);
+  if (ec) throw io::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
+
+  RunWriter writer(cfg, outcome.out_dir, fp.spin, fp.rate_hz);
+  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
+  SampleChecks checks(cfg.input.rawlog);
+  io::ImuSample s;
+  while (reader.next(s)) {
+    if (checks.accept(s)) writer.add(pdr::to_body(s, r));
+  }
+  for (auto& w : checks.warnings()) outcome.warnings.push_back(w);
+  if (reader.damage()) outcome.warnings.push_back(*reader.damage());
+  outcome.metrics = writer.finish(fp.t0_s, outcome.warnings);
+  return outcome;
+}
+
+}  // namespace spinpdr::pipeline

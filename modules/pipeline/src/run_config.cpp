@@ -1,0 +1,83 @@
+#include "spinpdr/pipeline/run_config.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "spinpdr/config/section.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+// `<stem><suffix>` beside the rawlog when it exists, else empty.
+std::string beside(const std::string& rawlog, const std::string& suffix) {
+  namespace fs = std::filesystem;
+  const fs::path p(rawlog);
+  const fs::path candidate = p.parent_path() / (p.stem().string() + suffix);
+  std::error_code ec;
+  return fs::is_regular_file(candidate, ec) ? candidate.string() : std::string();
+}
+
+}  // namespace
+
+InputParams InputParams::load(const config::Ini& ini) {
+  InputParams p;
+  config::Section s(ini, "input");
+  if (!s.get_path("rawlog", p.rawlog))
+    throw config::ConfigError(ini.section_origin("input") + ": [input] rawlog is required");
+  s.get_path("ground_truth", p.ground_truth);
+  s.get_path("true_steps", p.true_steps);
+  s.get_path("waypoints", p.waypoints);
+  s.get("sensor_label", p.sensor_label);
+  s.finish();
+  if (p.ground_truth.empty()) p.ground_truth = beside(p.rawlog, "_gt.txt");
+  if (p.true_steps.empty()) p.true_steps = beside(p.rawlog, "_steps.txt");
+  if (p.waypoints.empty()) p.waypoints = beside(p.rawlog, "_waypoints.txt");
+  return p;
+}
+
+const std::vector<std::string>& known_algorithms() {
+  static const std::vector<std::string> names = {"spincal", "magnetic"};
+  return names;
+}
+
+HeadingParams HeadingParams::load(const config::Ini& ini) {
+  HeadingParams p;
+  config::Section s(ini, "heading");
+  s.get_list("algorithms", p.algorithms);
+  s.get_choice("reference", p.reference, known_algorithms());
+  s.finish();
+  const auto* v = ini.find("heading", "algorithms");
+  for (std::size_t i = 0; i < p.algorithms.size(); ++i) {
+    const auto& a = p.algorithms[i];
+    const auto& known = known_algorithms();
+    if (std::find(known.begin(), known.end(), a) == known.end()) {
+      const auto near = config::nearest_name(a, known);
+      throw config::ConfigError(v->origin + ": [heading] algorithms: unknown algorithm '" + a +
+                                "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    if (std::find(p.algorithms.begin(), p.algorithms.begin() + i, a) != p.algorithms.begin() + i)
+      throw config::ConfigError(v->origin + ": [heading] algorithms: '" + a + "' listed twice");
+  }
+  return p;
+}
+
+const std::vector<std::string>& known_sections() {
+  static const std::vector<std::string> names = {"input",       "sensor",  "step_detection",
+                                                 "step_length", "heading", "spin_calibration"};
+  return names;
+}
+
+RunConfig RunConfig::load(const config::Ini& ini) {
+  ini.check_sections(known_sections());
+  RunConfig c;
+  c.ini = ini;
+  c.input = InputParams::load(ini);
+  c.sensor = pdr::SensorParams::load(ini);
+  c.step_detection = pdr::StepDetectionParams::load(ini);
+  c.step_length = pdr::StepLengthParams::load(ini);
+  c.heading = HeadingParams::load(ini);
+  c.name = std::filesystem::path(c.input.rawlog).stem().string();
+  return c;
+}
+
+}  // namespace spinpdr::pipeline

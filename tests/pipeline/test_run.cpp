@@ -1,0 +1,93 @@
+// spinpdr run end to end on the committed real Xsens walk (no spin) and on bad input.
+#include "spinpdr/pipeline/run.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/rawlog_writer.h"
+#include "spinpdr/io/text_files.h"
+#include "test_support.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+const std::string kXsens =
+    std::string(SPINPDR_SOURCE_DIR) + "/rawlogs/xsens_k_calibration_test1.rawlog";
+
+RunConfig config_for(const test::TempDir& dir, const std::string& body) {
+  test::write_bytes(dir.file("run.ini"), body);
+  return RunConfig::load(config::Ini::load(dir.file("run.ini")));
+}
+
+TEST(Run, RealXsensWalkWithoutSpinRunsMagneticAndReportsSpincal) {
+  test::TempDir dir;
+  const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
+                                       "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[heading]\nalgorithms = spincal, magnetic\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["run"], "xsens_k_calibration_test1");
+  EXPECT_EQ(m["samples"], 1821);
+  // A straight walk of 28 steps; the paper's detector finds them all on this chest recording.
+  EXPECT_EQ(m["steps"]["detected"], 28);
+  EXPECT_EQ(m["algorithms"]["spincal"]["status"], "error");
+  EXPECT_NE(m["algorithms"]["spincal"]["error"].get<std::string>().find("spin"), std::string::npos);
+  EXPECT_TRUE(m["algorithms"]["spincal"]["closure_pct"].is_null());
+  EXPECT_EQ(m["algorithms"]["magnetic"]["status"], "ok");
+  EXPECT_EQ(m["algorithms"]["magnetic"]["distance_source"], "estimated");
+  EXPECT_TRUE(m["algorithms"]["magnetic"]["ate_rmse_m"].is_null());  // no ground truth
+  bool warned = false;
+  for (const auto& w : out.warnings)
+    warned = warned || w.find("spincal cannot run") != std::string::npos;
+  EXPECT_TRUE(warned);
+
+  const auto run_dir = std::filesystem::path(out.out_dir);
+  for (const char* f : {"metrics.json", "steps.csv", "track_magnetic.txt", "track_magnetic.tum",
+                        "heading_magnetic.txt"})
+    EXPECT_TRUE(std::filesystem::exists(run_dir / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(run_dir / "track_spincal.txt"));
+  const auto track = io::read_track((run_dir / "track_magnetic.txt").string());
+  EXPECT_EQ(track.size(), 29u);  // the start pose and one per step
+  // The walk is straight: the track's end lies within 30 deg of its mean heading's line.
+  const double dx = track.back().pose.x(), dy = track.back().pose.y();
+  EXPECT_GT(std::hypot(dx, dy), 0.8 * m["algorithms"]["magnetic"]["distance_m"].get<double>());
+}
+
+TEST(Run, UnreadableRawlogAndBadConfigAreErrors) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("text.rawlog"), "not a rawlog\n");
+  const auto cfg = config_for(dir, "[input]\nrawlog = text.rawlog\n");
+  EXPECT_THROW(run(cfg, dir.file("out")), io::IoError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nalgorithms = spinkal\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[step_detektion]\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[sensor]\nup_axis = +x\n"), config::ConfigError);  // no rawlog
+}
+
+TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
+  test::TempDir dir;
+  {
+    io::RawlogWriter w(dir.file("acc.rawlog"));
+    for (int i = 0; i < 1000; ++i) {
+      io::ImuSample s;
+      s.t_s = 100.0 + i * 0.01;
+      s.has_acc = true;
+      s.acc_mps2 = {0.0, 0.0, 9.81 + 3.0 * std::sin(2.0 * M_PI * 1.8 * s.t_s)};
+      w.write(s);
+    }
+    w.commit();
+  }
+  const auto cfg = config_for(dir, "[input]\nrawlog = acc.rawlog\n[heading]\nalgorithms =\n");
+  const auto out = run(cfg, dir.file("out"));
+  EXPECT_GT(out.metrics["steps"]["detected"].get<int>(), 15);
+  EXPECT_TRUE(out.metrics["algorithms"].empty());
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out.out_dir) / "steps.csv"));
+}
+
+}  // namespace
+}  // namespace spinpdr::pipeline
