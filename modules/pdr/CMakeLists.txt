@@ -1,6 +1,9 @@
 spinpdr_add_module(pdr
   SOURCES
+    src/attitude.cpp
     src/biquad.cpp
+    src/gyro_heading.cpp
+    src/marg.cpp
     src/dead_reckoning.cpp
     src/heading.cpp
     src/mounting.cpp

@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <string>
 
@@ -16,6 +17,13 @@ class HeadingEstimator {
   virtual void update(const BodySample& sample) = 0;
   /// nullopt until the estimator has an estimate.
   virtual std::optional<double> heading_rad() const = 0;
+  /// The full attitude where the estimator keeps one (its own convention, documented there).
+  virtual std::optional<Eigen::Quaterniond> attitude() const { return std::nullopt; }
+  /// Rotates a relative (gyro-only) estimator so that its heading is now psi_rad; estimators
+  /// with an absolute reference ignore it.
+  virtual void align_heading(double /*psi_rad*/) {}
+  /// True for estimators whose heading is relative until align_heading() (gyro only).
+  virtual bool relative() const { return false; }
 };
 
 /// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees
