@@ -27,6 +27,8 @@ gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
 add_executable(test_pdr
   pdr/test_biquad.cpp
+  pdr/test_gyro_heading.cpp
+  pdr/test_marg.cpp
   pdr/test_heading.cpp
   pdr/test_mounting.cpp
   pdr/test_step_detector.cpp)

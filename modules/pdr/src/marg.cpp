@@ -21,10 +21,13 @@ Eigen::Quaterniond from_wxyz(const Eigen::Vector4d& v) {
   return {v[0], v[1], v[2], v[3]};
 }
 
-// Madgwick's earth field reference: the field seen in the earth frame, folded onto x-z.
+// Madgwick's earth field reference (bx, bz): the field seen in the earth frame, folded onto
+// x-z. The published reference code assigns |h_xy| and h_z to its "_2bx" and "_2bz", so its
+// reference field is half the measured field's length, unlike the report's eq. 46; we keep
+// the code's factor, since reproducing it is the point of this implementation.
 Eigen::Vector2d field_reference(const Eigen::Quaterniond& q, const Eigen::Vector3d& m) {
   const Eigen::Vector3d h = q * m;
-  return {std::hypot(h.x(), h.y()), h.z()};
+  return {0.5 * std::hypot(h.x(), h.y()), 0.5 * h.z()};
 }
 
 }  // namespace
