@@ -3,11 +3,15 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/pdr/gyro_heading.h"
+#include "spinpdr/pdr/marg.h"
+
 namespace spinpdr::pipeline {
 
 BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
                               const SpinCalibration& spin) {
   const double declination_rad = cfg.sensor.declination_deg * M_PI / 180.0;
+  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
   BuiltEstimator b;
   if (name == "spincal") {
     if (!spin.fitted) {
@@ -18,6 +22,16 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
   } else if (name == "magnetic") {
     b.estimator =
         std::make_unique<pdr::MagneticHeading>(pdr::HorizontalCalibration{}, declination_rad);
+  } else if (name == "rotvec") {
+    b.estimator = std::make_unique<pdr::RotationVectorHeading>();
+  } else if (name == "madgwick") {
+    const auto p = pdr::MadgwickParams::load(cfg.ini);
+    b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, p.beta, 0.0,
+                                                     p.initial == "levelled", r, declination_rad);
+  } else if (name == "mahony") {
+    const auto p = pdr::MahonyParams::load(cfg.ini);
+    b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, p.kp, p.ki,
+                                                     p.initial == "levelled", r, declination_rad);
   } else {
     throw std::logic_error("make_estimator: unknown algorithm " + name);
   }

@@ -41,6 +41,12 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCal
     if (a.estimator)
       a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
     if (a.heading_file) a.heading_file->stream() << "# t psi\n" << std::setprecision(15);
+    if (a.estimator && (name == "madgwick" || name == "mahony")) {
+      a.attitude_file =
+          std::make_unique<io::AtomicTextFile>(out_dir_ + "/attitude_" + name + ".txt");
+      a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)\n"
+                                << std::setprecision(17);
+    }
     algorithms_.push_back(std::move(a));
   }
 }
@@ -52,10 +58,17 @@ void RunWriter::add(const pdr::BodySample& s) {
     ++acc_samples_;
     step = detector_.update(s.t_s, s.acc_mps2.norm());
   }
+  for (auto& a : algorithms_)
+    if (a.estimator) a.estimator->update(s);
   const bool walking = s.t_s >= walk_start_s_;
+  if (walking && !aligned_) align_relative_estimators();
   for (auto& a : algorithms_) {
     if (!a.estimator) continue;
-    a.estimator->update(s);
+    if (a.attitude_file) {
+      if (const auto q = a.estimator->attitude())
+        a.attitude_file->stream() << s.t_s << ' ' << q->w() << ' ' << q->x() << ' ' << q->y() << ' '
+                                  << q->z() << '\n';
+    }
     const auto psi = a.estimator->heading_rad();
     if (!psi) continue;
     a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
@@ -67,6 +80,23 @@ void RunWriter::add(const pdr::BodySample& s) {
     }
   }
   if (step) on_step(*step);
+}
+
+void RunWriter::align_relative_estimators() {
+  // Gyro-only methods start in the magnetic frame, so that every track shares one frame: the
+  // calibrated heading where the spin fit succeeded, else the raw magnetic one.
+  aligned_ = true;
+  std::optional<double> reference;
+  for (const char* source : {"spincal", "magnetic"}) {
+    for (auto& a : algorithms_)
+      if (!reference && a.name == source && a.estimator) {
+        reference = a.estimator->heading_rad();
+        if (reference) aligned_to_ = source;
+      }
+  }
+  if (!reference) return;
+  for (auto& a : algorithms_)
+    if (a.estimator && a.estimator->relative()) a.estimator->align_heading(*reference);
 }
 
 void RunWriter::on_step(const pdr::StepEvent& e) {
@@ -111,6 +141,9 @@ nlohmann::json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth
                   "spinpdr " + a.name + " track of run " + config_.name);
   io::write_track_tum(out_dir_ + "/track_" + a.name + ".tum", track);
   a.heading_file->commit();
+  if (a.attitude_file) a.attitude_file->commit();
+  if (a.estimator->relative())
+    m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::json(aligned_to_);
   const double closure = eval::closure_error_m(track);
   const bool from_truth = truth && truth_length_m > 0.0;
   const double distance = from_truth ? truth_length_m : a.dr.distance_m();

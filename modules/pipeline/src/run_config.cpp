@@ -36,7 +36,8 @@ InputParams InputParams::load(const config::Ini& ini) {
 }
 
 const std::vector<std::string>& known_algorithms() {
-  static const std::vector<std::string> names = {"spincal", "magnetic"};
+  static const std::vector<std::string> names = {"spincal", "magnetic", "rotvec", "madgwick",
+                                                 "mahony"};
   return names;
 }
 
@@ -63,7 +64,8 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
 
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {"input",       "sensor",  "step_detection",
-                                                 "step_length", "heading", "spin_calibration"};
+                                                 "step_length", "heading", "spin_calibration",
+                                                 "madgwick",    "mahony"};
   return names;
 }
 

@@ -33,12 +33,14 @@ class RunWriter {
     std::string error;
     pdr::DeadReckoning dr;
     std::unique_ptr<io::AtomicTextFile> heading_file;
+    std::unique_ptr<io::AtomicTextFile> attitude_file;  ///< MARG filters only
   };
   struct Step {
     pdr::StepEvent event;
     double length_m = 0.0;
   };
   void on_step(const pdr::StepEvent& event);
+  void align_relative_estimators();
   nlohmann::json algorithm_metrics(Algorithm& a, const io::Track* truth, double truth_length_m);
   nlohmann::json steps_metrics() const;
 
@@ -50,6 +52,8 @@ class RunWriter {
   std::vector<Step> steps_;
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
   double walk_start_s_ = 0.0;  ///< UNIX time; set from the first sample and the spin window
+  bool aligned_ = false;
+  std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };
 
 }  // namespace spinpdr::pipeline
