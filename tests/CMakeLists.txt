@@ -25,5 +25,12 @@ target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support G
 spinpdr_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
+add_executable(test_magcal
+  magcal/test_ellipse_fit.cpp
+  magcal/test_ellipsoid_fit.cpp)
+target_link_libraries(test_magcal PRIVATE spinpdr::magcal GTest::gtest_main)
+spinpdr_warnings(test_magcal)
+gtest_discover_tests(test_magcal DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(tools)
 add_subdirectory(cli)
