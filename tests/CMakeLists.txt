@@ -27,7 +27,9 @@ gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
 add_executable(test_magcal
   magcal/test_ellipse_fit.cpp
-  magcal/test_ellipsoid_fit.cpp)
+  magcal/test_ellipsoid_fit.cpp
+  magcal/test_spin_detection.cpp
+  magcal/test_spin_calibration.cpp)
 target_link_libraries(test_magcal PRIVATE spinpdr::magcal GTest::gtest_main)
 spinpdr_warnings(test_magcal)
 gtest_discover_tests(test_magcal DISCOVERY_TIMEOUT 60)

@@ -2,5 +2,8 @@ spinpdr_add_module(magcal
   SOURCES
     src/ellipse_fit.cpp
     src/ellipsoid_fit.cpp
+    src/spin_detection.cpp
+    src/spin_calibration.cpp
   PUBLIC_DEPS
-    Eigen3::Eigen)
+    Eigen3::Eigen
+    spinpdr::config)
