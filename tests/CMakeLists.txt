@@ -47,5 +47,14 @@ target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_S
 spinpdr_warnings(test_pipeline)
 gtest_discover_tests(test_pipeline DISCOVERY_TIMEOUT 60)
 
+add_executable(test_magcal
+  magcal/test_ellipse_fit.cpp
+  magcal/test_ellipsoid_fit.cpp
+  magcal/test_spin_detection.cpp
+  magcal/test_spin_calibration.cpp)
+target_link_libraries(test_magcal PRIVATE spinpdr::magcal GTest::gtest_main)
+spinpdr_warnings(test_magcal)
+gtest_discover_tests(test_magcal DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(tools)
 add_subdirectory(cli)
