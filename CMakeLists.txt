@@ -27,6 +27,15 @@ find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(ZLIB REQUIRED)
+# Debian ships GeographicLib with a find module only (no config package, no imported target).
+list(APPEND CMAKE_MODULE_PATH /usr/share/cmake/geographiclib)
+find_package(GeographicLib REQUIRED)
+if(NOT TARGET GeographicLib::GeographicLib)
+  add_library(GeographicLib::GeographicLib INTERFACE IMPORTED)
+  target_include_directories(GeographicLib::GeographicLib SYSTEM INTERFACE
+                             ${GeographicLib_INCLUDE_DIRS})
+  target_link_libraries(GeographicLib::GeographicLib INTERFACE ${GeographicLib_LIBRARIES})
+endif()
 include(cmake/SpinpdrOpenCV.cmake)
 
 include(cmake/SpinpdrModule.cmake)

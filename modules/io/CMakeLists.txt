@@ -6,6 +6,12 @@ spinpdr_add_module(io
     src/rawlog_writer.cpp
     src/rawlog_info.cpp
     src/text_files.cpp
+    src/import_common.cpp
+    src/import_csv.cpp
+    src/import_xsens.cpp
+    src/import_oxford.cpp
+    src/import_ipin.cpp
+    src/import.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     mrpt::obs
@@ -13,6 +19,8 @@ spinpdr_add_module(io
     mrpt::io
     mrpt::poses
     nlohmann_json::nlohmann_json
+    spinpdr::config
   PRIVATE_DEPS
+    GeographicLib::GeographicLib
     mrpt::system
     ZLIB::ZLIB)

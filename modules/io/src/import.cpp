@@ -1,0 +1,191 @@
+#include "spinpdr/io/import.h"
+
+#include <unistd.h>
+
+#include <filesystem>
+#include <functional>
+
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/rawlog_writer.h"
+
+namespace spinpdr::io {
+namespace {
+
+namespace fs = std::filesystem;
+
+bool same_file(const std::string& a, const std::string& b) {
+  std::error_code ec;
+  return fs::exists(a, ec) && fs::exists(b, ec) && fs::equivalent(a, b, ec);
+}
+
+std::string no_samples_message(const ImportReport& r) {
+  std::string m = "no inertial records";
+  if (r.format == "ipin") m += " (ACCE, GYRO, MAGN)";
+  m += " in " + std::to_string(r.lines) + " lines";
+  if (r.malformed.count)
+    m += "; " + std::to_string(r.malformed.count) + " malformed, the first at line " +
+         std::to_string(r.malformed.first_line) + ": " + r.malformed.first_reason;
+  if (r.non_finite.count) m += "; " + std::to_string(r.non_finite.count) + " with NaN or Inf";
+  return m;
+}
+
+// The ground-truth file a format writes, prepared under a temporary name and moved into place
+// after the rawlog.
+struct SideFile {
+  std::string path;
+  std::string tmp;
+  std::function<void(const std::string&)> write;  // writes the content to the given path
+};
+
+void commit_both(RawlogWriter& writer, SideFile* side) {
+  if (side) side->write(side->tmp);
+  try {
+    writer.commit();
+  } catch (...) {
+    std::error_code ec;
+    if (side) fs::remove(side->tmp, ec);
+    throw;
+  }
+  if (!side) return;
+  std::error_code ec;
+  fs::rename(side->tmp, side->path, ec);
+  if (ec) {
+    std::error_code ignored;
+    fs::remove(side->tmp, ignored);
+    fs::remove(writer.path(), ignored);
+    throw IoError(side->path, "cannot be moved into place (" + ec.message() + "); removed " +
+                                  writer.path() + " rather than leave it without it");
+  }
+}
+
+std::string frame_note(const ImportReport& r) {
+  for (const auto& n : r.notes)
+    if (n.rfind("waypoints:", 0) == 0) return n;
+  return {};
+}
+
+void warn_stale(const std::string& output, const SideFile* side, ImportReport& r) {
+  for (const char* suffix : {"_waypoints.txt", "_steps.txt"}) {
+    const auto p = side_file_path(output, suffix);
+    std::error_code ec;
+    if ((!side || side->path != p) && fs::exists(p, ec))
+      r.warnings.push_back(p +
+                           ": exists beside the output but this import did not write it "
+                           "(left as it is; delete it if it belongs to an older rawlog)");
+  }
+}
+
+}  // namespace
+
+const std::vector<std::string>& import_format_names() {
+  static const std::vector<std::string> names = {"csv", "ipin", "xsens", "oxford"};
+  return names;
+}
+
+std::optional<ImportFormat> parse_import_format(const std::string& name) {
+  if (name == "csv") return ImportFormat::kCsv;
+  if (name == "ipin") return ImportFormat::kIpin;
+  if (name == "xsens") return ImportFormat::kXsens;
+  if (name == "oxford") return ImportFormat::kOxford;
+  return std::nullopt;
+}
+
+const char* to_string(ImportFormat format) {
+  switch (format) {
+    case ImportFormat::kCsv:
+      return "csv";
+    case ImportFormat::kIpin:
+      return "ipin";
+    case ImportFormat::kXsens:
+      return "xsens";
+    case ImportFormat::kOxford:
+      return "oxford";
+  }
+  return "?";
+}
+
+ImportOptions load_import_options(const config::Ini& ini) {
+  ini.check_sections(import_format_names());
+  ImportOptions o;
+  if (ini.has_section("csv")) o.csv = load_csv_options(ini);
+  o.ipin = load_ipin_options(ini);
+  o.xsens = load_xsens_options(ini);
+  o.oxford = load_oxford_options(ini);
+  return o;
+}
+
+std::string side_file_path(const std::string& rawlog, const std::string& suffix) {
+  const fs::path p(rawlog);
+  return (p.parent_path() / (p.stem().string() + suffix)).string();
+}
+
+ImportReport run_import(ImportFormat format, const std::string& input, const std::string& output,
+                        const ImportOptions& o) {
+  ImportReport r;
+  r.format = to_string(format);
+  r.input = input;
+  r.output = output;
+  if (format == ImportFormat::kCsv && !o.csv)
+    throw config::ConfigError(
+        "the csv importer needs --config FILE with a [csv] section naming "
+        "the time and sensor columns and their units");
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw IoError(input, "no such file");
+  if (fs::is_directory(input, ec)) throw IoError(input, "is a directory");
+  for (const char* suffix : {"", "_waypoints.txt", "_steps.txt"}) {
+    const auto p = *suffix ? side_file_path(output, suffix) : output;
+    if (same_file(input, p)) throw IoError(p, "is the input file: refusing to overwrite it");
+  }
+  const std::string labels[] = {o.csv ? o.csv->sensor_label : "IMU", o.ipin.sensor_label,
+                                o.xsens.sensor_label, o.oxford.sensor_label};
+  r.sensor_label = labels[static_cast<int>(format)];
+  RawlogWriter writer(output, {true, o.gzip_level, r.sensor_label});
+  SampleSink sink(r, [&](const ImuSample& s) { writer.write(s); });
+  std::vector<Waypoint> waypoints;
+  std::vector<TrueStep> steps;
+  switch (format) {
+    case ImportFormat::kCsv:
+      import_csv(input, *o.csv, sink, r);
+      break;
+    case ImportFormat::kIpin:
+      waypoints = import_ipin(input, o.ipin, sink, r);
+      break;
+    case ImportFormat::kXsens:
+      import_xsens(input, o.xsens, sink, r);
+      break;
+    case ImportFormat::kOxford:
+      steps = import_oxford(input, o.oxford, sink, r);
+      break;
+  }
+  if (r.samples == 0) throw IoError(input, no_samples_message(r));
+
+  std::optional<SideFile> side;
+  const std::string tmp_suffix = ".tmp-" + std::to_string(::getpid());
+  if (format == ImportFormat::kIpin && !waypoints.empty()) {
+    const auto p = side_file_path(output, "_waypoints.txt");
+    side = SideFile{p, p + tmp_suffix, [&](const std::string& path) {
+                      write_waypoints(path, waypoints,
+                                      "IPIN POSI waypoints of " + input + "\n" + frame_note(r) +
+                                          "; t on the clock of the rawlog's samples");
+                    }};
+    r.waypoints = waypoints.size();
+  } else if (format == ImportFormat::kIpin) {
+    r.warnings.push_back(input + ": no POSI records: no waypoints file written");
+  }
+  if (format == ImportFormat::kOxford) {
+    const auto p = side_file_path(output, "_steps.txt");
+    side = SideFile{p, p + tmp_suffix, [&](const std::string& path) {
+                      write_steps(path, steps,
+                                  "true steps of " + input +
+                                      " (where steps_ground_truth increments); t in seconds "
+                                      "since boot, the clock of the rawlog's samples");
+                    }};
+    r.true_steps = steps.size();
+  }
+  commit_both(writer, side ? &*side : nullptr);
+  if (side) r.side_file = side->path;
+  warn_stale(output, side ? &*side : nullptr, r);
+  return r;
+}
+
+}  // namespace spinpdr::io

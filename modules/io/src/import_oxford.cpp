@@ -1,0 +1,83 @@
+#include "spinpdr/io/import_oxford.h"
+
+#include "spinpdr/config/section.h"
+#include "spinpdr/io/errors.h"
+
+namespace spinpdr::io {
+namespace {
+
+constexpr std::size_t kFields = 7;
+constexpr int kGroundTruthColumn = 5;
+
+// Parses a row; false (with the problem recorded) for a bad one.
+bool parse_row(const std::vector<std::string_view>& f, ImuSample& s, long long& truth,
+               const LineReader& in, ImportReport& report) {
+  if (f.size() != kFields) {
+    report.malformed.add(in.line_number(),
+                         line_problem(in, "expected 7 fields, found " + std::to_string(f.size())));
+    return false;
+  }
+  auto status = parse_time_s(f[0], 9, s.t_s);
+  for (int i = 0; i < 3 && status == CellStatus::kOk; ++i)
+    status = parse_number(f[1 + i], s.acc_mps2[i]);
+  if (status == CellStatus::kNonFinite) {
+    report.non_finite.add(in.line_number(), "NaN or Inf in the time or acceleration");
+    return false;
+  }
+  long long other = 0;
+  if (status != CellStatus::kOk || parse_integer(f[4], other) != CellStatus::kOk ||
+      parse_integer(f[kGroundTruthColumn], truth) != CellStatus::kOk ||
+      parse_integer(f[6], other) != CellStatus::kOk) {
+    report.malformed.add(in.line_number(),
+                         line_problem(in, "not a number (time, ax, ay, az) or a step count"));
+    return false;
+  }
+  s.has_acc = true;
+  return true;
+}
+
+}  // namespace
+
+OxfordImportOptions load_oxford_options(const config::Ini& ini) {
+  OxfordImportOptions o;
+  config::Section s(ini, "oxford");
+  s.get("sensor_label", o.sensor_label);
+  if (o.sensor_label.empty())
+    throw config::ConfigError(ini.section_origin("oxford") + ": [oxford] sensor_label is empty");
+  s.finish();
+  return o;
+}
+
+std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportOptions&,
+                                    SampleSink& sink, ImportReport& report) {
+  LineReader in(path);
+  std::string line;
+  std::vector<std::string_view> f;
+  std::vector<TrueStep> steps;
+  std::optional<long long> counted;  // ground-truth count at the previous accepted sample
+  LineIssue backwards;
+  ImuSample s;
+  while (in.next(line)) {
+    if (trim_cell(line).empty()) continue;
+    split_fields(line, ',', false, f);
+    long long truth = 0;
+    if (!parse_row(f, s, truth, in, report) || !sink.push(s, in.line_number())) continue;
+    if (counted && truth < *counted)
+      backwards.add(in.line_number(), "ground-truth count " + std::to_string(truth) + " after " +
+                                          std::to_string(*counted));
+    for (long long n = counted.value_or(truth); n < truth; ++n) steps.push_back({s.t_s, {}});
+    counted = truth;
+  }
+  report.lines = static_cast<std::uint64_t>(in.line_number());
+  report.notes.push_back(
+      "time: seconds since the phone booted (timestamp_ns_since_boot); "
+      "accelerometer only");
+  if (backwards.count)
+    report.warnings.push_back(
+        path + ":" + std::to_string(backwards.first_line) + ": " + std::to_string(backwards.count) +
+        " times the ground-truth step count went down (first: " + backwards.first_reason +
+        "); counting resumed from there");
+  return steps;
+}
+
+}  // namespace spinpdr::io
