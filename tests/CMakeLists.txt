@@ -25,5 +25,19 @@ target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support G
 spinpdr_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
-add_subdirectory(tools)
+add_executable(test_import
+  import/import_test_util.cpp
+  import/test_import_common.cpp
+  import/test_import_csv.cpp
+  import/test_import_xsens.cpp
+  import/test_import_oxford.cpp
+  import/test_import_ipin.cpp
+  import/test_import_run.cpp
+  import/test_import_shared.cpp)
+target_link_libraries(test_import PRIVATE spinpdr::io spinpdr::config spinpdr_test_support
+                                          GTest::gtest_main)
+target_compile_definitions(test_import PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_import)
+gtest_discover_tests(test_import DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)

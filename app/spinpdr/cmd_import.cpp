@@ -52,12 +52,23 @@ Action add_import_command(CLI::App& app) {
       "and reported on stderr with the first line number. Outputs are written to temporary\n"
       "names and renamed at the end. Exit status: 0, 1 on an input or config error, 2 on a\n"
       "usage error.");
+  const CLI::Validator known_format(
+      [](std::string& name) {
+        return io::parse_import_format(name)
+                   ? std::string()
+                   : "unknown format '" + name + "' (csv, ipin, xsens or oxford)";
+      },
+      "");
   cmd->add_option("format", args->format, "csv, ipin, xsens or oxford")
       ->required()
-      ->check(CLI::IsMember(io::import_format_names()));
-  cmd->add_option("input", args->input, "The recording to convert")->required();
-  cmd->add_option("-o,--output", args->output, "The rawlog to write (OUT.rawlog)")->required();
-  cmd->add_option("--config", args->config, "INI file with [csv] / [ipin] / [xsens] / [oxford]");
+      ->type_name("FORMAT")
+      ->check(known_format);
+  cmd->add_option("input", args->input, "The recording to convert")->required()->type_name("INPUT");
+  cmd->add_option("-o,--output", args->output, "The rawlog to write (OUT.rawlog)")
+      ->required()
+      ->type_name("OUT");
+  cmd->add_option("--config", args->config, "INI file with [csv] / [ipin] / [xsens] / [oxford]")
+      ->type_name("INI");
   cmd->add_option("--gzip-level", args->gzip_level, "Compression of the rawlog, 1 fast .. 9 small")
       ->capture_default_str()
       ->check(CLI::Range(1, 9));

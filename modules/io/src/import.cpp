@@ -21,7 +21,7 @@ bool same_file(const std::string& a, const std::string& b) {
 std::string no_samples_message(const ImportReport& r) {
   std::string m = "no inertial records";
   if (r.format == "ipin") m += " (ACCE, GYRO, MAGN)";
-  m += " in " + std::to_string(r.lines) + " lines";
+  m += " in " + std::to_string(r.lines) + (r.lines == 1 ? " line" : " lines");
   if (r.malformed.count)
     m += "; " + std::to_string(r.malformed.count) + " malformed, the first at line " +
          std::to_string(r.malformed.first_line) + ": " + r.malformed.first_reason;
@@ -37,7 +37,7 @@ struct SideFile {
   std::function<void(const std::string&)> write;  // writes the content to the given path
 };
 
-void commit_both(RawlogWriter& writer, SideFile* side) {
+void commit_both(RawlogWriter& writer, const SideFile* side) {
   if (side) side->write(side->tmp);
   try {
     writer.commit();
@@ -73,6 +73,50 @@ void warn_stale(const std::string& output, const SideFile* side, ImportReport& r
                            ": exists beside the output but this import did not write it "
                            "(left as it is; delete it if it belongs to an older rawlog)");
   }
+}
+
+void check_paths(const std::string& input, const std::string& output) {
+  std::error_code ec;
+  if (!fs::exists(input, ec)) throw IoError(input, "no such file");
+  if (fs::is_directory(input, ec)) throw IoError(input, "is a directory");
+  for (const char* suffix : {"", "_waypoints.txt", "_steps.txt"}) {
+    const auto p = *suffix ? side_file_path(output, suffix) : output;
+    if (same_file(input, p)) throw IoError(p, "is the input file: refusing to overwrite it");
+  }
+}
+
+struct GroundTruth {
+  std::vector<Waypoint> waypoints;
+  std::vector<TrueStep> steps;
+};
+
+// The side file of an import, if its format has one; the ground truth is copied into the
+// writer so that the SideFile stands on its own.
+std::optional<SideFile> side_file(ImportFormat format, const GroundTruth& truth, ImportReport& r) {
+  const std::string tmp_suffix = ".tmp-" + std::to_string(::getpid());
+  const std::string input = r.input;
+  if (format == ImportFormat::kIpin && truth.waypoints.empty())
+    r.warnings.push_back(input + ": no POSI records: no waypoints file written");
+  if (format == ImportFormat::kIpin && !truth.waypoints.empty()) {
+    const auto p = side_file_path(r.output, "_waypoints.txt");
+    r.waypoints = truth.waypoints.size();
+    const std::string comment = "IPIN POSI waypoints of " + input + "\n" + frame_note(r) +
+                                "; t on the clock of the rawlog's samples";
+    return SideFile{p, p + tmp_suffix, [w = truth.waypoints, comment](const std::string& path) {
+                      write_waypoints(path, w, comment);
+                    }};
+  }
+  if (format == ImportFormat::kOxford) {
+    const auto p = side_file_path(r.output, "_steps.txt");
+    r.true_steps = truth.steps.size();
+    const std::string comment = "true steps of " + input +
+                                " (where steps_ground_truth increments); t in seconds since "
+                                "boot, the clock of the rawlog's samples";
+    return SideFile{p, p + tmp_suffix, [st = truth.steps, comment](const std::string& path) {
+                      write_steps(path, st, comment);
+                    }};
+  }
+  return std::nullopt;
 }
 
 }  // namespace
@@ -129,59 +173,29 @@ ImportReport run_import(ImportFormat format, const std::string& input, const std
     throw config::ConfigError(
         "the csv importer needs --config FILE with a [csv] section naming "
         "the time and sensor columns and their units");
-  std::error_code ec;
-  if (!fs::exists(input, ec)) throw IoError(input, "no such file");
-  if (fs::is_directory(input, ec)) throw IoError(input, "is a directory");
-  for (const char* suffix : {"", "_waypoints.txt", "_steps.txt"}) {
-    const auto p = *suffix ? side_file_path(output, suffix) : output;
-    if (same_file(input, p)) throw IoError(p, "is the input file: refusing to overwrite it");
-  }
+  check_paths(input, output);
   const std::string labels[] = {o.csv ? o.csv->sensor_label : "IMU", o.ipin.sensor_label,
                                 o.xsens.sensor_label, o.oxford.sensor_label};
   r.sensor_label = labels[static_cast<int>(format)];
   RawlogWriter writer(output, {true, o.gzip_level, r.sensor_label});
   SampleSink sink(r, [&](const ImuSample& s) { writer.write(s); });
-  std::vector<Waypoint> waypoints;
-  std::vector<TrueStep> steps;
+  GroundTruth truth;
   switch (format) {
     case ImportFormat::kCsv:
       import_csv(input, *o.csv, sink, r);
       break;
     case ImportFormat::kIpin:
-      waypoints = import_ipin(input, o.ipin, sink, r);
+      truth.waypoints = import_ipin(input, o.ipin, sink, r);
       break;
     case ImportFormat::kXsens:
       import_xsens(input, o.xsens, sink, r);
       break;
     case ImportFormat::kOxford:
-      steps = import_oxford(input, o.oxford, sink, r);
+      truth.steps = import_oxford(input, o.oxford, sink, r);
       break;
   }
   if (r.samples == 0) throw IoError(input, no_samples_message(r));
-
-  std::optional<SideFile> side;
-  const std::string tmp_suffix = ".tmp-" + std::to_string(::getpid());
-  if (format == ImportFormat::kIpin && !waypoints.empty()) {
-    const auto p = side_file_path(output, "_waypoints.txt");
-    side = SideFile{p, p + tmp_suffix, [&](const std::string& path) {
-                      write_waypoints(path, waypoints,
-                                      "IPIN POSI waypoints of " + input + "\n" + frame_note(r) +
-                                          "; t on the clock of the rawlog's samples");
-                    }};
-    r.waypoints = waypoints.size();
-  } else if (format == ImportFormat::kIpin) {
-    r.warnings.push_back(input + ": no POSI records: no waypoints file written");
-  }
-  if (format == ImportFormat::kOxford) {
-    const auto p = side_file_path(output, "_steps.txt");
-    side = SideFile{p, p + tmp_suffix, [&](const std::string& path) {
-                      write_steps(path, steps,
-                                  "true steps of " + input +
-                                      " (where steps_ground_truth increments); t in seconds "
-                                      "since boot, the clock of the rawlog's samples");
-                    }};
-    r.true_steps = steps.size();
-  }
+  const auto side = side_file(format, truth, r);
   commit_both(writer, side ? &*side : nullptr);
   if (side) r.side_file = side->path;
   warn_stale(output, side ? &*side : nullptr, r);

@@ -151,7 +151,8 @@ std::string stream_note(int k, const IpinStream& s, double offset_s) {
   std::ostringstream o;
   o << std::fixed << kStreamNames[k] << ": " << s.size() << " samples, " << std::setprecision(2)
     << static_cast<double>(s.size() - 1) / span_s << " Hz (median step " << std::setprecision(1)
-    << median_s * 1e3 << " ms), " << gaps << " gaps > " << 1.5 * median_s * 1e3 << " ms (longest "
+    << median_s * 1e3 << " ms), " << gaps << (gaps == 1 ? " gap > " : " gaps > ")
+    << 1.5 * median_s * 1e3 << " ms (longest "
     << *std::max_element(steps.begin(), steps.end()) * 1e3 << " ms), app time = sensor time "
     << std::showpos << std::setprecision(4) << offset_s << " s";
   return o.str();
@@ -207,7 +208,7 @@ std::string merge(const IpinLog& log, const IpinImportOptions& o, double origin_
   std::ostringstream note;
   note << "timeline: " << kStreamNames[ref] << " sample times; the other streams interpolated "
        << "linearly (not across gaps > " << o.max_gap_s << " s); " << outside
-       << " timeline samples outside the span of all streams left out";
+       << " timeline sample(s) outside the span of all streams left out";
   for (int k = 0; k < 3; ++k)
     if (missing[k]) note << "; " << missing[k] << " without " << kStreamNames[k] << " (gaps)";
   return note.str();

@@ -74,8 +74,9 @@ std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportO
       "accelerometer only");
   if (backwards.count)
     report.warnings.push_back(
-        path + ":" + std::to_string(backwards.first_line) + ": " + std::to_string(backwards.count) +
-        " times the ground-truth step count went down (first: " + backwards.first_reason +
+        path + ":" + std::to_string(backwards.first_line) +
+        ": the ground-truth step count went down " + std::to_string(backwards.count) +
+        (backwards.count == 1 ? " time" : " times") + " (first: " + backwards.first_reason +
         "); counting resumed from there");
   return steps;
 }
