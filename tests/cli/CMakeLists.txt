@@ -19,3 +19,51 @@ spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PR
 spinpdr_cli_test(info_demo 0 "CObservationIMU +XSENS +1821 .*IMU fields of 'XSENS': acc 1821 gyr 1821 mag 1821" info ${_demo})
 spinpdr_cli_test(info_keeps_going 1 "no such file.*CObservationIMU" info /no/such/walk.rawlog ${_demo})
 spinpdr_cli_test(info_json 0 "\"imu_observations\": 1821" info --json ${_demo})
+
+# spinpdr import: exit codes, messages naming files and lines, and the summary it prints.
+set(_data ${PROJECT_SOURCE_DIR}/tests/data)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/import)
+file(MAKE_DIRECTORY ${_out})
+# A copy to try to overwrite (never the committed excerpt), and inputs that are bad on purpose.
+configure_file(${_data}/xsens_k_calibration_test1_head.txt ${_out}/xsens_copy.txt COPYONLY)
+file(WRITE ${_out}/bad_unit.ini "[csv]\ntime_column = t\nacc_columns = a, b, c\nacc_unit = mps\n")
+file(WRITE ${_out}/unknown_section.ini "[xsens]\nmag_scale_uT = 50\n[cvs]\n")
+file(WRITE ${_out}/posi_only.txt "POSI;61.4235;1;49.461316433032;11.110964442580;0;100\n")
+file(WRITE ${_out}/oxford_bad.csv
+     "1000000000,0,0,9.8,0,0,0\n1010000000,0,x,9.8,0,1,0\n1020000000,0,0,9.8,0,1,0\n")
+set(_xsens ${_data}/xsens_k_calibration_test1_head.txt)
+set(_fusion_ini ${PROJECT_SOURCE_DIR}/config_ini/import/fusion_ahrs_csv.ini)
+spinpdr_cli_test(import_help 0 "Usage: spinpdr import .*FORMAT.*Formats:.*oxford" import --help)
+spinpdr_cli_test(import_unknown_format 2
+                 "unknown format 'fly' \\(csv, ipin, xsens or oxford\\).*Usage: spinpdr import"
+                 import fly ${_xsens} -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_missing_output 2 "--output is required.*Usage: spinpdr import"
+                 import xsens ${_xsens})
+spinpdr_cli_test(import_bad_gzip_level 2 "--gzip-level: Value 12 not in range"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --gzip-level 12)
+spinpdr_cli_test(import_missing_input 1 "spinpdr import: error: /no/such/walk.txt: no such file"
+                 import xsens /no/such/walk.txt -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_missing_config 1 "error: /no/such/import.ini: no such file"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --config /no/such/import.ini)
+spinpdr_cli_test(import_csv_needs_config 1 "error: the csv importer needs --config FILE"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_bad_unit 1 "bad_unit.ini:4: \\[csv\\] acc_unit: 'mps' is not one of m/s\\^2, g"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/never.rawlog
+                 --config ${_out}/bad_unit.ini)
+spinpdr_cli_test(import_unknown_section 1 "unknown_section.ini:3: unknown section \\[cvs\\]"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --config ${_out}/unknown_section.ini)
+spinpdr_cli_test(import_over_input 1 "xsens_copy.txt: is the input file: refusing to overwrite it"
+                 import xsens ${_out}/xsens_copy.txt -o ${_out}/xsens_copy.txt)
+spinpdr_cli_test(import_no_inertial 1 "posi_only.txt: no inertial records \\(ACCE, GYRO, MAGN\\) in 1 line"
+                 import ipin ${_out}/posi_only.txt -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_malformed_warns 0
+                 "warning: [^ ]*oxford_bad.csv:2: 1 malformed line skipped \\(first: not a number.*2 IMU samples"
+                 import oxford ${_out}/oxford_bad.csv -o ${_out}/oxford_bad.rawlog)
+spinpdr_cli_test(import_xsens 0 "200 IMU samples labelled 'XSENS' \\(acc 200, gyr 200, mag 200\\).* at 100.00 Hz"
+                 import xsens ${_xsens} -o ${_out}/xsens.rawlog)
+spinpdr_cli_test(import_ipin 0 "2 waypoints -> [^ ]*/ipin_waypoints.txt.*skipped records: AHRS 43 "
+                 import ipin ${_data}/ipin_a5_trial01_excerpt.txt -o ${_out}/ipin.rawlog)
+spinpdr_cli_test(import_oxford 0 "300 IMU samples.*5 true steps -> [^ ]*/oxford_steps.txt"
+                 import oxford ${_data}/oxford_hand_excerpt.csv -o ${_out}/oxford.rawlog)
+spinpdr_cli_test(import_csv_fusion 0 "200 IMU samples labelled 'FUSION'.*units: time s, acc g, gyr deg/s, mag uT"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/fusion.rawlog --config ${_fusion_ini})
