@@ -1,6 +1,7 @@
 #include "spinpdr/io/import_xsens.h"
 
 #include <array>
+#include <sstream>
 
 #include "spinpdr/config/section.h"
 #include "spinpdr/io/errors.h"
@@ -148,10 +149,10 @@ void import_xsens(const std::string& path, const XsensImportOptions& o, SampleSi
   }
   report.lines = static_cast<std::uint64_t>(in.line_number());
   if (!c) throw IoError(path, "no header line (expected PacketCounter,SampleTimeFine,...)");
-  report.notes.push_back(
-      "time: SampleTimeFine (100 us ticks, unwrapped at 2^32) from 0 at the "
-      "first sample; magnetometer scaled by " +
-      std::to_string(o.mag_scale_uT) + " uT per normalised unit");
+  std::ostringstream note;
+  note << "time: SampleTimeFine (100 us ticks, unwrapped at 2^32) from 0 at the first sample; "
+       << "magnetometer scaled by " << o.mag_scale_uT << " uT per normalised unit";
+  report.notes.push_back(note.str());
   if (packets.lost)
     report.warnings.push_back(path + ": " + std::to_string(packets.lost) +
                               " packets missing according to PacketCounter");
