@@ -1,5 +1,5 @@
-add_subdirectory(io)
 add_subdirectory(config)
+add_subdirectory(io)
 add_subdirectory(magcal)
 add_subdirectory(pdr)
 add_subdirectory(eval)
