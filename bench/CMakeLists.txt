@@ -1,3 +1,8 @@
 add_executable(bench_reader bench_reader.cpp)
 target_link_libraries(bench_reader PRIVATE spinpdr::io mrpt::io mrpt::serialization)
 spinpdr_warnings(bench_reader)
+
+add_executable(step_counts step_counts.cpp)
+target_link_libraries(step_counts PRIVATE spinpdr::study)
+target_compile_definitions(step_counts PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(step_counts)

@@ -1,0 +1,9 @@
+# Accuracy studies shared by the benchmark executables that print the README's tables and by
+# the tests that hold those figures to their goals.
+spinpdr_add_module(study
+  SOURCES
+    src/study.cpp
+  PUBLIC_DEPS
+    spinpdr::io
+    spinpdr::pipeline
+    nlohmann_json::nlohmann_json)

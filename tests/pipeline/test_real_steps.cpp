@@ -1,0 +1,53 @@
+// The paper's step detector on real walks recorded by others (../shared/datasets).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "spinpdr/study/study.h"
+#include "test_support.h"
+
+namespace spinpdr::study {
+namespace {
+
+TEST(RealSteps, OxfordPlacementsWithin2PercentOfTheTruth) {
+  const auto data = test::shared_datasets_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+  test::TempDir dir;
+  // The goals: hand and neck pouch with the paper's parameters (armband and back
+  // pocket meet the same bound; bag and front pocket are only reported, by bench/step_counts).
+  for (const char* placement : {"hand", "neckpouch", "armband", "backpocket"}) {
+    const auto files = files_in(data + "/oxford-steps", ".csv");
+    std::string file;
+    for (const auto& f : files)
+      if (f.find(std::string("user1_") + placement + "_") != std::string::npos) file = f;
+    ASSERT_FALSE(file.empty()) << "no Oxford walk for " << placement << " in " << data;
+    const auto r = import_and_run(io::ImportFormat::kOxford, file, "[heading]\nalgorithms =\n",
+                                  dir.file(placement));
+    const double truth = r.metrics["steps"]["true"].get<double>();
+    const double detected = r.metrics["steps"]["detected"].get<double>();
+    EXPECT_LE(std::abs(detected - truth), 0.02 * truth) << placement;
+  }
+}
+
+TEST(RealSteps, XsensChestWalksOf28Steps) {
+  const auto data = test::shared_datasets_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+  test::TempDir dir;
+  const auto files = files_in(data + "/xsens-chest", ".txt");
+  int walks = 0;
+  for (const auto& f : files) {
+    if (f.find("k_calibration_test") == std::string::npos) continue;
+    const auto r = import_and_run(io::ImportFormat::kXsens, f,
+                                  "[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                  "[heading]\nalgorithms =\n",
+                                  dir.file("x" + std::to_string(walks)));
+    // The data set says 28 steps; test2 counts 30 (its first and last shuffles pass 11 m/s^2).
+    EXPECT_LE(std::abs(r.metrics["steps"]["detected"].get<int>() - 28), 2) << f;
+    ++walks;
+  }
+  EXPECT_EQ(walks, 5);
+}
+
+}  // namespace
+}  // namespace spinpdr::study
