@@ -30,6 +30,7 @@ add_executable(test_pdr
   pdr/test_gyro_heading.cpp
   pdr/test_marg.cpp
   pdr/test_heading.cpp
+  pdr/test_heuristic.cpp
   pdr/test_mounting.cpp
   pdr/test_step_detector.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)

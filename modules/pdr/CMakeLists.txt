@@ -6,6 +6,7 @@ spinpdr_add_module(pdr
     src/marg.cpp
     src/dead_reckoning.cpp
     src/heading.cpp
+    src/heuristic.cpp
     src/mounting.cpp
     src/step_detector.cpp
     src/step_length.cpp

@@ -4,6 +4,7 @@
 #include <stdexcept>
 
 #include "spinpdr/pdr/gyro_heading.h"
+#include "spinpdr/pdr/heuristic.h"
 #include "spinpdr/pdr/marg.h"
 
 namespace spinpdr::pipeline {
@@ -24,6 +25,8 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
         std::make_unique<pdr::MagneticHeading>(pdr::HorizontalCalibration{}, declination_rad);
   } else if (name == "rotvec") {
     b.estimator = std::make_unique<pdr::RotationVectorHeading>();
+  } else if (name == "heuristic") {
+    b.estimator = std::make_unique<pdr::HeuristicHeading>(pdr::HeuristicParams::load(cfg.ini));
   } else if (name == "madgwick") {
     const auto p = pdr::MadgwickParams::load(cfg.ini);
     b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, p.beta, 0.0,

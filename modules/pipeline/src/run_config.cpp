@@ -36,8 +36,8 @@ InputParams InputParams::load(const config::Ini& ini) {
 }
 
 const std::vector<std::string>& known_algorithms() {
-  static const std::vector<std::string> names = {"spincal", "magnetic", "rotvec", "madgwick",
-                                                 "mahony"};
+  static const std::vector<std::string> names = {"spincal",   "magnetic", "rotvec",
+                                                 "heuristic", "madgwick", "mahony"};
   return names;
 }
 
@@ -65,7 +65,7 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {"input",       "sensor",  "step_detection",
                                                  "step_length", "heading", "spin_calibration",
-                                                 "madgwick",    "mahony"};
+                                                 "madgwick",    "mahony",  "heuristic"};
   return names;
 }
 
