@@ -17,7 +17,7 @@ struct RunArgs {
   bool quiet = false;
 };
 
-std::string cell(const nlohmann::json& v, int precision) {
+std::string cell(const nlohmann::ordered_json& v, int precision) {
   if (v.is_null()) return "-";
   std::ostringstream o;
   o << std::fixed << std::setprecision(precision) << v.get<double>();

@@ -5,12 +5,12 @@
 namespace spinpdr::pipeline {
 namespace {
 
-nlohmann::json matrix_json(const Eigen::Matrix2d& m) {
+nlohmann::ordered_json matrix_json(const Eigen::Matrix2d& m) {
   return {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};
 }
 
-nlohmann::json report(const magcal::SpinCalibrationResult& r, double offset_s) {
-  nlohmann::json j = {{"status", r.ok() ? "ok" : "error"},
+nlohmann::ordered_json report(const magcal::SpinCalibrationResult& r, double offset_s) {
+  nlohmann::ordered_json j = {{"status", r.ok() ? "ok" : "error"},
                       {"components", {"forward", "left"}},
                       {"center", nullptr},
                       {"A", nullptr},

@@ -12,8 +12,8 @@
 namespace spinpdr::pipeline {
 namespace {
 
-nlohmann::json or_null(const std::optional<double>& v) {
-  return v ? nlohmann::json(*v) : nlohmann::json(nullptr);
+nlohmann::ordered_json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
 // The part of a ground-truth track from t_s on.
@@ -110,8 +110,8 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
     if (a.dr.started()) a.dr.step(e.t_s, length);
 }
 
-nlohmann::json RunWriter::steps_metrics() const {
-  nlohmann::json j = {{"detected", steps_.size()}, {"during_spin_ignored", spin_steps_}};
+nlohmann::ordered_json RunWriter::steps_metrics() const {
+  nlohmann::ordered_json j = {{"detected", steps_.size()}, {"during_spin_ignored", spin_steps_}};
   j["true"] = nullptr;
   j["error"] = nullptr;
   if (!config_.input.true_steps.empty()) {
@@ -123,9 +123,9 @@ nlohmann::json RunWriter::steps_metrics() const {
   return j;
 }
 
-nlohmann::json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
+nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
                                             double truth_length_m) {
-  nlohmann::json m = {{"status", "ok"},         {"steps", steps_.size()},
+  nlohmann::ordered_json m = {{"status", "ok"},         {"steps", steps_.size()},
                       {"distance_m", nullptr},  {"closure_error_m", nullptr},
                       {"closure_pct", nullptr}, {"distance_source", nullptr},
                       {"ate_rmse_m", nullptr},  {"final_error_m", nullptr}};
@@ -143,14 +143,14 @@ nlohmann::json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth
   a.heading_file->commit();
   if (a.attitude_file) a.attitude_file->commit();
   if (a.estimator->relative())
-    m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::json(aligned_to_);
+    m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
   const double closure = eval::closure_error_m(track);
   const bool from_truth = truth && truth_length_m > 0.0;
   const double distance = from_truth ? truth_length_m : a.dr.distance_m();
   m["distance_m"] = a.dr.distance_m();
   m["closure_error_m"] = closure;
   m["distance_source"] = from_truth ? "ground_truth" : "estimated";
-  m["closure_pct"] = distance > 0.0 ? nlohmann::json(100.0 * closure / distance) : nullptr;
+  m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
   if (truth) {
     const auto e = eval::compare_to_ground_truth(track, *truth);
     m["ate_rmse_m"] = or_null(e.ate_rmse_m);
@@ -159,14 +159,14 @@ nlohmann::json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth
   return m;
 }
 
-nlohmann::json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
   std::optional<io::Track> truth;
   double truth_length_m = 0.0;
   if (!config_.input.ground_truth.empty()) {
     truth = truth_from(io::read_track(config_.input.ground_truth), walk_start_s_);
     truth_length_m = eval::path_length_m(*truth);
   }
-  nlohmann::json algos = nlohmann::json::object();
+  nlohmann::ordered_json algos = nlohmann::ordered_json::object();
   for (auto& a : algorithms_) {
     algos[a.name] = algorithm_metrics(a, truth ? &*truth : nullptr, truth_length_m);
     if (!a.error.empty())
@@ -182,14 +182,14 @@ nlohmann::json RunWriter::finish(double t0_s, std::vector<std::string>& warnings
         << s.event.valley_mps2 << '\n';
   io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
 
-  nlohmann::json m = {{"run", config_.name},
+  nlohmann::ordered_json m = {{"run", config_.name},
                       {"rawlog", config_.input.rawlog},
                       {"samples", samples_},
                       {"t0_s", t0_s},
                       {"walk_start_s", walk_start_s_},
                       {"ground_truth", config_.input.ground_truth.empty()
-                                           ? nlohmann::json(nullptr)
-                                           : nlohmann::json(config_.input.ground_truth)},
+                                           ? nlohmann::ordered_json(nullptr)
+                                           : nlohmann::ordered_json(config_.input.ground_truth)},
                       {"calibration", spin_.report},
                       {"steps", steps_metrics()},
                       {"algorithms", algos},

@@ -24,7 +24,7 @@ class RunWriter {
   void add(const pdr::BodySample& sample);
   /// Writes every output and returns the metrics (also in metrics.json). Appends to
   /// `warnings` a line for every algorithm that could not run and for a missing accelerometer.
-  nlohmann::json finish(double t0_s, std::vector<std::string>& warnings);
+  nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
 
  private:
   struct Algorithm {
@@ -41,8 +41,8 @@ class RunWriter {
   };
   void on_step(const pdr::StepEvent& event);
   void align_relative_estimators();
-  nlohmann::json algorithm_metrics(Algorithm& a, const io::Track* truth, double truth_length_m);
-  nlohmann::json steps_metrics() const;
+  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth, double truth_length_m);
+  nlohmann::ordered_json steps_metrics() const;
 
   const RunConfig& config_;
   std::string out_dir_;

@@ -13,7 +13,7 @@ namespace spinpdr::study {
 /// a scratch folder: the figures of that run.
 struct RecordingRun {
   std::string name;        ///< the input's file name without extension
-  nlohmann::json metrics;  ///< the run's metrics.json
+  nlohmann::ordered_json metrics;  ///< the run's metrics.json
 };
 
 /// Imports `input` as `format` into `work_dir`, writes a run INI there from `run_ini_body`
