@@ -67,3 +67,24 @@ spinpdr_cli_test(import_oxford 0 "300 IMU samples.*5 true steps -> [^ ]*/oxford_
                  import oxford ${_data}/oxford_hand_excerpt.csv -o ${_out}/oxford.rawlog)
 spinpdr_cli_test(import_csv_fusion 0 "200 IMU samples labelled 'FUSION'.*units: time s, acc g, gyr deg/s, mag uT"
                  import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/fusion.rawlog --config ${_fusion_ini})
+
+# spinpdr run
+set(_run ${CMAKE_CURRENT_BINARY_DIR}/run)
+file(MAKE_DIRECTORY ${_run})
+file(WRITE ${_run}/typo.ini "[input]\nrawlog = ${_demo}\n[step_detection]\nlowpas_hz = 5\n")
+file(WRITE ${_run}/bad_number.ini "[input]\nrawlog = ${_demo}\n[step_length]\nk = 0.05x\n")
+file(WRITE ${_run}/missing_rawlog.ini "[input]\nrawlog = nowhere.rawlog\n")
+file(WRITE ${_run}/xsens.ini
+     "[input]\nrawlog = ${_demo}\n[sensor]\nup_axis = +x\nforward_axis = +z\n[step_length]\nk = 0.09\n")
+spinpdr_cli_test(run_help 0 "Usage: spinpdr run.*--out" run --help)
+spinpdr_cli_test(run_missing_ini 1 "error: /no/such/run.ini: no such file" run /no/such/run.ini)
+spinpdr_cli_test(run_unknown_key 1
+                 "typo.ini:4: unknown key 'lowpas_hz' in \\[step_detection\\] \\(did you mean 'lowpass_hz'\\?\\)"
+                 run ${_run}/typo.ini --out ${_run}/out)
+spinpdr_cli_test(run_malformed_number 1 "bad_number.ini:4: \\[step_length\\] k: '0.05x' is not a number"
+                 run ${_run}/bad_number.ini --out ${_run}/out)
+spinpdr_cli_test(run_missing_rawlog 1 "error: [^ ]*/run/nowhere.rawlog: no such file"
+                 run ${_run}/missing_rawlog.ini --out ${_run}/out)
+spinpdr_cli_test(run_real_walk 0
+                 "warning: .*spincal cannot run: no spin found.*28 steps.*spincal .* error.*magnetic .* ok"
+                 run ${_run}/xsens.ini --out ${_run}/out)

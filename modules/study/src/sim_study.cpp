@@ -1,0 +1,97 @@
+#include "spinpdr/study/sim_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pipeline/run.h"
+#include "spinpdr/sim/scenario.h"
+#include "spinpdr/sim/simulate.h"
+
+namespace spinpdr::study {
+namespace {
+
+std::vector<double> figures(const std::vector<SeedRun>& runs, const std::string& algorithm,
+                            const std::string& key) {
+  std::vector<double> v;
+  for (const auto& r : runs) {
+    const auto& a = r.metrics["algorithms"];
+    if (a.contains(algorithm) && a[algorithm][key].is_number()) v.push_back(a[algorithm][key]);
+  }
+  return v;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<SeedRun> simulate_and_run(const std::string& scenario_ini, const std::string& run_ini,
+                                      const std::vector<std::uint64_t>& seeds,
+                                      const std::string& work_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(work_dir);
+  std::vector<SeedRun> out;
+  for (const auto seed : seeds) {
+    auto scenario = sim::load_scenario_file(scenario_ini);
+    scenario.seed = seed;
+    const std::string prefix = (fs::path(work_dir) / ("seed" + std::to_string(seed))).string();
+    const auto sim = sim::simulate(scenario, prefix, {1, "IMU"});
+    auto ini = config::Ini::load(run_ini);
+    ini.set("input", "rawlog", sim.files.rawlog, "study");
+    ini.set("input", "ground_truth", sim.files.ground_truth, "study");
+    ini.set("input", "true_steps", sim.files.steps, "study");
+    const auto cfg = pipeline::RunConfig::load(ini);
+    out.push_back({seed, pipeline::run(cfg, (fs::path(work_dir) / "out").string()).metrics});
+  }
+  return out;
+}
+
+double median_over_seeds(const std::vector<SeedRun>& runs, const std::string& algorithm,
+                         const std::string& key) {
+  return median(figures(runs, algorithm, key));
+}
+
+long long worst_step_error(const std::vector<SeedRun>& runs) {
+  long long worst = 0;
+  for (const auto& r : runs) {
+    const auto& e = r.metrics["steps"]["error"];
+    if (e.is_number()) worst = std::max(worst, std::llabs(e.get<long long>()));
+  }
+  return worst;
+}
+
+std::string seed_summary_table(const std::vector<SeedRun>& runs) {
+  std::ostringstream o;
+  o << "| algorithm | median closure % | worst closure % | median ATE m | median final m | "
+       "runs ok |\n|---|---:|---:|---:|---:|---:|\n";
+  if (runs.empty()) return o.str();
+  for (const auto& [name, unused] : runs.front().metrics["algorithms"].items()) {
+    (void)unused;
+    const auto closure = figures(runs, name, "closure_pct");
+    const double worst =
+        closure.empty() ? std::nan("") : *std::max_element(closure.begin(), closure.end());
+    o << "| " << name << " | " << fixed(median(closure), 2) << " | " << fixed(worst, 2) << " | "
+      << fixed(median_over_seeds(runs, name, "ate_rmse_m"), 2) << " | "
+      << fixed(median_over_seeds(runs, name, "final_error_m"), 2) << " | " << closure.size()
+      << "/" << runs.size() << " |\n";
+  }
+  return o.str();
+}
+
+}  // namespace spinpdr::study
