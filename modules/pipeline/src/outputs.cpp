@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "spinpdr/eval/metrics.h"
+#include "spinpdr/pdr/angles.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 
@@ -47,8 +48,10 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCal
       a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)\n"
                                 << std::setprecision(17);
     }
+    if (name == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
     algorithms_.push_back(std::move(a));
   }
+  if (!config.input.ground_truth.empty()) truth_ = io::read_track(config.input.ground_truth);
 }
 
 void RunWriter::add(const pdr::BodySample& s) {
@@ -62,6 +65,8 @@ void RunWriter::add(const pdr::BodySample& s) {
     if (a.estimator) a.estimator->update(s);
   const bool walking = s.t_s >= walk_start_s_;
   if (walking && !aligned_) align_relative_estimators();
+  for (auto& a : algorithms_) a.psi_rad = a.estimator ? a.estimator->heading_rad() : std::nullopt;
+  if (walking) compare_headings(s.t_s);
   for (auto& a : algorithms_) {
     if (!a.estimator) continue;
     if (a.attitude_file) {
@@ -69,7 +74,7 @@ void RunWriter::add(const pdr::BodySample& s) {
         a.attitude_file->stream() << s.t_s << ' ' << q->w() << ' ' << q->x() << ' ' << q->y() << ' '
                                   << q->z() << '\n';
     }
-    const auto psi = a.estimator->heading_rad();
+    const auto& psi = a.psi_rad;
     if (!psi) continue;
     a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
     if (!walking) continue;
@@ -80,6 +85,26 @@ void RunWriter::add(const pdr::BodySample& s) {
     }
   }
   if (step) on_step(*step);
+}
+
+void RunWriter::compare_headings(double t_s) {
+  // Plain values: GCC 12 warns falsely about a maybe-uninitialised std::optional here.
+  const bool have_ref =
+      reference_ >= 0 && algorithms_[static_cast<std::size_t>(reference_)].psi_rad.has_value();
+  const double ref = have_ref ? *algorithms_[static_cast<std::size_t>(reference_)].psi_rad : 0.0;
+  const auto truth = truth_ ? eval::interpolate(*truth_, t_s) : std::nullopt;
+  for (auto& a : algorithms_) {
+    if (!a.psi_rad) continue;
+    if (have_ref) {
+      a.reference_diff_sum_rad += pdr::wrap_pi(*a.psi_rad - ref);
+      ++a.reference_diff_n;
+    }
+    if (truth) {
+      const double e = pdr::wrap_pi(*a.psi_rad - truth->phi());
+      a.truth_sq_sum_rad2 += e * e;
+      ++a.truth_n;
+    }
+  }
 }
 
 void RunWriter::align_relative_estimators() {
@@ -124,11 +149,17 @@ nlohmann::ordered_json RunWriter::steps_metrics() const {
 }
 
 nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
-                                            double truth_length_m) {
-  nlohmann::ordered_json m = {{"status", "ok"},         {"steps", steps_.size()},
-                      {"distance_m", nullptr},  {"closure_error_m", nullptr},
-                      {"closure_pct", nullptr}, {"distance_source", nullptr},
-                      {"ate_rmse_m", nullptr},  {"final_error_m", nullptr}};
+                                                    double truth_length_m) {
+  nlohmann::ordered_json m = {{"status", "ok"},
+                              {"steps", steps_.size()},
+                              {"distance_m", nullptr},
+                              {"closure_error_m", nullptr},
+                              {"closure_pct", nullptr},
+                              {"distance_source", nullptr},
+                              {"ate_rmse_m", nullptr},
+                              {"final_error_m", nullptr},
+                              {"heading_vs_reference_rad", nullptr},
+                              {"heading_rmse_rad", nullptr}};
   if (a.error.empty() && !a.dr.started())
     a.error = "no heading estimate during the walk (no magnetometer samples?)";
   if (!a.error.empty()) {
@@ -156,14 +187,22 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Trac
     m["ate_rmse_m"] = or_null(e.ate_rmse_m);
     m["final_error_m"] = or_null(e.final_error_m);
   }
+  m["heading_vs_reference_rad"] =
+      a.reference_diff_n > 0 ? nlohmann::ordered_json(a.reference_diff_sum_rad /
+                                                      static_cast<double>(a.reference_diff_n))
+                             : nullptr;
+  m["heading_rmse_rad"] =
+      a.truth_n > 0
+          ? nlohmann::ordered_json(std::sqrt(a.truth_sq_sum_rad2 / static_cast<double>(a.truth_n)))
+          : nullptr;
   return m;
 }
 
 nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
   std::optional<io::Track> truth;
   double truth_length_m = 0.0;
-  if (!config_.input.ground_truth.empty()) {
-    truth = truth_from(io::read_track(config_.input.ground_truth), walk_start_s_);
+  if (truth_) {
+    truth = truth_from(*truth_, walk_start_s_);
     truth_length_m = eval::path_length_m(*truth);
   }
   nlohmann::ordered_json algos = nlohmann::ordered_json::object();
@@ -182,18 +221,19 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
         << s.event.valley_mps2 << '\n';
   io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
 
-  nlohmann::ordered_json m = {{"run", config_.name},
-                      {"rawlog", config_.input.rawlog},
-                      {"samples", samples_},
-                      {"t0_s", t0_s},
-                      {"walk_start_s", walk_start_s_},
-                      {"ground_truth", config_.input.ground_truth.empty()
-                                           ? nlohmann::ordered_json(nullptr)
-                                           : nlohmann::ordered_json(config_.input.ground_truth)},
-                      {"calibration", spin_.report},
-                      {"steps", steps_metrics()},
-                      {"algorithms", algos},
-                      {"warnings", warnings}};
+  nlohmann::ordered_json m = {
+      {"run", config_.name},
+      {"rawlog", config_.input.rawlog},
+      {"samples", samples_},
+      {"t0_s", t0_s},
+      {"walk_start_s", walk_start_s_},
+      {"ground_truth", config_.input.ground_truth.empty()
+                           ? nlohmann::ordered_json(nullptr)
+                           : nlohmann::ordered_json(config_.input.ground_truth)},
+      {"calibration", spin_.report},
+      {"steps", steps_metrics()},
+      {"algorithms", algos},
+      {"warnings", warnings}};
   io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
   return m;
 }

@@ -34,6 +34,13 @@ class RunWriter {
     pdr::DeadReckoning dr;
     std::unique_ptr<io::AtomicTextFile> heading_file;
     std::unique_ptr<io::AtomicTextFile> attitude_file;  ///< MARG filters only
+    std::optional<double> psi_rad;                      ///< this sample's heading
+    // The paper's Table 2 (mean heading difference from the reference) and, with ground
+    // truth, the heading RMSE, both over the walking part.
+    double reference_diff_sum_rad = 0.0;
+    std::uint64_t reference_diff_n = 0;
+    double truth_sq_sum_rad2 = 0.0;
+    std::uint64_t truth_n = 0;
   };
   struct Step {
     pdr::StepEvent event;
@@ -41,7 +48,9 @@ class RunWriter {
   };
   void on_step(const pdr::StepEvent& event);
   void align_relative_estimators();
-  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth, double truth_length_m);
+  void compare_headings(double t_s);
+  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth,
+                                           double truth_length_m);
   nlohmann::ordered_json steps_metrics() const;
 
   const RunConfig& config_;
@@ -53,7 +62,9 @@ class RunWriter {
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
   double walk_start_s_ = 0.0;  ///< UNIX time; set from the first sample and the spin window
   bool aligned_ = false;
-  std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
+  std::optional<io::Track> truth_;  ///< the whole ground truth, when there is one
+  int reference_ = -1;              ///< index of [heading] reference in algorithms_
+  std::string aligned_to_;          ///< the algorithm the gyro-only ones were aligned to
 };
 
 }  // namespace spinpdr::pipeline
