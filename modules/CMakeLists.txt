@@ -1,2 +1,3 @@
 add_subdirectory(io)
 add_subdirectory(config)
+add_subdirectory(sim)

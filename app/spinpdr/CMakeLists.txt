@@ -1,4 +1,4 @@
-add_executable(spinpdr main.cpp cmd_info.cpp)
-target_link_libraries(spinpdr PRIVATE spinpdr::io mrpt::system CLI11::CLI11)
+add_executable(spinpdr main.cpp cmd_info.cpp cmd_sim.cpp)
+target_link_libraries(spinpdr PRIVATE spinpdr::io spinpdr::sim mrpt::system CLI11::CLI11)
 target_compile_definitions(spinpdr PRIVATE SPINPDR_VERSION="${PROJECT_VERSION}")
 spinpdr_warnings(spinpdr)

@@ -10,5 +10,6 @@ namespace spinpdr::app {
 using Action = std::function<int()>;
 
 Action add_info_command(CLI::App& app);
+Action add_sim_command(CLI::App& app);
 
 }  // namespace spinpdr::app

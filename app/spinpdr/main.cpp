@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, spinpdr::app::Action> actions;
   actions["info"] = spinpdr::app::add_info_command(app);
+  actions["sim"] = spinpdr::app::add_sim_command(app);
 
   // CLI11 would report a mistyped subcommand as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-' && actions.count(argv[1]) == 0) {

@@ -1,0 +1,27 @@
+spinpdr_add_module(sim
+  SOURCES
+    src/jet.cpp
+    src/spline.cpp
+    src/random.cpp
+    src/path.cpp
+    src/gait.cpp
+    src/spin.cpp
+    src/walker.cpp
+    src/magnetic.cpp
+    src/imu_errors.cpp
+    src/floorplan.cpp
+    src/planner.cpp
+    src/route.cpp
+    src/scenario.cpp
+    src/meta.cpp
+    src/simulate.cpp
+  PUBLIC_DEPS
+    spinpdr::io
+    spinpdr::config
+    Eigen3::Eigen
+    mrpt::maps
+    mrpt::poses
+    nlohmann_json::nlohmann_json
+  PRIVATE_DEPS
+    mrpt::io
+    mrpt::serialization)

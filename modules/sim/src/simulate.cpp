@@ -1,0 +1,99 @@
+#include "spinpdr/sim/simulate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <stdexcept>
+
+#include "meta.h"
+#include "spinpdr/io/rawlog_writer.h"
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/sim/imu_errors.h"
+#include "spinpdr/sim/route.h"
+
+namespace spinpdr::sim {
+
+World build_world(const Scenario& sc) {
+  SmoothPath path;
+  try {
+    path = build_route(sc.route);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(sc.file + ": " + e.what());
+  }
+  World w;
+  w.field.earth_uT = earth_field_enu_uT(sc.magnetic.intensity_uT, sc.magnetic.inclination_deg,
+                                        sc.magnetic.declination_deg);
+  w.field.dipoles = sc.anomalies.dipoles;
+  Rng anomaly_rng(sc.seed, RandomStream::kAnomalies);
+  for (const auto& d : place_random_dipoles(path, sc.anomalies, anomaly_rng))
+    w.field.dipoles.push_back(d);
+  Rng gait_rng(sc.seed, RandomStream::kGait);
+  w.walker = std::make_unique<Walker>(std::move(path), sc.walker, sc.spin, sc.sensor, sc.timeline,
+                                      gait_rng);
+  return w;
+}
+
+SimFiles sim_files(const std::string& prefix) {
+  return {prefix + ".rawlog", prefix + "_gt.txt", prefix + "_steps.txt", prefix + "_meta.json"};
+}
+
+namespace {
+
+std::string ground_truth_comment(const Scenario& sc) {
+  return "spinpdr sim ground truth of " + std::filesystem::path(sc.file).filename().string() +
+         " (seed " + std::to_string(sc.seed) +
+         ")\nt: true sampling time [s, UNIX]; x y: the torso's nominal path point, world ENU "
+         "[m]\n(no lateral sway); phi: nominal torso heading, CCW from east [rad] (path "
+         "direction while\nwalking, the turning body yaw during the spin; no step sway, no "
+         "mounting yaw)";
+}
+
+}  // namespace
+
+SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptions& options) {
+  const World world = build_world(sc);
+  const Walker& walker = *world.walker;
+  SimReport report;
+  report.files = sim_files(prefix);
+
+  const double dt = 1.0 / sc.rate_hz;
+  ImuErrorModel errors(sc.noise, sc.magnetic.iron, dt, Rng(sc.seed, RandomStream::kSensor));
+  Rng timing(sc.seed, RandomStream::kTiming);
+  io::RawlogWriter writer(report.files.rawlog, {true, options.gzip_level, options.sensor_label});
+  io::Track truth;
+  const double t0 = walker.start_s();
+  const auto n = static_cast<std::uint64_t>(std::floor((walker.end_s() - t0) * sc.rate_hz)) + 1;
+  truth.reserve(n);
+  for (std::uint64_t k = 0; k < n; ++k) {
+    const double t = t0 + static_cast<double>(k) / sc.rate_hz;
+    const SensorState state = walker.sensor_at(t);
+    // Draw jitter and drop for every sample, so both streams stay aligned whatever is kept.
+    const double jitter =
+        std::clamp(sc.timing.jitter_sd_s * timing.normal(), -0.45 * dt, 0.45 * dt);
+    const bool drop = timing.uniform() <= sc.timing.drop_fraction;
+    const auto sample = errors.measure(t + jitter, state, world.field.field_uT(state.position_m));
+    if (drop && k > 0) {
+      ++report.dropped;
+      continue;
+    }
+    writer.write(sample);
+    const NominalPose pose = walker.nominal_at(t);
+    truth.push_back({t, mrpt::poses::CPose2D(pose.x_m, pose.y_m, pose.phi_rad)});
+  }
+  report.samples = truth.size();
+
+  std::vector<io::TrueStep> steps;
+  for (const auto& s : walker.gait().steps()) steps.push_back({s.t_s, s.length_m});
+  report.meta = make_meta(sc, world, errors, report.samples, report.dropped, report.files);
+
+  writer.commit();
+  io::write_track(report.files.ground_truth, truth, ground_truth_comment(sc));
+  io::write_steps(report.files.steps, steps,
+                  "spinpdr sim true steps: t = heel strike (the torso's lowest point, where its "
+                  "vertical\nacceleration peaks) [s, UNIX]; length = path distance since the "
+                  "previous heel strike [m]");
+  io::write_file_atomically(report.files.meta, report.meta.dump(2) + "\n");
+  return report;
+}
+
+}  // namespace spinpdr::sim
