@@ -82,7 +82,8 @@ Action add_sim_command(CLI::App& app) {
       "--seed", [args](std::uint64_t s) { args->seed = s, args->seed_given = true; },
       "Random seed (overrides [scenario] seed)");
   cmd->add_option("--set", args->overrides,
-                  "Override a scenario key: section.key=value (repeatable)");
+                  "Override a scenario key: section.key=value (repeat --set for more)")
+      ->allow_extra_args(false);
   cmd->add_option("--gzip-level", args->options.gzip_level, "Rawlog compression, 1 fast .. 9 small")
       ->capture_default_str()
       ->check(CLI::Range(1, 9));

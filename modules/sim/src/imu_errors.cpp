@@ -52,6 +52,7 @@ ImuErrorModel::ImuErrorModel(const NoiseParams& noise, const MagnetometerParams&
 
 Eigen::Vector3d ImuErrorModel::noise3(double sd) {
   const double a = rng_.normal(), b = rng_.normal(), c = rng_.normal();
+  if (sd == 0.0) return Eigen::Vector3d::Zero();  // not -0.0 in the meta file
   return sd * Eigen::Vector3d(a, b, c);
 }
 

@@ -57,6 +57,14 @@ Eigen::Vector2d corner_displacement(double psi0, double turn, double len, double
 }
 
 constexpr double kMaxTurnRad = 175.0 * kPi / 180.0;
+// A slight turn still takes a corner as long as a 30 degree one: r |Delta| would shrink a
+// 0.2 degree kink to millimetres, where the curvature's rate of change (the yaw acceleration)
+// is enormous.
+constexpr double kMinCornerTurnRad = 30.0 * kPi / 180.0;
+
+double corner_length_per_radius(double turn_rad) {
+  return turn_rad == 0.0 ? 0.0 : std::max(std::abs(turn_rad), kMinCornerTurnRad);
+}
 
 }  // namespace
 
@@ -65,7 +73,7 @@ double turn_angle(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
 }
 
 double corner_setback_per_radius(double turn_rad) {
-  const double len = std::abs(turn_rad);
+  const double len = corner_length_per_radius(turn_rad);
   if (len == 0.0) return 0.0;
   const Eigen::Vector2d d = corner_displacement(0.0, turn_rad, len, len);
   // The corner is symmetric about the bisector, so its chord is setback * (u_in + u_out).
@@ -111,6 +119,7 @@ SmoothPath::SmoothPath(const std::vector<Eigen::Vector2d>& vertices,
     setback[k] = radius[k] * corner_setback_per_radius(turn[k]);
   }
   double s = 0.0;
+  double psi = std::atan2(dir[0].y(), dir[0].x());
   for (std::size_t j = 0; j + 1 < n; ++j) {
     const double seg = (vertices[j + 1] - vertices[j]).norm();
     const double straight = seg - setback[j] - setback[j + 1];
@@ -119,17 +128,17 @@ SmoothPath::SmoothPath(const std::vector<Eigen::Vector2d>& vertices,
                                   std::to_string(j + 1) + " overlap: they need " +
                                   std::to_string(setback[j] + setback[j + 1]) + " m of a " +
                                   std::to_string(seg) + " m segment");
-    const double psi = std::atan2(dir[j].y(), dir[j].x());
     if (straight > 0.0) {
-      pieces_.push_back({s, straight, vertices[j] + setback[j] * dir[j], psi, 0.0});
+      pieces_.push_back({s, straight, vertices[j] + setback[j] * dir[j], psi, 0.0, dir[j]});
       s += straight;
     }
     const std::size_t k = j + 1;
     if (k + 1 < n && turn[k] != 0.0 && radius[k] > 0.0) {
-      const double len = radius[k] * std::abs(turn[k]);
-      pieces_.push_back({s, len, vertices[k] - setback[k] * dir[j], psi, turn[k]});
+      const double len = radius[k] * corner_length_per_radius(turn[k]);
+      pieces_.push_back({s, len, vertices[k] - setback[k] * dir[j], psi, turn[k], dir[j]});
       s += len;
     }
+    psi += turn[k];  // zero at the last point
   }
   length_m_ = s;
 }
@@ -143,7 +152,7 @@ PathPoint SmoothPath::at(double s_m) const {
   PathPoint out;
   if (p.turn_rad == 0.0) {
     out.psi_rad = p.psi0_rad;
-    out.p_m = p.p0_m + ds * Eigen::Vector2d(std::cos(p.psi0_rad), std::sin(p.psi0_rad));
+    out.p_m = p.p0_m + ds * p.dir;
     return out;
   }
   const auto w = smootherstep(ds / p.length_m);

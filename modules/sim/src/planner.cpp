@@ -11,6 +11,9 @@
 namespace spinpdr::sim {
 namespace {
 
+// Tighter corners than this would turn the walker faster than people turn while walking.
+constexpr double kMinRadiusM = 0.3;
+
 std::string where(const Eigen::Vector2d& p) {
   std::ostringstream o;
   o << "(" << p.x() << ", " << p.y() << ")";
@@ -145,10 +148,10 @@ SmoothPath smooth_in_free_space(const ClearanceMap& map,
     std::size_t nearest = 0;
     double best = std::numeric_limits<double>::infinity();
     for (std::size_t k = 1; k + 1 < polyline.size(); ++k)
-      if (radius[k - 1] > 1e-3 && (polyline[k] - p).norm() < best)
+      if (radius[k - 1] > kMinRadiusM && (polyline[k] - p).norm() < best)
         best = (polyline[k] - p).norm(), nearest = k;
     if (nearest == 0) break;
-    radius[nearest - 1] *= 0.5;
+    radius[nearest - 1] = std::max(kMinRadiusM, 0.5 * radius[nearest - 1]);
   }
   throw std::runtime_error("the planned route cannot be smoothed within " + std::to_string(need_m) +
                            " m of clearance");

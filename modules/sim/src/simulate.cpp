@@ -50,40 +50,56 @@ std::string ground_truth_comment(const Scenario& sc) {
 
 }  // namespace
 
-SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptions& options) {
-  const World world = build_world(sc);
-  const Walker& walker = *world.walker;
-  SimReport report;
-  report.files = sim_files(prefix);
+ImuErrorModel make_error_model(const Scenario& sc) {
+  return ImuErrorModel(sc.noise, sc.magnetic.iron, 1.0 / sc.rate_hz,
+                       Rng(sc.seed, RandomStream::kSensor));
+}
 
+SimCounts generate_samples(const Scenario& sc, const World& world, ImuErrorModel& errors,
+                           const std::function<void(const SimSample&)>& emit) {
+  const Walker& walker = *world.walker;
   const double dt = 1.0 / sc.rate_hz;
-  ImuErrorModel errors(sc.noise, sc.magnetic.iron, dt, Rng(sc.seed, RandomStream::kSensor));
   Rng timing(sc.seed, RandomStream::kTiming);
-  io::RawlogWriter writer(report.files.rawlog, {true, options.gzip_level, options.sensor_label});
-  io::Track truth;
   const double t0 = walker.start_s();
   const auto n = static_cast<std::uint64_t>(std::floor((walker.end_s() - t0) * sc.rate_hz)) + 1;
-  truth.reserve(n);
+  SimCounts counts;
+  SimSample out;
   for (std::uint64_t k = 0; k < n; ++k) {
     const double t = t0 + static_cast<double>(k) / sc.rate_hz;
     const SensorState state = walker.sensor_at(t);
-    // Draw jitter and drop for every sample, so both streams stay aligned whatever is kept.
+    // Jitter and drop are drawn for every sample, so both streams stay aligned.
     const double jitter =
         std::clamp(sc.timing.jitter_sd_s * timing.normal(), -0.45 * dt, 0.45 * dt);
     const bool drop = timing.uniform() <= sc.timing.drop_fraction;
-    const auto sample = errors.measure(t + jitter, state, world.field.field_uT(state.position_m));
+    out.imu = errors.measure(t + jitter, state, world.field.field_uT(state.position_m));
     if (drop && k > 0) {
-      ++report.dropped;
+      ++counts.dropped;
       continue;
     }
-    writer.write(sample);
-    const NominalPose pose = walker.nominal_at(t);
-    truth.push_back({t, mrpt::poses::CPose2D(pose.x_m, pose.y_m, pose.phi_rad)});
+    out.t_true_s = t;
+    out.truth = walker.nominal_at(t);
+    emit(out);
+    ++counts.kept;
   }
-  report.samples = truth.size();
+  return counts;
+}
+
+SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptions& options) {
+  const World world = build_world(sc);
+  SimReport report;
+  report.files = sim_files(prefix);
+  ImuErrorModel errors = make_error_model(sc);
+  io::RawlogWriter writer(report.files.rawlog, {true, options.gzip_level, options.sensor_label});
+  io::Track truth;
+  const auto counts = generate_samples(sc, world, errors, [&](const SimSample& s) {
+    writer.write(s.imu);
+    truth.push_back({s.t_true_s, mrpt::poses::CPose2D(s.truth.x_m, s.truth.y_m, s.truth.phi_rad)});
+  });
+  report.samples = counts.kept;
+  report.dropped = counts.dropped;
 
   std::vector<io::TrueStep> steps;
-  for (const auto& s : walker.gait().steps()) steps.push_back({s.t_s, s.length_m});
+  for (const auto& s : world.walker->gait().steps()) steps.push_back({s.t_s, s.length_m});
   report.meta = make_meta(sc, world, errors, report.samples, report.dropped, report.files);
 
   writer.commit();

@@ -54,12 +54,15 @@ struct PlannerParams {
 /// clearance_m, with a cost that grows as the clearance drops below preferred_clearance_m;
 /// each leg is then shortened to the fewest straight segments that keep clearance_m. The
 /// stops stay vertices. Throws std::runtime_error for a stop in a wall or an unreachable one.
+/// A stop where the route doubles back (out and back along one corridor) makes a turn the
+/// smoothing rejects; put a second stop beside it.
 std::vector<Eigen::Vector2d> plan_polyline(const ClearanceMap& map,
                                            const std::vector<Eigen::Vector2d>& stops,
                                            const PlannerParams& params);
 
 /// The polyline with rounded corners, each radius as large as fits (up to corner_radius_m)
-/// and halved until the smooth path keeps at least half of clearance_m at every point.
+/// and halved (down to 0.3 m) until the smooth path keeps at least half of clearance_m at
+/// every point.
 /// Throws std::runtime_error when no radius does.
 SmoothPath smooth_in_free_space(const ClearanceMap& map,
                                 const std::vector<Eigen::Vector2d>& polyline,

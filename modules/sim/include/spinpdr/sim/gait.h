@@ -35,7 +35,7 @@ struct WalkerParams {
 /// One step of the simulated walk.
 struct GaitStep {
   double t_s = 0.0;       ///< heel strike: the torso's lowest point and vertical acc. peak
-  double length_m = 0.0;  ///< distance along the path since the previous heel strike
+  double length_m = 0.0;  ///< torso travel along the path since the previous heel strike
   double period_s = 0.0;  ///< time since the previous heel strike (or since walking began)
 };
 
@@ -51,11 +51,14 @@ struct GaitMotion {
 /// A walk as step cycles. A continuous step index x(t) (0 at the start, k at the k-th heel
 /// strike) is a C2 spline through the step times; distance, amplitudes and envelopes are
 /// smooth functions of x, so every output is C2 in time and at rest before and after the walk.
-/// Steps: n = round(distance / mean length) (at least 2), lengths drawn then scaled to sum to
-/// the distance exactly. The torso starts moving forward at x = 0 and stops at the last heel
-/// strike (x = n); the first and the last step take twice their period (starting and stopping);
-/// the bounce and sway fade in over the first step (full at the first heel strike) and out
-/// over a settling interval of two periods after the last.
+/// Steps: n = round(distance / mean length) full foot steps between a starting and a closing
+/// step (n + 1 heel strikes). While the first foot goes out from standing the torso moves half
+/// a foot step, and half a step while the trailing foot closes up at the end, so the first and
+/// the last step lengths (torso travel, what the steps file holds) are halves; their |a|
+/// peaks are those of the full foot step. All lengths are scaled so that the torso's steps add
+/// up to the distance exactly. The torso starts moving at x = 0 and stops at the last heel
+/// strike; the bounce and sway fade in over the first step (full at the first heel strike) and
+/// come to rest within one period after the last.
 class Gait {
  public:
   Gait() = default;
@@ -69,8 +72,10 @@ class Gait {
   double distance_m() const { return distance_m_; }
 
  private:
+  void build(const std::vector<double>& torso, const std::vector<double>& foot,
+             const std::vector<double>& period);
   ScalarJet forward_envelope(double x) const;
-  ScalarJet bounce_envelope(double x) const;
+  GaitMotion oscillation(double x) const;  // jets in x, up to the last heel strike
 
   WalkerParams p_;
   std::vector<GaitStep> steps_;

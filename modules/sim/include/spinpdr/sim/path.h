@@ -16,9 +16,9 @@ struct PathPoint {
 /// A walking path: a polyline whose interior corners are replaced by curves along which the
 /// heading follows a smootherstep, so that curvature rises and falls continuously (a circular
 /// arc would make the centripetal acceleration and the yaw rate jump where it meets a straight
-/// line). A corner of radius r turning by Delta is r |Delta| long (mean curvature 1/r) and is
-/// symmetric about the vertex's bisector. The path starts at the first vertex and ends exactly
-/// at the last, so a closed polyline gives a closed path.
+/// line). A corner of radius r turning by Delta is r max(|Delta|, 30 deg) long (mean curvature
+/// 1/r, less for slight turns) and is symmetric about the vertex's bisector. The path starts at the
+/// first vertex and ends exactly at the last, so a closed polyline gives a closed path.
 class SmoothPath {
  public:
   SmoothPath() = default;
@@ -30,7 +30,8 @@ class SmoothPath {
              const std::vector<double>& corner_radius_m);
 
   double length_m() const { return length_m_; }
-  /// The point at arc length s, clamped to [0, length_m()].
+  /// The point at arc length s, clamped to [0, length_m()]. The heading is continuous
+  /// (unwrapped) along the path.
   PathPoint at(double s_m) const;
   const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
 
@@ -39,8 +40,9 @@ class SmoothPath {
     double s0_m = 0.0;
     double length_m = 0.0;
     Eigen::Vector2d p0_m = Eigen::Vector2d::Zero();
-    double psi0_rad = 0.0;
-    double turn_rad = 0.0;  ///< 0 for a straight piece
+    double psi0_rad = 0.0;                           ///< unwrapped along the path
+    double turn_rad = 0.0;                           ///< 0 for a straight piece
+    Eigen::Vector2d dir = Eigen::Vector2d::UnitX();  ///< of a straight piece, exactly
   };
   std::vector<Eigen::Vector2d> vertices_;
   std::vector<Piece> pieces_;

@@ -2,9 +2,12 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <string>
 
+#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/sim/imu_errors.h"
 #include "spinpdr/sim/magnetic.h"
 #include "spinpdr/sim/scenario.h"
 #include "spinpdr/sim/walker.h"
@@ -19,6 +22,25 @@ struct World {
 };
 /// Throws std::runtime_error (prefixed with the scenario file) for a route that cannot be built.
 World build_world(const Scenario& scenario);
+
+/// The sensor error model of a scenario, seeded from its sensor stream.
+ImuErrorModel make_error_model(const Scenario& scenario);
+
+/// One kept sample: what the sensor reported (stamp with jitter), when it was really taken,
+/// and the ground truth at that time.
+struct SimSample {
+  io::ImuSample imu;
+  double t_true_s = 0.0;
+  NominalPose truth;
+};
+struct SimCounts {
+  std::uint64_t kept = 0;
+  std::uint64_t dropped = 0;
+};
+/// The simulator's sample loop without any file: samples at start + k / rate_hz up to the end
+/// of the walker's timeline, each passed to `emit` unless dropped (the first never is).
+SimCounts generate_samples(const Scenario& scenario, const World& world, ImuErrorModel& errors,
+                           const std::function<void(const SimSample&)>& emit);
 
 struct SimOptions {
   int gzip_level = 6;                ///< of the rawlog, 1 (fast) .. 9 (small)
