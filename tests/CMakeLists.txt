@@ -25,5 +25,20 @@ target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support G
 spinpdr_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
 
+add_executable(test_sim
+  sim/sim_test_util.cpp
+  sim/test_sim_math.cpp
+  sim/test_sim_path.cpp
+  sim/test_sim_physics.cpp
+  sim/test_sim_sensors.cpp
+  sim/test_sim_steps.cpp
+  sim/test_sim_outputs.cpp
+  sim/test_sim_floorplan.cpp
+  sim/test_sim_scenario.cpp)
+target_link_libraries(test_sim PRIVATE spinpdr::sim spinpdr_test_support GTest::gtest_main)
+target_compile_definitions(test_sim PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_sim)
+gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(tools)
 add_subdirectory(cli)

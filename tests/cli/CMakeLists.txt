@@ -19,3 +19,12 @@ spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PR
 spinpdr_cli_test(info_demo 0 "CObservationIMU +XSENS +1821 .*IMU fields of 'XSENS': acc 1821 gyr 1821 mag 1821" info ${_demo})
 spinpdr_cli_test(info_keeps_going 1 "no such file.*CObservationIMU" info /no/such/walk.rawlog ${_demo})
 spinpdr_cli_test(info_json 0 "\"imu_observations\": 1821" info --json ${_demo})
+
+set(_paper ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini)
+spinpdr_cli_test(sim_help 0 "Usage: spinpdr sim.*--out.*--seed.*--set" sim --help)
+spinpdr_cli_test(sim_no_out 2 "--out is required.*Usage: spinpdr sim" sim ${_paper})
+spinpdr_cli_test(sim_missing_scenario 1 "spinpdr sim: error: /no/such/walk.ini: no such file" sim /no/such/walk.ini --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+spinpdr_cli_test(sim_unknown_key 1 "error: --set walker.stride_m=1: unknown key 'stride_m' in \\[walker\\]" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set walker.stride_m=1)
+spinpdr_cli_test(sim_bad_set 1 "error: --set spin: expected section.key=value" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set spin)
+spinpdr_cli_test(sim_unwritable 1 "error: /no/such/dir/walk.rawlog: cannot be written" sim ${_paper} --out /no/such/dir/walk)
+spinpdr_cli_test(sim_paper_seed 0 "[0-9]+ samples .* 215 steps over 150.0 m, 3 turns, seed 5.*wrote .*cli_paper_meta.json" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_paper --seed 5)
