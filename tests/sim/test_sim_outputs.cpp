@@ -57,6 +57,8 @@ TEST(SimOutputs, MetaHasTheAgreedKeys) {
   EXPECT_NEAR(m["distance_m"].get<double>(), 150.0, 1e-6);
   EXPECT_EQ(m["mounting"]["up_axis"], "+x");
   EXPECT_EQ(m["mounting"]["forward_axis"], "+z");
+  // 3 degrees about an up axis leaning 8 degrees: atan(tan 3 / cos 8) seen from above.
+  EXPECT_NEAR(m["mounting"]["forward_axis_yaw_offset_deg"].get<double>(), 3.0294, 1e-4);
   for (const char* key : {"intensity_uT", "inclination_deg", "declination_deg"})
     EXPECT_TRUE(m["earth_field"].contains(key)) << key;
   // Timeline: 3 s standing, spin, 3 s standing, walk, in UNIX seconds.

@@ -1,11 +1,13 @@
 #include "meta.h"
 
+#include <cmath>
 #include <filesystem>
 
 namespace spinpdr::sim {
 namespace {
 
 using nlohmann::json;
+constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 json vec(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
@@ -42,6 +44,11 @@ json mounting_json(const Scenario& sc, const Walker& w) {
           {"lever_arm_m", vec(s.lever_arm_m)},
           {"height_m", s.height_m},
           {"lean_deg", sc.walker.lean_deg},
+          // The mounting yaw turns about the leaning torso's up axis; seen from above (what a
+          // tilt-compensated heading of the sensor's forward axis shows) it is a little larger.
+          {"forward_axis_yaw_offset_deg", std::atan(std::tan(s.mounting_yaw_deg * kDegToRad) /
+                                                    std::cos(sc.walker.lean_deg * kDegToRad)) /
+                                              kDegToRad},
           {"sensor_to_torso", row_major(w.sensor_to_torso_rotation())}};
 }
 
