@@ -14,6 +14,12 @@ namespace {
 // Tighter corners than this would turn the walker faster than people turn while walking.
 constexpr double kMinRadiusM = 0.3;
 
+std::string num(double v) {
+  std::ostringstream o;
+  o << v;
+  return o.str();
+}
+
 std::string where(const Eigen::Vector2d& p) {
   std::ostringstream o;
   o << "(" << p.x() << ", " << p.y() << ")";
@@ -108,8 +114,8 @@ std::vector<Eigen::Vector2d> plan_polyline(const ClearanceMap& map,
     const int cx = map.index_x(s.x()), cy = map.index_y(s.y());
     if (!g.passable(cx, cy))
       throw std::runtime_error("stop " + where(s) + " is not in free space " +
-                               std::to_string(params.clearance_m) + " m from walls (clearance " +
-                               std::to_string(map.at(s.x(), s.y())) + " m)");
+                               num(params.clearance_m) + " m from walls (clearance " +
+                               num(map.at(s.x(), s.y())) + " m)");
     cells.push_back(cy * map.size_x() + cx);
   }
   std::vector<Eigen::Vector2d> poly{stops.front()};
@@ -117,7 +123,7 @@ std::vector<Eigen::Vector2d> plan_polyline(const ClearanceMap& map,
     const auto leg = astar(g, cells[k], cells[k + 1], params.preferred_clearance_m);
     if (leg.empty())
       throw std::runtime_error("no path from " + where(stops[k]) + " to " + where(stops[k + 1]) +
-                               " keeps " + std::to_string(params.clearance_m) + " m from walls");
+                               " keeps " + num(params.clearance_m) + " m from walls");
     std::vector<Eigen::Vector2d> pts{stops[k]};
     for (std::size_t i = 1; i + 1 < leg.size(); ++i)
       pts.emplace_back(map.cell_x(leg[i] % map.size_x()), map.cell_y(leg[i] / map.size_x()));
@@ -153,7 +159,7 @@ SmoothPath smooth_in_free_space(const ClearanceMap& map,
     if (nearest == 0) break;
     radius[nearest - 1] = std::max(kMinRadiusM, 0.5 * radius[nearest - 1]);
   }
-  throw std::runtime_error("the planned route cannot be smoothed within " + std::to_string(need_m) +
+  throw std::runtime_error("the planned route cannot be smoothed within " + num(need_m) +
                            " m of clearance");
 }
 
