@@ -12,5 +12,6 @@ using Action = std::function<int()>;
 Action add_info_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
+Action add_sim_command(CLI::App& app);
 
 }  // namespace spinpdr::app

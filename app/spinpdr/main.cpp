@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   actions["info"] = spinpdr::app::add_info_command(app);
   actions["import"] = spinpdr::app::add_import_command(app);
   actions["run"] = spinpdr::app::add_run_command(app);
+  actions["sim"] = spinpdr::app::add_sim_command(app);
 
   // CLI11 would report a mistyped subcommand as "a subcommand is required": name it instead.
   if (argc > 1 && argv[1][0] != '-' && actions.count(argv[1]) == 0) {

@@ -2,8 +2,10 @@
 # the tests that hold those figures to their goals.
 spinpdr_add_module(study
   SOURCES
+    src/sim_study.cpp
     src/study.cpp
   PUBLIC_DEPS
     spinpdr::io
     spinpdr::pipeline
+    spinpdr::sim
     nlohmann_json::nlohmann_json)

@@ -88,8 +88,8 @@ std::string seed_summary_table(const std::vector<SeedRun>& runs) {
         closure.empty() ? std::nan("") : *std::max_element(closure.begin(), closure.end());
     o << "| " << name << " | " << fixed(median(closure), 2) << " | " << fixed(worst, 2) << " | "
       << fixed(median_over_seeds(runs, name, "ate_rmse_m"), 2) << " | "
-      << fixed(median_over_seeds(runs, name, "final_error_m"), 2) << " | " << closure.size()
-      << "/" << runs.size() << " |\n";
+      << fixed(median_over_seeds(runs, name, "final_error_m"), 2) << " | " << closure.size() << "/"
+      << runs.size() << " |\n";
   }
   return o.str();
 }

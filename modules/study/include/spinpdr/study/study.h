@@ -12,7 +12,7 @@ namespace spinpdr::study {
 /// A recording taken from its original format through `spinpdr import` and `spinpdr run`, in
 /// a scratch folder: the figures of that run.
 struct RecordingRun {
-  std::string name;        ///< the input's file name without extension
+  std::string name;                ///< the input's file name without extension
   nlohmann::ordered_json metrics;  ///< the run's metrics.json
 };
 
