@@ -17,7 +17,7 @@ usage() {
 usage: ./spinpdr.sh COMMAND [ARGS...]
 
   build          install missing packages, configure and build (build/bin/spinpdr)
-  demo           build, then run the demo on the committed rawlog under rawlogs/
+  demo           build, then run config_ini/demo.ini on the committed rawlog (outputs in out/)
   test [ARGS]    build, then run the test suite (ctest --output-on-failure ARGS)
   help           this text
 
@@ -68,9 +68,8 @@ configure_and_build() {
 }
 
 run_demo() {
-  local rawlog="$ROOT/rawlogs/xsens_k_calibration_test1.rawlog"
-  log "demo: spinpdr info on $rawlog (a real 28-step chest walk, see rawlogs/README.md)"
-  "$BUILD/bin/spinpdr" info "$rawlog"
+  log "demo: spinpdr run config_ini/demo.ini (the paper's experiment, simulated: rawlogs/README.md)"
+  "$BUILD/bin/spinpdr" run "$ROOT/config_ini/demo.ini" --out "$ROOT/out"
 }
 
 main() {

@@ -6,3 +6,7 @@ add_executable(step_counts step_counts.cpp)
 target_link_libraries(step_counts PRIVATE spinpdr::study)
 target_compile_definitions(step_counts PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(step_counts)
+
+add_executable(sim_study sim_study.cpp)
+target_link_libraries(sim_study PRIVATE spinpdr::study)
+spinpdr_warnings(sim_study)

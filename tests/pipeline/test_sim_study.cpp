@@ -1,0 +1,35 @@
+// The paper's experiment, simulated: 10 seeds of config_ini/scenarios/paper_loop150.ini run
+// with config_ini/demo.ini (bench/sim_study prints the same figures for the README).
+#include "spinpdr/study/sim_study.h"
+
+#include <gtest/gtest.h>
+
+#include <numeric>
+
+#include "test_support.h"
+
+namespace spinpdr::study {
+namespace {
+
+TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
+  test::TempDir dir;
+  std::vector<std::uint64_t> seeds(10);
+  std::iota(seeds.begin(), seeds.end(), 1);
+  const std::string src = SPINPDR_SOURCE_DIR;
+  const auto runs = simulate_and_run(src + "/config_ini/scenarios/paper_loop150.ini",
+                                     src + "/config_ini/demo.ini", seeds, dir.path().string());
+  ASSERT_EQ(runs.size(), 10u);
+  const double spincal = median_over_seeds(runs, "spincal", "closure_pct");
+  const double magnetic = median_over_seeds(runs, "magnetic", "closure_pct");
+  // The goals: spincal's median closure at most 0.5 % (the paper reports 0.95-1.28 %
+  // on real data), the raw magnetic heading at least 5 times worse, every step count within 1.
+  EXPECT_LE(spincal, 0.5);
+  EXPECT_GE(magnetic, 5.0 * spincal);
+  EXPECT_LE(worst_step_error(runs), 1);
+  // And the paper's claim: its method has the best closure of the six.
+  for (const char* other : {"magnetic", "rotvec", "heuristic", "madgwick", "mahony"})
+    EXPECT_LT(spincal, median_over_seeds(runs, other, "closure_pct")) << other;
+}
+
+}  // namespace
+}  // namespace spinpdr::study
