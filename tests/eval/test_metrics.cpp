@@ -82,5 +82,33 @@ TEST(Metrics, NoOverlapInTimeGivesNoFigures) {
   EXPECT_FALSE(e.final_error_m);
 }
 
+TEST(Metrics, QuantileInterpolatesBetweenOrderStatistics) {
+  EXPECT_DOUBLE_EQ(*quantile({4, 1, 3, 2}, 0.75), 3.25);  // position 2.25 of 0..3
+  EXPECT_DOUBLE_EQ(*quantile({5}, 0.75), 5.0);
+  EXPECT_FALSE(quantile({}, 0.5));
+}
+
+TEST(Metrics, WaypointErrorsStartAtTheFirstWaypointAndAlign) {
+  // The truth walks east along y = 0 past waypoints every 10 s; the estimate is the same walk
+  // rotated by 10 deg about its own start, which starts at the origin instead of (100, 50).
+  std::vector<io::Waypoint> wps;
+  io::Track est;
+  const double rot = 10.0 * M_PI / 180.0;
+  for (int k = 0; k <= 10; ++k) {
+    const double t = 10.0 * k, x = 10.0 * k;
+    wps.push_back({t, 100.0 + x, 50.0, 0});
+    est.push_back({t, {x * std::cos(rot), x * std::sin(rot), rot}});
+  }
+  const auto w = waypoint_errors(est, wps);
+  EXPECT_EQ(w.matched, 11u);
+  // After the start shift, the error at distance d from the start is 2 d sin(rot / 2).
+  const double chord = 2.0 * std::sin(rot / 2.0);
+  EXPECT_NEAR(*w.max_m, 100.0 * chord, 1e-9);
+  EXPECT_NEAR(*w.mean_m, 50.0 * chord, 1e-9);
+  EXPECT_NEAR(*w.p75_m, 75.0 * chord, 1e-9);
+  EXPECT_NEAR(*w.aligned_max_m, 0.0, 1e-9);  // a rotated copy aligns exactly
+  EXPECT_EQ(waypoint_errors(est, {{500.0, 0, 0, 0}}).matched, 0u);
+}
+
 }  // namespace
 }  // namespace spinpdr::eval

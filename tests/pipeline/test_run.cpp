@@ -8,6 +8,7 @@
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/errors.h"
+#include "spinpdr/io/import.h"
 #include "spinpdr/io/rawlog_writer.h"
 #include "spinpdr/io/text_files.h"
 #include "test_support.h"
@@ -87,6 +88,30 @@ TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
   EXPECT_GT(out.metrics["steps"]["detected"].get<int>(), 15);
   EXPECT_TRUE(out.metrics["algorithms"].empty());
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out.out_dir) / "steps.csv"));
+}
+
+TEST(Run, WaypointsBesideTheRawlogAreEvaluated) {
+  // A real IPIN trial: the importer writes its surveyed points beside the rawlog, where the
+  // run finds them.
+  const auto data = test::shared_datasets_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+  test::TempDir dir;
+  io::run_import(io::ImportFormat::kIpin,
+                 data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial21_repetition01.txt",
+                 dir.file("walk.rawlog"), {});
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = walk.rawlog\n[sensor]\nup_axis = +z\n"
+                              "forward_axis = +y\n[heading]\nalgorithms = magnetic\n");
+  EXPECT_EQ(cfg.input.waypoints, dir.file("walk_waypoints.txt"));
+  const auto m = run(cfg, dir.file("out")).metrics["algorithms"]["magnetic"];
+  ASSERT_TRUE(m["waypoint_max_m"].is_number()) << m.dump();
+  for (const char* k : {"waypoint_mean_m", "waypoint_p75_m", "waypoint_aligned_mean_m",
+                        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
+    ASSERT_TRUE(m[k].is_number()) << k;
+  EXPECT_LE(m["waypoint_mean_m"].get<double>(), m["waypoint_max_m"].get<double>());
+  EXPECT_LE(m["waypoint_p75_m"].get<double>(), m["waypoint_max_m"].get<double>());
+  EXPECT_GT(m["waypoint_max_m"].get<double>(), 0.0);
+  EXPECT_EQ(m["distance_source"], "waypoints");
 }
 
 }  // namespace

@@ -74,4 +74,51 @@ TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& 
   return e;
 }
 
+std::optional<double> quantile(std::vector<double> v, double q) {
+  if (v.empty()) return std::nullopt;
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto lo = static_cast<std::size_t>(std::floor(pos));
+  const std::size_t hi = std::min(lo + 1, v.size() - 1);
+  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
+}
+
+namespace {
+
+void summarise(const std::vector<double>& e, std::optional<double>& mean,
+               std::optional<double>& p75, std::optional<double>& max) {
+  if (e.empty()) return;
+  double sum = 0.0;
+  for (double x : e) sum += x;
+  mean = sum / static_cast<double>(e.size());
+  p75 = quantile(e, 0.75);
+  max = *std::max_element(e.begin(), e.end());
+}
+
+}  // namespace
+
+WaypointErrors waypoint_errors(const io::Track& estimate,
+                               const std::vector<io::Waypoint>& waypoints) {
+  WaypointErrors w;
+  std::vector<Eigen::Vector2d> est, ref;
+  for (const auto& p : waypoints) {
+    if (const auto e = interpolate(estimate, p.t_s)) {
+      est.emplace_back(e->x(), e->y());
+      ref.emplace_back(p.x_m, p.y_m);
+    }
+  }
+  w.matched = est.size();
+  if (est.empty()) return w;
+  const Eigen::Vector2d shift = ref.front() - est.front();
+  std::vector<double> errors, aligned;
+  for (std::size_t i = 0; i < est.size(); ++i) errors.push_back((est[i] + shift - ref[i]).norm());
+  summarise(errors, w.mean_m, w.p75_m, w.max_m);
+  if (const auto a = align_se2(est, ref)) {
+    for (std::size_t i = 0; i < est.size(); ++i)
+      aligned.push_back((a->apply(est[i]) - ref[i]).norm());
+    summarise(aligned, w.aligned_mean_m, w.aligned_p75_m, w.aligned_max_m);
+  }
+  return w;
+}
+
 }  // namespace spinpdr::eval

@@ -148,8 +148,7 @@ nlohmann::ordered_json RunWriter::steps_metrics() const {
   return j;
 }
 
-nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
-                                                    double truth_length_m) {
+nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Reference& ref) {
   nlohmann::ordered_json m = {{"status", "ok"},
                               {"steps", steps_.size()},
                               {"distance_m", nullptr},
@@ -160,6 +159,10 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Trac
                               {"final_error_m", nullptr},
                               {"heading_vs_reference_rad", nullptr},
                               {"heading_rmse_rad", nullptr}};
+  for (const char* k :
+       {"waypoint_mean_m", "waypoint_p75_m", "waypoint_max_m", "waypoint_aligned_mean_m",
+        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
+    m[k] = nullptr;
   if (a.error.empty() && !a.dr.started())
     a.error = "no heading estimate during the walk (no magnetometer samples?)";
   if (!a.error.empty()) {
@@ -176,16 +179,25 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Trac
   if (a.estimator->relative())
     m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
   const double closure = eval::closure_error_m(track);
-  const bool from_truth = truth && truth_length_m > 0.0;
-  const double distance = from_truth ? truth_length_m : a.dr.distance_m();
+  const bool known = ref.length_m > 0.0;
+  const double distance = known ? ref.length_m : a.dr.distance_m();
   m["distance_m"] = a.dr.distance_m();
   m["closure_error_m"] = closure;
-  m["distance_source"] = from_truth ? "ground_truth" : "estimated";
+  m["distance_source"] = known ? ref.length_source : "estimated";
   m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
-  if (truth) {
-    const auto e = eval::compare_to_ground_truth(track, *truth);
+  if (ref.truth) {
+    const auto e = eval::compare_to_ground_truth(track, *ref.truth);
     m["ate_rmse_m"] = or_null(e.ate_rmse_m);
     m["final_error_m"] = or_null(e.final_error_m);
+  }
+  if (ref.waypoints) {
+    const auto w = eval::waypoint_errors(track, *ref.waypoints);
+    m["waypoint_mean_m"] = or_null(w.mean_m);
+    m["waypoint_p75_m"] = or_null(w.p75_m);
+    m["waypoint_max_m"] = or_null(w.max_m);
+    m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
+    m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
+    m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
   }
   m["heading_vs_reference_rad"] =
       a.reference_diff_n > 0 ? nlohmann::ordered_json(a.reference_diff_sum_rad /
@@ -200,14 +212,28 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Trac
 
 nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
   std::optional<io::Track> truth;
-  double truth_length_m = 0.0;
+  std::optional<std::vector<io::Waypoint>> waypoints;
+  Reference ref;
   if (truth_) {
     truth = truth_from(*truth_, walk_start_s_);
-    truth_length_m = eval::path_length_m(*truth);
+    ref.truth = &*truth;
+    ref.length_m = eval::path_length_m(*truth);
+    ref.length_source = "ground_truth";
+  }
+  if (!config_.input.waypoints.empty()) {
+    waypoints = io::read_waypoints(config_.input.waypoints);
+    ref.waypoints = &*waypoints;
+    if (!truth_) {
+      // The polyline through the surveyed points: a lower bound of the distance walked.
+      io::Track path;
+      for (const auto& w : *waypoints) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
+      ref.length_m = eval::path_length_m(path);
+      ref.length_source = "waypoints";
+    }
   }
   nlohmann::ordered_json algos = nlohmann::ordered_json::object();
   for (auto& a : algorithms_) {
-    algos[a.name] = algorithm_metrics(a, truth ? &*truth : nullptr, truth_length_m);
+    algos[a.name] = algorithm_metrics(a, ref);
     if (!a.error.empty())
       warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);
   }

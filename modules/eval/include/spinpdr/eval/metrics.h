@@ -38,4 +38,20 @@ struct TrackErrors {
 };
 TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth);
 
+/// The q-quantile (0..1) by linear interpolation between order statistics (the common
+/// "type 7" definition); nullopt for no values.
+std::optional<double> quantile(std::vector<double> values, double q);
+
+/// Errors at surveyed waypoints, the track interpolated at each waypoint's time.
+struct WaypointErrors {
+  std::size_t matched = 0;  ///< waypoints inside the track's time span
+  /// The track moved so that it passes the first matched waypoint exactly, heading as
+  /// estimated (what a user without any other reference gets).
+  std::optional<double> mean_m, p75_m, max_m;
+  /// After least-squares SE(2) alignment of the track's positions onto the waypoints.
+  std::optional<double> aligned_mean_m, aligned_p75_m, aligned_max_m;
+};
+WaypointErrors waypoint_errors(const io::Track& estimate,
+                               const std::vector<io::Waypoint>& waypoints);
+
 }  // namespace spinpdr::eval

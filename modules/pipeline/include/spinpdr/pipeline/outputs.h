@@ -46,11 +46,17 @@ class RunWriter {
     pdr::StepEvent event;
     double length_m = 0.0;
   };
+  /// What the tracks are judged against.
+  struct Reference {
+    const io::Track* truth = nullptr;  ///< ground truth from the start of walking
+    const std::vector<io::Waypoint>* waypoints = nullptr;
+    double length_m = 0.0;      ///< the distance walked, when known (else 0)
+    std::string length_source;  ///< "ground_truth" or "waypoints"
+  };
   void on_step(const pdr::StepEvent& event);
   void align_relative_estimators();
   void compare_headings(double t_s);
-  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth,
-                                           double truth_length_m);
+  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const Reference& ref);
   nlohmann::ordered_json steps_metrics() const;
 
   const RunConfig& config_;
