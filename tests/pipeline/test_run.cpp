@@ -114,5 +114,26 @@ TEST(Run, WaypointsBesideTheRawlogAreEvaluated) {
   EXPECT_EQ(m["distance_source"], "waypoints");
 }
 
+TEST(Run, SourceIsImportedOnceAndCachedInTheOutputFolder) {
+  test::TempDir dir;
+  const std::string excerpt =
+      std::string(SPINPDR_SOURCE_DIR) + "/tests/data/oxford_hand_excerpt.csv";
+  const auto cfg = config_for(
+      dir, "[input]\nsource = " + excerpt + "\nimporter = oxford\n[heading]\nalgorithms =\n");
+  EXPECT_EQ(cfg.name, "oxford_hand_excerpt");
+  const auto first = run(cfg, dir.file("out"));
+  const auto cached = std::filesystem::path(first.out_dir) / "oxford_hand_excerpt.rawlog";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  EXPECT_TRUE(std::filesystem::exists(first.out_dir + "/oxford_hand_excerpt_steps.txt"));
+  EXPECT_FALSE(first.metrics["steps"]["true"].is_null());  // the importer's true steps found
+  const auto stamp = std::filesystem::last_write_time(cached);
+  const auto second = run(cfg, dir.file("out"));
+  EXPECT_EQ(std::filesystem::last_write_time(cached), stamp) << "imported again";
+  EXPECT_EQ(second.metrics["steps"], first.metrics["steps"]);
+  EXPECT_THROW(config_for(dir, "[input]\nsource = x.csv\n"), config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\nsource = x.csv\nimporter = csv\n"),
+               config::ConfigError);
+}
+
 }  // namespace
 }  // namespace spinpdr::pipeline

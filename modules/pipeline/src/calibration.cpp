@@ -11,13 +11,13 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix2d& m) {
 
 nlohmann::ordered_json report(const magcal::SpinCalibrationResult& r, double offset_s) {
   nlohmann::ordered_json j = {{"status", r.ok() ? "ok" : "error"},
-                      {"components", {"forward", "left"}},
-                      {"center", nullptr},
-                      {"A", nullptr},
-                      {"radius", nullptr},
-                      {"residual_rms", nullptr},
-                      {"turns", nullptr},
-                      {"window_s", nullptr}};
+                              {"components", {"forward", "left"}},
+                              {"center", nullptr},
+                              {"A", nullptr},
+                              {"radius", nullptr},
+                              {"residual_rms", nullptr},
+                              {"turns", nullptr},
+                              {"window_s", nullptr}};
   if (!r.error.empty()) j["error"] = r.error;
   if (r.spin) {
     j["window_s"] = {r.spin->start_s + offset_s, r.spin->end_s + offset_s};

@@ -8,6 +8,7 @@
 
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/errors.h"
+#include "spinpdr/io/import.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/outputs.h"
@@ -53,17 +54,43 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   return fp;
 }
 
+// Converts [input] source into `<out_dir>/<name>.rawlog` unless that file is newer than the
+// source and the import configuration: one INI goes from the recording to the report, and a
+// second run does not convert again.
+void import_source(RunConfig& cfg, const std::string& out_dir, std::vector<std::string>& notes) {
+  namespace fs = std::filesystem;
+  const std::string rawlog = (fs::path(out_dir) / (cfg.name + ".rawlog")).string();
+  std::error_code ec;
+  const auto cached = fs::last_write_time(rawlog, ec);
+  bool fresh = !ec && fs::last_write_time(cfg.input.source, ec) <= cached && !ec;
+  if (fresh && !cfg.input.import_config.empty())
+    fresh = fs::last_write_time(cfg.input.import_config, ec) <= cached && !ec;
+  if (!fresh) {
+    io::ImportOptions options;
+    if (!cfg.input.import_config.empty())
+      options = io::load_import_options(config::Ini::load(cfg.input.import_config));
+    const auto report = io::run_import(*io::parse_import_format(cfg.input.importer),
+                                       cfg.input.source, rawlog, options);
+    for (const auto& w : io::issue_warnings(report)) notes.push_back(w);
+    for (const auto& w : report.warnings) notes.push_back(cfg.input.source + ": " + w);
+  }
+  cfg.input.rawlog = rawlog;
+  cfg.input.find_side_files();
+}
+
 }  // namespace
 
-RunOutcome run(const RunConfig& cfg, const std::string& out_root) {
-  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
-  const FirstPass fp = first_pass(cfg, r);
-
+RunOutcome run(const RunConfig& config, const std::string& out_root) {
   RunOutcome outcome;
-  outcome.out_dir = (std::filesystem::path(out_root) / cfg.name).string();
+  outcome.out_dir = (std::filesystem::path(out_root) / config.name).string();
   std::error_code ec;
   std::filesystem::create_directories(outcome.out_dir, ec);
   if (ec) throw io::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
+  RunConfig cfg = config;
+  if (!cfg.input.source.empty()) import_source(cfg, outcome.out_dir, outcome.warnings);
+
+  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  const FirstPass fp = first_pass(cfg, r);
 
   RunWriter writer(cfg, outcome.out_dir, fp.spin, fp.rate_hz);
   io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});

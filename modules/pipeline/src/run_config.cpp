@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/io/import.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -22,17 +23,36 @@ std::string beside(const std::string& rawlog, const std::string& suffix) {
 InputParams InputParams::load(const config::Ini& ini) {
   InputParams p;
   config::Section s(ini, "input");
-  if (!s.get_path("rawlog", p.rawlog))
-    throw config::ConfigError(ini.section_origin("input") + ": [input] rawlog is required");
+  const bool has_rawlog = s.get_path("rawlog", p.rawlog);
+  const bool has_source = s.get_path("source", p.source);
+  s.get_choice("importer", p.importer, io::import_format_names());
+  s.get_path("import_config", p.import_config);
+  const std::string where = ini.section_origin("input") + ": [input] ";
+  if (has_rawlog == has_source)
+    throw config::ConfigError(where + (has_rawlog
+                                           ? "rawlog and source exclude each other"
+                                           : "rawlog (or source with importer) is required"));
+  if (has_source && p.importer.empty())
+    throw config::ConfigError(where + "source needs importer = " + [] {
+      std::string all;
+      for (const auto& n : io::import_format_names()) all += (all.empty() ? "" : "|") + n;
+      return all;
+    }());
+  if (!has_source && (!p.importer.empty() || !p.import_config.empty()))
+    throw config::ConfigError(where + "importer and import_config go with source");
   s.get_path("ground_truth", p.ground_truth);
   s.get_path("true_steps", p.true_steps);
   s.get_path("waypoints", p.waypoints);
   s.get("sensor_label", p.sensor_label);
   s.finish();
-  if (p.ground_truth.empty()) p.ground_truth = beside(p.rawlog, "_gt.txt");
-  if (p.true_steps.empty()) p.true_steps = beside(p.rawlog, "_steps.txt");
-  if (p.waypoints.empty()) p.waypoints = beside(p.rawlog, "_waypoints.txt");
+  if (has_rawlog) p.find_side_files();
   return p;
+}
+
+void InputParams::find_side_files() {
+  if (ground_truth.empty()) ground_truth = beside(rawlog, "_gt.txt");
+  if (true_steps.empty()) true_steps = beside(rawlog, "_steps.txt");
+  if (waypoints.empty()) waypoints = beside(rawlog, "_waypoints.txt");
 }
 
 const std::vector<std::string>& known_algorithms() {
@@ -78,7 +98,9 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.step_detection = pdr::StepDetectionParams::load(ini);
   c.step_length = pdr::StepLengthParams::load(ini);
   c.heading = HeadingParams::load(ini);
-  c.name = std::filesystem::path(c.input.rawlog).stem().string();
+  c.name = std::filesystem::path(c.input.source.empty() ? c.input.rawlog : c.input.source)
+               .stem()
+               .string();
   return c;
 }
 

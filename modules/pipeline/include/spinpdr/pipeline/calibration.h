@@ -27,7 +27,7 @@ struct SpinCalibration {
   double turns = 0.0;
   bool fitted = false;                    ///< false: spin found (or given) but the fit failed
   pdr::HorizontalCalibration horizontal;  ///< h = M (raw - centre), in uT
-  nlohmann::ordered_json report;                  ///< metrics.json "calibration"
+  nlohmann::ordered_json report;          ///< metrics.json "calibration"
   std::string error;                      ///< why spincal cannot run; empty when fitted
 };
 

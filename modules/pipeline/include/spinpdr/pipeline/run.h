@@ -10,7 +10,7 @@ namespace spinpdr::pipeline {
 
 struct RunOutcome {
   std::string out_dir;                ///< OUT/<run name>
-  nlohmann::ordered_json metrics;             ///< what metrics.json holds
+  nlohmann::ordered_json metrics;     ///< what metrics.json holds
   std::vector<std::string> warnings;  ///< one line each, naming the file where there is one
 };
 

@@ -13,13 +13,19 @@ namespace spinpdr::pipeline {
 /// waypoints default to `<rawlog stem>_gt.txt`, `_steps.txt`, `_waypoints.txt` beside the
 /// rawlog when those files exist.
 struct InputParams {
-  std::string rawlog;
-  std::string ground_truth;  ///< `t x y phi` track; empty: none
-  std::string true_steps;    ///< `t_s [length_m]`; empty: none
-  std::string waypoints;     ///< `t x y floor`; empty: none
-  std::string sensor_label;  ///< IMU label to read; empty: the first one in the file
+  std::string rawlog;         ///< the rawlog; or empty when `source` is given
+  std::string source;         ///< a recording in another format, converted by `importer`
+  std::string importer;       ///< csv | ipin | xsens | oxford (with `source`)
+  std::string import_config;  ///< the importer's INI (`spinpdr import --config`), optional
+  std::string ground_truth;   ///< `t x y phi` track; empty: none
+  std::string true_steps;     ///< `t_s [length_m]`; empty: none
+  std::string waypoints;      ///< `t x y floor`; empty: none
+  std::string sensor_label;   ///< IMU label to read; empty: the first one in the file
 
   static InputParams load(const config::Ini& ini);
+  /// Fills ground_truth, true_steps and waypoints that were not given from the files beside
+  /// the rawlog.
+  void find_side_files();
 };
 
 /// [heading]: which heading algorithms run, all in one pass.
