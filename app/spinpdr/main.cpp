@@ -18,6 +18,7 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::map<std::string, spinpdr::app::Action> actions;
   actions["info"] = spinpdr::app::add_info_command(app);
+  actions["fit-steps"] = spinpdr::app::add_fit_steps_command(app);
   actions["import"] = spinpdr::app::add_import_command(app);
   actions["run"] = spinpdr::app::add_run_command(app);
   actions["sim"] = spinpdr::app::add_sim_command(app);

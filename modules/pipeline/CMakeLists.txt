@@ -6,6 +6,7 @@ spinpdr_add_module(pipeline
     src/run.cpp
     src/run_config.cpp
     src/sample_checks.cpp
+    src/step_fit.cpp
   PUBLIC_DEPS
     spinpdr::pdr
     spinpdr::eval

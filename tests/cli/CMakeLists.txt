@@ -97,3 +97,8 @@ spinpdr_cli_test(sim_unknown_key 1 "error: --set walker.stride_m=1: unknown key 
 spinpdr_cli_test(sim_bad_set 1 "error: --set spin: expected section.key=value" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set spin)
 spinpdr_cli_test(sim_unwritable 1 "error: /no/such/dir/walk.rawlog: cannot be written" sim ${_paper} --out /no/such/dir/walk)
 spinpdr_cli_test(sim_paper_seed 0 "[0-9]+ samples .* 215 steps over 150.0 m, 3 turns, seed 5.*wrote .*cli_paper_meta.json" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_paper --seed 5)
+spinpdr_cli_test(fit_steps_demo 0
+                 "paper_loop150 +215 +150.00  ground_truth +0.09[01].*\\[step_length\\].*k = 0.09"
+                 fit-steps ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_run}/fit)
+spinpdr_cli_test(fit_steps_no_truth 1 "skipped: .*distance walked is unknown.*no run with a known"
+                 fit-steps ${_run}/xsens.ini --out ${_run}/fit)

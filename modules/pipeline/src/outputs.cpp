@@ -210,27 +210,45 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
   return m;
 }
 
-nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
-  std::optional<io::Track> truth;
-  std::optional<std::vector<io::Waypoint>> waypoints;
+RunWriter::Reference RunWriter::make_reference() {
   Reference ref;
   if (truth_) {
-    truth = truth_from(*truth_, walk_start_s_);
-    ref.truth = &*truth;
-    ref.length_m = eval::path_length_m(*truth);
+    walking_truth_ = truth_from(*truth_, walk_start_s_);
+    ref.truth = &*walking_truth_;
+    ref.length_m = eval::path_length_m(*walking_truth_);
     ref.length_source = "ground_truth";
   }
   if (!config_.input.waypoints.empty()) {
-    waypoints = io::read_waypoints(config_.input.waypoints);
-    ref.waypoints = &*waypoints;
+    waypoints_ = io::read_waypoints(config_.input.waypoints);
+    ref.waypoints = &*waypoints_;
     if (!truth_) {
       // The polyline through the surveyed points: a lower bound of the distance walked.
       io::Track path;
-      for (const auto& w : *waypoints) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
+      for (const auto& w : *waypoints_) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
       ref.length_m = eval::path_length_m(path);
       ref.length_source = "waypoints";
     }
   }
+  return ref;
+}
+
+void RunWriter::write_steps_csv() const {
+  std::ostringstream csv;
+  csv << "t_s,length_m,peak_mps2,valley_mps2\n" << std::setprecision(15);
+  for (const auto& s : steps_)
+    csv << s.event.t_s << ',' << s.length_m << ',' << s.event.peak_mps2 << ','
+        << s.event.valley_mps2 << '\n';
+  io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
+}
+
+std::vector<pdr::StepEvent> RunWriter::step_events() const {
+  std::vector<pdr::StepEvent> v;
+  for (const auto& s : steps_) v.push_back(s.event);
+  return v;
+}
+
+nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+  const Reference ref = make_reference();
   nlohmann::ordered_json algos = nlohmann::ordered_json::object();
   for (auto& a : algorithms_) {
     algos[a.name] = algorithm_metrics(a, ref);
@@ -239,23 +257,20 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
   }
   if (acc_samples_ == 0)
     warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");
-
-  std::ostringstream csv;
-  csv << "t_s,length_m,peak_mps2,valley_mps2\n" << std::setprecision(15);
-  for (const auto& s : steps_)
-    csv << s.event.t_s << ',' << s.length_m << ',' << s.event.peak_mps2 << ','
-        << s.event.valley_mps2 << '\n';
-  io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
-
+  write_steps_csv();
+  const auto path_or_null = [](const std::string& p) {
+    return p.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(p);
+  };
   nlohmann::ordered_json m = {
       {"run", config_.name},
       {"rawlog", config_.input.rawlog},
       {"samples", samples_},
       {"t0_s", t0_s},
       {"walk_start_s", walk_start_s_},
-      {"ground_truth", config_.input.ground_truth.empty()
-                           ? nlohmann::ordered_json(nullptr)
-                           : nlohmann::ordered_json(config_.input.ground_truth)},
+      {"ground_truth", path_or_null(config_.input.ground_truth)},
+      {"waypoints", path_or_null(config_.input.waypoints)},
+      {"walked_distance_m", ref.length_m > 0.0 ? nlohmann::ordered_json(ref.length_m) : nullptr},
+      {"walked_distance_source", path_or_null(ref.length_source)},
       {"calibration", spin_.report},
       {"steps", steps_metrics()},
       {"algorithms", algos},

@@ -102,6 +102,7 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   for (auto& w : checks.warnings()) outcome.warnings.push_back(w);
   if (reader.damage()) outcome.warnings.push_back(*reader.damage());
   outcome.metrics = writer.finish(fp.t0_s, outcome.warnings);
+  outcome.steps = writer.step_events();
   return outcome;
 }
 

@@ -25,6 +25,8 @@ class RunWriter {
   /// Writes every output and returns the metrics (also in metrics.json). Appends to
   /// `warnings` a line for every algorithm that could not run and for a missing accelerometer.
   nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
+  /// The walking steps detected so far.
+  std::vector<pdr::StepEvent> step_events() const;
 
  private:
   struct Algorithm {
@@ -54,6 +56,8 @@ class RunWriter {
     std::string length_source;  ///< "ground_truth" or "waypoints"
   };
   void on_step(const pdr::StepEvent& event);
+  Reference make_reference();
+  void write_steps_csv() const;
   void align_relative_estimators();
   void compare_headings(double t_s);
   nlohmann::ordered_json algorithm_metrics(Algorithm& a, const Reference& ref);
@@ -68,9 +72,11 @@ class RunWriter {
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
   double walk_start_s_ = 0.0;  ///< UNIX time; set from the first sample and the spin window
   bool aligned_ = false;
-  std::optional<io::Track> truth_;  ///< the whole ground truth, when there is one
-  int reference_ = -1;              ///< index of [heading] reference in algorithms_
-  std::string aligned_to_;          ///< the algorithm the gyro-only ones were aligned to
+  std::optional<io::Track> truth_;          ///< the whole ground truth, when there is one
+  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking
+  std::optional<std::vector<io::Waypoint>> waypoints_;
+  int reference_ = -1;      ///< index of [heading] reference in algorithms_
+  std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };
 
 }  // namespace spinpdr::pipeline

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/run_config.h"
 
 namespace spinpdr::pipeline {
@@ -12,6 +13,7 @@ struct RunOutcome {
   std::string out_dir;                ///< OUT/<run name>
   nlohmann::ordered_json metrics;     ///< what metrics.json holds
   std::vector<std::string> warnings;  ///< one line each, naming the file where there is one
+  std::vector<pdr::StepEvent> steps;  ///< the walking steps, for step-length fitting
 };
 
 /// Runs every configured algorithm over the rawlog in one streaming pass (plus a short first
