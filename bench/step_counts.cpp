@@ -2,7 +2,8 @@
 //
 // The paper's step detector (5 Hz low-pass of |a|, peaks above 11 m/s^2, 0.4 s apart) on the
 // shared real recordings: the Oxford phone walks in six placements (true step counts) and the
-// Xsens chest walks (28 steps each for k_calibration_test*). Prints Markdown tables.
+// Xsens chest walks (28 steps each for k_calibration_test*), and the Oxford walks again with
+// the adaptive detector. Prints Markdown tables.
 #include <unistd.h>
 #include <filesystem>
 
@@ -20,11 +21,16 @@ int main(int argc, char** argv) try {
   }
   const auto work =
       fs::temp_directory_path() / ("spinpdr-step-counts-" + std::to_string(::getpid()));
-  std::vector<spinpdr::study::RecordingRun> oxford, xsens;
-  for (const auto& f : spinpdr::study::files_in(data + "/oxford-steps", ".csv"))
+  std::vector<spinpdr::study::RecordingRun> oxford, oxford_adaptive, xsens;
+  for (const auto& f : spinpdr::study::files_in(data + "/oxford-steps", ".csv")) {
     oxford.push_back(spinpdr::study::import_and_run(spinpdr::io::ImportFormat::kOxford, f,
                                                     "[heading]\nalgorithms =\n",
                                                     (work / "oxford").string()));
+    oxford_adaptive.push_back(spinpdr::study::import_and_run(
+        spinpdr::io::ImportFormat::kOxford, f,
+        "[heading]\nalgorithms =\n[step_detection]\nmethod = adaptive\n",
+        (work / "oxford_adaptive").string()));
+  }
   for (const auto& f : spinpdr::study::files_in(data + "/xsens-chest", ".txt"))
     xsens.push_back(spinpdr::study::import_and_run(
         spinpdr::io::ImportFormat::kXsens, f,
@@ -32,6 +38,8 @@ int main(int argc, char** argv) try {
         (work / "xsens").string()));
   std::cout << "Oxford step-counter walks (phone, six placements), paper detector:\n\n"
             << spinpdr::study::step_count_table(oxford)
+            << "\nThe same walks with [step_detection] method = adaptive:\n\n"
+            << spinpdr::study::step_count_table(oxford_adaptive)
             << "\nXsens chest walks (k_calibration_test*: 28 steps each; the others unknown):\n\n"
             << spinpdr::study::step_count_table(xsens);
   fs::remove_all(work);

@@ -47,6 +47,25 @@ TEST(StepDetector, MinimumIntervalDropsPeaksThatComeTooSoon) {
   EXPECT_EQ(detect(3.0, 3.0, 10.0, loose).size(), 30u);
 }
 
+TEST(StepDetector, AdaptiveThresholdFindsLowPeaksThatThePaperMisses) {
+  // A hand-held phone: peaks of 10.8 m/s^2, under the paper's 11.
+  StepDetectionParams adaptive;
+  adaptive.method = "adaptive";
+  EXPECT_TRUE(detect(1.0, 1.8, 10.0).empty());
+  // 18 cycles; the running level needs about a window (2 s) to settle from standing, which
+  // may cost the first step or two.
+  const auto steps = detect(1.0, 1.8, 10.0, adaptive);
+  EXPECT_GE(steps.size(), 16u);
+  EXPECT_LE(steps.size(), 18u);
+}
+
+TEST(StepDetector, AdaptiveIgnoresRipplesBelowTheProminence) {
+  StepDetectionParams adaptive;
+  adaptive.method = "adaptive";
+  EXPECT_TRUE(detect(0.3, 1.8, 10.0, adaptive).empty());    // 0.6 m/s^2 peak-to-valley < 1.0
+  EXPECT_EQ(detect(3.0, 3.0, 10.0, adaptive).size(), 15u);  // and keeps the 0.4 s rule
+}
+
 TEST(StepLength, LinearAndWeinbergModels) {
   EXPECT_DOUBLE_EQ(linear_step_length_m(15.0, 7.0, 0.052), 0.416);
   EXPECT_DOUBLE_EQ(weinberg_step_length_m(13.81, 5.81, 0.5), 0.5 * std::pow(8.0, 0.25));

@@ -1,6 +1,7 @@
 #include "spinpdr/pdr/step_detector.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "spinpdr/config/section.h"
 
@@ -14,9 +15,13 @@ constexpr double kValleyMemory_s = 1.5;
 StepDetectionParams StepDetectionParams::load(const config::Ini& ini) {
   StepDetectionParams p;
   config::Section s(ini, "step_detection");
+  s.get_choice("method", p.method, {"paper", "adaptive"});
   s.get("lowpass_hz", p.lowpass_hz, 0.1, 50.0);
   s.get("min_peak_mps2", p.min_peak_mps2, 0.0, 100.0);
   s.get("min_interval_s", p.min_interval_s, 0.0, 10.0);
+  s.get("adaptive_window_s", p.adaptive_window_s, 0.1, 60.0);
+  s.get("adaptive_sigmas", p.adaptive_sigmas, -5.0, 5.0);
+  s.get("min_prominence_mps2", p.min_prominence_mps2, 0.0, 50.0);
   s.finish();
   return p;
 }
@@ -28,13 +33,31 @@ void StepDetector::reset() {
   state_ = State{};
 }
 
+double StepDetector::threshold(double y, double dt_s) {
+  State& s = state_;
+  if (params_.method != "adaptive") return params_.min_peak_mps2;
+  if (!s.have_level) {
+    s.level_mean = y;
+    s.have_level = true;
+  }
+  const double a = std::clamp(dt_s / params_.adaptive_window_s, 0.0, 1.0);
+  const double d = y - s.level_mean;
+  s.level_mean += a * d;
+  s.level_var += a * (d * d - s.level_var);
+  return s.level_mean + params_.adaptive_sigmas * std::sqrt(s.level_var);
+}
+
 std::optional<StepEvent> StepDetector::update(double t_s, double acc_norm_mps2) {
   State& s = state_;
   const double y = filter(lowpass_, s.lowpass, acc_norm_mps2);
+  // The level as it was before this sample judges the peak one sample back.
+  const double limit = threshold(y, s.have1 ? t_s - s.t1 : 0.0);
   std::optional<StepEvent> step;
-  if (s.have2 && s.y1 > s.y2 && s.y1 >= y && s.y1 > params_.min_peak_mps2 &&
+  const double valley = s.valley_window.empty() ? s.y1 : s.valley_window.front().second;
+  const bool prominent =
+      params_.method != "adaptive" || s.y1 - valley >= params_.min_prominence_mps2;
+  if (s.have2 && s.y1 > s.y2 && s.y1 >= y && s.y1 > limit && prominent &&
       s.t1 - s.last_step_s >= params_.min_interval_s) {
-    const double valley = s.valley_window.empty() ? s.y1 : s.valley_window.front().second;
     step = StepEvent{s.t1, s.y1, std::min(valley, s.y1)};
     s.last_step_s = s.t1;
     s.valley_window.clear();

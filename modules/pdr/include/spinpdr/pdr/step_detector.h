@@ -11,10 +11,20 @@ namespace spinpdr::pdr {
 
 /// The paper's peak detector (Sec. 5): low-pass |a| at lowpass_hz; a step is a local maximum
 /// above min_peak_mps2, at least min_interval_s after the previous step.
+///
+/// `adaptive` replaces the fixed threshold by one that follows the signal's own level: the
+/// running mean of the low-passed |a| plus adaptive_sigmas running standard deviations (both
+/// over adaptive_window_s), and asks each peak to rise min_prominence_mps2 above the valley
+/// before it. A phone held in front of the body peaks at 11-11.6 m/s^2, where the paper's
+/// fixed 11 m/s^2 misses steps.
 struct StepDetectionParams {
-  double lowpass_hz = 5.0;      ///< [Hz]
-  double min_peak_mps2 = 11.0;  ///< [m/s^2]
-  double min_interval_s = 0.4;  ///< [s]
+  std::string method = "paper";  ///< paper | adaptive
+  double lowpass_hz = 5.0;       ///< [Hz]
+  double min_peak_mps2 = 11.0;   ///< paper: the fixed threshold [m/s^2]
+  double min_interval_s = 0.4;   ///< [s]
+  double adaptive_window_s = 2.0;    ///< adaptive: time constant of the running level [s]
+  double adaptive_sigmas = 0.5;      ///< adaptive: threshold above the running mean [sd]
+  double min_prominence_mps2 = 1.0;  ///< adaptive: peak minus preceding valley [m/s^2]
 
   /// Loads [step_detection] (every key optional); throws config::ConfigError.
   static StepDetectionParams load(const config::Ini& ini);
@@ -43,7 +53,11 @@ class StepDetector {
     double last_step_s = -1e300;
     /// (t, y) with increasing y: the front is the minimum of the valley window.
     std::deque<std::pair<double, double>> valley_window;
+    bool have_level = false;
+    double level_mean = 0.0, level_var = 0.0;  ///< running level of y (adaptive)
   };
+  /// The threshold a peak must pass now; updates the running level with y.
+  double threshold(double y, double dt_s);
   StepDetectionParams params_;
   Biquad lowpass_;
   State state_;
