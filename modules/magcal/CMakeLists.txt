@@ -4,6 +4,7 @@ spinpdr_add_module(magcal
     src/ellipsoid_fit.cpp
     src/spin_detection.cpp
     src/spin_calibration.cpp
+    src/motion_window.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     spinpdr::config)

@@ -10,6 +10,9 @@ spinpdr_add_module(pdr
     src/mounting.cpp
     src/step_detector.cpp
     src/step_length.cpp
+    src/spincal3d.cpp
+    src/fused.cpp
+    src/walk_start.cpp
   PUBLIC_DEPS
     spinpdr::io
     spinpdr::config

@@ -2,6 +2,7 @@ spinpdr_add_module(pipeline
   SOURCES
     src/algorithms.cpp
     src/calibration.cpp
+    src/calibration3d.cpp
     src/outputs.cpp
     src/run.cpp
     src/run_config.cpp

@@ -3,14 +3,18 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
 #include "spinpdr/pdr/heuristic.h"
 #include "spinpdr/pdr/marg.h"
+#include "spinpdr/pdr/spincal3d.h"
 
 namespace spinpdr::pipeline {
 
 BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
-                              const SpinCalibration& spin) {
+                              const Calibrations& calibrations) {
+  const SpinCalibration& spin = calibrations.spin;
+  const FieldCalibration3d& field = calibrations.field;
   const double declination_rad = cfg.sensor.declination_deg * M_PI / 180.0;
   const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
   BuiltEstimator b;
@@ -35,6 +39,22 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
     const auto p = pdr::MahonyParams::load(cfg.ini);
     b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, p.kp, p.ki,
                                                      p.initial == "levelled", r, declination_rad);
+  } else if (name == "spincal3d") {
+    const auto p = pdr::Spincal3dParams::load(cfg.ini);
+    if (!field.fitted) {
+      b.error = field.error;
+      return b;
+    }
+    b.estimator =
+        std::make_unique<pdr::TiltCompensatedHeading>(p, field.calibration, declination_rad);
+  } else if (name == "fused") {
+    const auto p = pdr::FusedParams::load(cfg.ini);
+    if (!field.fitted || !field.reference) {
+      b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
+      return b;
+    }
+    b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
+                                                      declination_rad);
   } else {
     throw std::logic_error("make_estimator: unknown algorithm " + name);
   }

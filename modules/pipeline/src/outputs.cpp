@@ -26,14 +26,15 @@ io::Track truth_from(const io::Track& truth, double t_s) {
 
 }  // namespace
 
-RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCalibration& spin,
+RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
                      double rate_hz)
     : config_(config),
       out_dir_(std::move(out_dir)),
-      spin_(spin),
-      detector_(config.step_detection, rate_hz) {
+      calibrations_(calibrations),
+      detector_(config.step_detection, rate_hz),
+      walk_start_s_(calibrations.walk.walk_start_s) {
   for (const auto& name : config.heading.algorithms) {
-    auto built = make_estimator(name, config, spin);
+    auto built = make_estimator(name, config, calibrations);
     Algorithm a;
     a.name = name;
     a.estimator = std::move(built.estimator);
@@ -52,7 +53,7 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCal
 }
 
 void RunWriter::add(const pdr::BodySample& s) {
-  if (samples_++ == 0) walk_start_s_ = s.t_s + (spin_.end_s > 0.0 ? spin_.end_s : 0.0);
+  ++samples_;
   std::optional<pdr::StepEvent> step;
   if (s.has_acc) {
     ++acc_samples_;
@@ -124,11 +125,11 @@ nlohmann::ordered_json RunWriter::steps_metrics() const {
 }
 
 nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const io::Track* truth,
-                                            double truth_length_m) {
+                                                    double truth_length_m) {
   nlohmann::ordered_json m = {{"status", "ok"},         {"steps", steps_.size()},
-                      {"distance_m", nullptr},  {"closure_error_m", nullptr},
-                      {"closure_pct", nullptr}, {"distance_source", nullptr},
-                      {"ate_rmse_m", nullptr},  {"final_error_m", nullptr}};
+                              {"distance_m", nullptr},  {"closure_error_m", nullptr},
+                              {"closure_pct", nullptr}, {"distance_source", nullptr},
+                              {"ate_rmse_m", nullptr},  {"final_error_m", nullptr}};
   if (a.error.empty() && !a.dr.started())
     a.error = "no heading estimate during the walk (no magnetometer samples?)";
   if (!a.error.empty()) {
@@ -182,18 +183,21 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
         << s.event.valley_mps2 << '\n';
   io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
 
-  nlohmann::ordered_json m = {{"run", config_.name},
-                      {"rawlog", config_.input.rawlog},
-                      {"samples", samples_},
-                      {"t0_s", t0_s},
-                      {"walk_start_s", walk_start_s_},
-                      {"ground_truth", config_.input.ground_truth.empty()
-                                           ? nlohmann::ordered_json(nullptr)
-                                           : nlohmann::ordered_json(config_.input.ground_truth)},
-                      {"calibration", spin_.report},
-                      {"steps", steps_metrics()},
-                      {"algorithms", algos},
-                      {"warnings", warnings}};
+  nlohmann::ordered_json m = {
+      {"run", config_.name},
+      {"rawlog", config_.input.rawlog},
+      {"samples", samples_},
+      {"t0_s", t0_s},
+      {"walk_start_s", walk_start_s_},
+      {"walk_start_source", calibrations_.walk.walk_start_source},
+      {"ground_truth", config_.input.ground_truth.empty()
+                           ? nlohmann::ordered_json(nullptr)
+                           : nlohmann::ordered_json(config_.input.ground_truth)},
+      {"calibration", calibrations_.spin.report},
+      {"calibration_3d", calibrations_.field.report},
+      {"steps", steps_metrics()},
+      {"algorithms", algos},
+      {"warnings", warnings}};
   io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
   return m;
 }

@@ -9,6 +9,7 @@
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/errors.h"
 #include "spinpdr/io/imu_reader.h"
+#include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/outputs.h"
 #include "spinpdr/pipeline/sample_checks.h"
@@ -16,18 +17,30 @@
 namespace spinpdr::pipeline {
 namespace {
 
-// Everything the first pass learns: the clock, the rate, the spin calibration.
+// Everything the first pass learns: the clock, the rate, the calibrations, the walk start.
 struct FirstPass {
   double t0_s = 0.0;
   double rate_hz = 0.0;
   std::uint64_t samples = 0;
-  SpinCalibration spin;
+  Calibrations calibrations;
 };
+
+// The step detector over the first pass's accelerometer, for the walk start.
+std::vector<double> first_pass_steps(const RunConfig& cfg, double rate_hz,
+                                     const std::vector<std::pair<double, double>>& acc_norms) {
+  pdr::StepDetector detector(cfg.step_detection, rate_hz);
+  std::vector<double> steps;
+  for (const auto& [t, a] : acc_norms)
+    if (const auto e = detector.update(t, a)) steps.push_back(e->t_s);
+  return steps;
+}
 
 FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sensor) {
   io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
   FirstPass fp;
   SpinData data;
+  MotionData motion;
+  std::vector<std::pair<double, double>> acc_norms;
   SampleChecks checks(cfg.input.rawlog);
   io::ImuSample s;
   std::vector<double> dts;
@@ -40,16 +53,26 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
     ++fp.samples;
     if (s.t_s - fp.t0_s > kSpinSearch_s) break;
     const auto b = pdr::to_body(s, body_from_sensor);
+    if (b.has_acc) acc_norms.emplace_back(b.t_s, b.acc_mps2.norm());
     if (!b.has_gyr || !b.has_mag) continue;
     data.t_s.push_back(b.t_s);
     data.yaw_rate_radps.push_back(b.gyr_radps.z());
     data.mag_uT.emplace_back(b.mag_uT.x(), b.mag_uT.y());
+    if (!b.has_acc) continue;
+    motion.t_s.push_back(b.t_s);
+    motion.gyr_radps.push_back(b.gyr_radps);
+    motion.acc_mps2.push_back(b.acc_mps2);
+    motion.mag_uT.push_back(b.mag_uT);
   }
   if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_message());
   if (dts.empty()) throw io::IoError(cfg.input.rawlog, "only one usable IMU sample");
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   fp.rate_hz = 1.0 / dts[dts.size() / 2];
-  fp.spin = calibrate_spin(data, fp.t0_s, cfg.ini);
+  Calibrations& c = fp.calibrations;
+  c.spin = calibrate_spin(data, fp.t0_s, cfg.ini);
+  c.walk = find_walk_windows(motion, c.spin, first_pass_steps(cfg, fp.rate_hz, acc_norms), fp.t0_s,
+                             cfg.ini);
+  c.field = calibrate_field_3d(motion, c.spin, c.walk, fp.t0_s, cfg.ini);
   return fp;
 }
 
@@ -65,7 +88,7 @@ RunOutcome run(const RunConfig& cfg, const std::string& out_root) {
   std::filesystem::create_directories(outcome.out_dir, ec);
   if (ec) throw io::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
 
-  RunWriter writer(cfg, outcome.out_dir, fp.spin, fp.rate_hz);
+  RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
   io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
   SampleChecks checks(cfg.input.rawlog);
   io::ImuSample s;

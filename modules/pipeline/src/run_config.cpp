@@ -4,6 +4,9 @@
 #include <filesystem>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/spincal3d.h"
+#include "spinpdr/pdr/walk_start.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -36,8 +39,8 @@ InputParams InputParams::load(const config::Ini& ini) {
 }
 
 const std::vector<std::string>& known_algorithms() {
-  static const std::vector<std::string> names = {"spincal",   "magnetic", "rotvec",
-                                                 "heuristic", "madgwick", "mahony"};
+  static const std::vector<std::string> names = {"spincal",  "magnetic", "rotvec",    "heuristic",
+                                                 "madgwick", "mahony",   "spincal3d", "fused"};
   return names;
 }
 
@@ -63,9 +66,9 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
 }
 
 const std::vector<std::string>& known_sections() {
-  static const std::vector<std::string> names = {"input",       "sensor",  "step_detection",
-                                                 "step_length", "heading", "spin_calibration",
-                                                 "madgwick",    "mahony",  "heuristic"};
+  static const std::vector<std::string> names = {
+      "input",    "sensor", "step_detection", "step_length", "heading", "spin_calibration",
+      "madgwick", "mahony", "heuristic",      "spincal3d",   "fused",   "walk_start"};
   return names;
 }
 
@@ -78,6 +81,11 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.step_detection = pdr::StepDetectionParams::load(ini);
   c.step_length = pdr::StepLengthParams::load(ini);
   c.heading = HeadingParams::load(ini);
+  // Sections read only by the algorithms that run, and by the first pass, are checked here,
+  // so that a typo fails at load time whatever runs.
+  pdr::Spincal3dParams::load(ini);
+  pdr::FusedParams::load(ini);
+  pdr::WalkStartParams::load(ini);
   c.name = std::filesystem::path(c.input.rawlog).stem().string();
   return c;
 }

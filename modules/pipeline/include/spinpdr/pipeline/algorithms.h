@@ -15,8 +15,8 @@ struct BuiltEstimator {
 };
 
 /// Builds the named algorithm (one of known_algorithms()) from the run's configuration and
-/// the spin calibration.
+/// the first pass's calibrations.
 BuiltEstimator make_estimator(const std::string& name, const RunConfig& config,
-                              const SpinCalibration& spin);
+                              const Calibrations& calibrations);
 
 }  // namespace spinpdr::pipeline

@@ -4,10 +4,12 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pdr/heading.h"
+#include "spinpdr/pdr/spincal3d.h"
 
 namespace spinpdr::pipeline {
 
@@ -27,7 +29,7 @@ struct SpinCalibration {
   double turns = 0.0;
   bool fitted = false;                    ///< false: spin found (or given) but the fit failed
   pdr::HorizontalCalibration horizontal;  ///< h = M (raw - centre), in uT
-  nlohmann::ordered_json report;                  ///< metrics.json "calibration"
+  nlohmann::ordered_json report;          ///< metrics.json "calibration"
   std::string error;                      ///< why spincal cannot run; empty when fitted
 };
 
@@ -35,5 +37,56 @@ struct SpinCalibration {
 /// horizontal field inside it. Never throws for bad data: the error says what went wrong.
 /// Throws config::ConfigError for a bad [spin_calibration] section.
 SpinCalibration calibrate_spin(const SpinData& data, double t0_s, const config::Ini& ini);
+
+/// What the first pass keeps for the 3-D calibration (body frame, samples with gyroscope,
+/// accelerometer and magnetometer, within kSpinSearch_s; about 24 MB at 100 Hz).
+struct MotionData {
+  std::vector<double> t_s;
+  std::vector<Eigen::Vector3d> gyr_radps, acc_mps2, mag_uT;
+};
+
+/// The 3-D ellipsoid calibration for spincal3d and fused, and its reference field.
+struct FieldCalibration3d {
+  bool fitted = false;
+  /// Which samples were fitted: "spin_override" ([spin_calibration] start_s/end_s), "motion"
+  /// (the calibration motion), "spin_2d" (a flat spin: its ellipse, the up axis left as
+  /// measured), "before_walk" (the samples before walking).
+  std::string source;
+  double start_s = 0.0, end_s = 0.0;  ///< the fitted samples, seconds from the first sample
+  std::optional<double> jump_s;       ///< the last re-calibration jump before start_s
+  pdr::FieldCalibration calibration;
+  std::optional<pdr::FieldReference> reference;  ///< nullopt: no quasi-static sample for the dip
+  nlohmann::ordered_json report;                 ///< metrics.json "calibration_3d"
+  std::string error;                             ///< why spincal3d cannot run; empty when fitted
+};
+
+/// The calibration window ("calibration motion" detection) and walk start, before the fit.
+struct WalkWindows {
+  std::optional<std::pair<double, double>> motion_s;  ///< from the first sample
+  double walk_start_s = 0.0;                          ///< absolute (UNIX) time
+  std::string walk_start_source;  ///< "walking_bout" | "calibration_end" | "first_sample"
+};
+
+/// Chooses the samples as [spincal3d] window says (see Spincal3dParams), skips past the last
+/// re-calibration jump, fits the ellipsoid and takes the reference norm (the sphere's radius)
+/// and dip (median over quasi-static samples from the fit's start to 10 s into the walk).
+/// Never throws for bad data; throws config::ConfigError for a bad [spincal3d].
+FieldCalibration3d calibrate_field_3d(const MotionData& data, const SpinCalibration& spin,
+                                      const WalkWindows& windows, double t0_s,
+                                      const config::Ini& ini);
+
+/// The calibration motion in `data` (see [spincal3d] motion_*), and where walking starts: the
+/// first walking bout (see [walk_start]) after the spin or calibration motion, else the end of
+/// that, else the first sample. `step_times_s` absolute, from the step detector.
+WalkWindows find_walk_windows(const MotionData& data, const SpinCalibration& spin,
+                              const std::vector<double>& step_times_s, double t0_s,
+                              const config::Ini& ini);
+
+/// Everything the first pass hands to the second.
+struct Calibrations {
+  SpinCalibration spin;
+  FieldCalibration3d field;
+  WalkWindows walk;
+};
 
 }  // namespace spinpdr::pipeline

@@ -19,7 +19,7 @@ namespace spinpdr::pipeline {
 /// metrics.json.
 class RunWriter {
  public:
-  RunWriter(const RunConfig& config, std::string out_dir, const SpinCalibration& spin,
+  RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
             double rate_hz);
   void add(const pdr::BodySample& sample);
   /// Writes every output and returns the metrics (also in metrics.json). Appends to
@@ -41,17 +41,18 @@ class RunWriter {
   };
   void on_step(const pdr::StepEvent& event);
   void align_relative_estimators();
-  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth, double truth_length_m);
+  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const io::Track* truth,
+                                           double truth_length_m);
   nlohmann::ordered_json steps_metrics() const;
 
   const RunConfig& config_;
   std::string out_dir_;
-  const SpinCalibration& spin_;
+  const Calibrations& calibrations_;
   pdr::StepDetector detector_;
   std::vector<Algorithm> algorithms_;
   std::vector<Step> steps_;
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
-  double walk_start_s_ = 0.0;  ///< UNIX time; set from the first sample and the spin window
+  double walk_start_s_ = 0.0;  ///< UNIX time, from the first pass
   bool aligned_ = false;
   std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };

@@ -1,0 +1,151 @@
+#include "spinpdr/pdr/fused.h"
+
+#include <cmath>
+
+#include "spinpdr/config/section.h"
+#include "spinpdr/pdr/angles.h"
+
+namespace spinpdr::pdr {
+namespace {
+constexpr double kDegToRad = M_PI / 180.0;
+}
+
+FusedParams FusedParams::load(const config::Ini& ini) {
+  FusedParams p;
+  config::Section s(ini, "fused");
+  s.get("gravity_tau_s", p.gravity_tau_s, 0.01, 60.0);
+  s.get("max_norm_deviation_pct", p.max_norm_deviation_pct, 0.0, 1000.0);
+  s.get("max_dip_deviation_deg", p.max_dip_deviation_deg, 0.0, 180.0);
+  s.get("mag_noise_deg", p.mag_noise_deg, 0.01, 180.0);
+  s.get("heading_noise_deg_per_sqrt_s", p.heading_noise_deg_per_sqrt_s, 0.0, 100.0);
+  s.get("rate_noise_pct", p.rate_noise_pct, 0.0, 100.0);
+  s.get("innovation_gate_sigma", p.innovation_gate_sigma, 0.0, 100.0);
+  s.get("still_window_s", p.still_window_s, 0.05, 60.0);
+  s.get("still_acc_std_mps2", p.still_acc_std_mps2, 0.0, 10.0);
+  s.get("still_gyr_std_dps", p.still_gyr_std_dps, 0.0, 100.0);
+  s.get("bias_tau_s", p.bias_tau_s, 0.01, 3600.0);
+  s.finish();
+  return p;
+}
+
+bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref,
+                       const FusedParams& p) {
+  if (!(ref.norm_uT > 0.0)) return false;
+  const bool norm_ok = std::abs(norm_uT / ref.norm_uT - 1.0) * 100.0 <= p.max_norm_deviation_pct;
+  const bool dip_ok = std::abs(dip_rad - ref.dip_rad) <= p.max_dip_deviation_deg * kDegToRad;
+  return norm_ok && dip_ok;
+}
+
+StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps)
+    : window_s_(window_s), acc_std_mps2_(acc_std_mps2), gyr_std_radps_(gyr_std_radps) {}
+
+bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
+  samples_.push_back({t_s, acc.norm(), gyr});
+  while (samples_.front().t_s < t_s - window_s_) samples_.pop_front();
+  if (samples_.size() < 3 || t_s - samples_.front().t_s < 0.9 * window_s_) return false;
+  // Two passes over at most a window of samples: exact, and cheap at 100 Hz.
+  double acc_mean = 0.0;
+  Eigen::Vector3d gyr_mean = Eigen::Vector3d::Zero();
+  for (const auto& s : samples_) {
+    acc_mean += s.acc_norm_mps2;
+    gyr_mean += s.gyr_radps;
+  }
+  const double n = static_cast<double>(samples_.size());
+  acc_mean /= n;
+  gyr_mean /= n;
+  double acc_var = 0.0;
+  Eigen::Vector3d gyr_var = Eigen::Vector3d::Zero();
+  for (const auto& s : samples_) {
+    acc_var += (s.acc_norm_mps2 - acc_mean) * (s.acc_norm_mps2 - acc_mean);
+    gyr_var += (s.gyr_radps - gyr_mean).cwiseAbs2();
+  }
+  return acc_var / n <= acc_std_mps2_ * acc_std_mps2_ &&
+         gyr_var.maxCoeff() / n <= gyr_std_radps_ * gyr_std_radps_;
+}
+
+void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, double q) {
+  s.psi_rad = wrap_pi(s.psi_rad + rate_radps * dt_s);
+  s.variance_rad2 += q * dt_s;
+}
+
+bool correct_heading(HeadingFilterState& s, double measured_rad, double r, double gate_sigma) {
+  const double innovation = wrap_pi(measured_rad - s.psi_rad);
+  const double total = s.variance_rad2 + r;
+  if (gate_sigma > 0.0 && innovation * innovation > gate_sigma * gate_sigma * total) return false;
+  const double gain = s.variance_rad2 / total;
+  s.psi_rad = wrap_pi(s.psi_rad + gain * innovation);
+  s.variance_rad2 *= 1.0 - gain;
+  return true;
+}
+
+FusedHeading::FusedHeading(const FusedParams& params, const FieldCalibration& calibration,
+                           const FieldReference& reference, double declination_rad)
+    : params_(params),
+      calibration_(calibration),
+      reference_(reference),
+      declination_rad_(declination_rad),
+      state_(initial_state()) {}
+
+FusedHeading::State FusedHeading::initial_state() const {
+  return State{GravityFilter(params_.gravity_tau_s),
+               StillnessDetector(params_.still_window_s, params_.still_acc_std_mps2,
+                                 params_.still_gyr_std_dps * kDegToRad),
+               std::nullopt,
+               Eigen::Vector3d::Zero(),
+               false,
+               0.0,
+               false,
+               false};
+}
+
+void FusedHeading::reset() {
+  state_ = initial_state();
+}
+
+void FusedHeading::update(const BodySample& s) {
+  State& st = state_;
+  if (s.has_acc) st.gravity.update(s.t_s, s.acc_mps2);
+  const auto up = st.gravity.up();
+  if (s.has_gyr) {
+    const double dt = st.have_t ? s.t_s - st.last_t_s : 0.0;
+    st.last_t_s = s.t_s;
+    st.have_t = true;
+    const bool still = s.has_acc && st.stillness.update(s.t_s, s.acc_mps2, s.gyr_radps);
+    // Standing still the true rate is zero: what the gyro reads is its bias, and the heading
+    // does not change (a zero-rate update).
+    if (still)
+      st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (s.gyr_radps - st.bias_radps);
+    if (st.filter && up) {
+      const Eigen::Vector3d w = s.gyr_radps - st.bias_radps;
+      const double rate = still ? 0.0 : w.dot(*up);
+      const double sigma_rw = params_.heading_noise_deg_per_sqrt_s * kDegToRad;
+      const double sigma_rate = params_.rate_noise_pct / 100.0 * w.norm();
+      predict_heading(*st.filter, rate, dt, sigma_rw * sigma_rw + sigma_rate * sigma_rate);
+    }
+  }
+  if (s.has_mag && up) correct(s, *up);
+}
+
+void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
+  State& st = state_;
+  const Eigen::Vector3d h = calibration_.apply(s.mag_uT);
+  const auto psi = tilt_compensated_heading_rad(h, up, declination_rad_);
+  st.last_used = false;
+  st.last_undisturbed = field_undisturbed(h.norm(), dip_angle_rad(h, up), reference_, params_);
+  if (!psi) return;
+  if (!st.filter) st.filter = HeadingFilterState{*psi, M_PI * M_PI};
+  if (!st.last_undisturbed) return;
+  const double r = params_.mag_noise_deg * kDegToRad;
+  st.last_used = correct_heading(*st.filter, *psi, r * r, params_.innovation_gate_sigma);
+}
+
+std::optional<double> FusedHeading::heading_rad() const {
+  if (!state_.filter) return std::nullopt;
+  return state_.filter->psi_rad;
+}
+
+double FusedHeading::heading_std_rad() const {
+  return state_.filter ? std::sqrt(state_.filter->variance_rad2) : M_PI;
+}
+
+}  // namespace spinpdr::pdr
