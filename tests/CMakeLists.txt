@@ -32,7 +32,9 @@ add_executable(test_pdr
   pdr/test_heading.cpp
   pdr/test_heuristic.cpp
   pdr/test_mounting.cpp
-  pdr/test_step_detector.cpp)
+  pdr/test_step_detector.cpp
+  pdr/test_spincal3d.cpp
+  pdr/test_fused.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_pdr)
 gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)
@@ -53,7 +55,8 @@ add_executable(test_magcal
   magcal/test_ellipse_fit.cpp
   magcal/test_ellipsoid_fit.cpp
   magcal/test_spin_detection.cpp
-  magcal/test_spin_calibration.cpp)
+  magcal/test_spin_calibration.cpp
+  magcal/test_motion_window.cpp)
 target_link_libraries(test_magcal PRIVATE spinpdr::magcal GTest::gtest_main)
 spinpdr_warnings(test_magcal)
 gtest_discover_tests(test_magcal DISCOVERY_TIMEOUT 60)

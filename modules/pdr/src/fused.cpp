@@ -1,5 +1,6 @@
 #include "spinpdr/pdr/fused.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "spinpdr/config/section.h"
@@ -20,9 +21,11 @@ FusedParams FusedParams::load(const config::Ini& ini) {
   s.get("heading_noise_deg_per_sqrt_s", p.heading_noise_deg_per_sqrt_s, 0.0, 100.0);
   s.get("rate_noise_pct", p.rate_noise_pct, 0.0, 100.0);
   s.get("innovation_gate_sigma", p.innovation_gate_sigma, 0.0, 100.0);
+  s.get("reacquire_s", p.reacquire_s, 0.0, 3600.0);
   s.get("still_window_s", p.still_window_s, 0.05, 60.0);
   s.get("still_acc_std_mps2", p.still_acc_std_mps2, 0.0, 10.0);
   s.get("still_gyr_std_dps", p.still_gyr_std_dps, 0.0, 100.0);
+  s.get("still_max_rate_dps", p.still_max_rate_dps, 0.0, 1000.0);
   s.get("bias_tau_s", p.bias_tau_s, 0.01, 3600.0);
   s.finish();
   return p;
@@ -36,8 +39,12 @@ bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref
   return norm_ok && dip_ok;
 }
 
-StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps)
-    : window_s_(window_s), acc_std_mps2_(acc_std_mps2), gyr_std_radps_(gyr_std_radps) {}
+StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps,
+                                     double max_rate_radps)
+    : window_s_(window_s),
+      acc_std_mps2_(acc_std_mps2),
+      gyr_std_radps_(gyr_std_radps),
+      max_rate_radps_(max_rate_radps) {}
 
 bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
   samples_.push_back({t_s, acc.norm(), gyr});
@@ -53,14 +60,21 @@ bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eig
   const double n = static_cast<double>(samples_.size());
   acc_mean /= n;
   gyr_mean /= n;
-  double acc_var = 0.0;
+  double acc_var = 0.0, acc_dev = 0.0, gyr_dev = 0.0;
   Eigen::Vector3d gyr_var = Eigen::Vector3d::Zero();
   for (const auto& s : samples_) {
     acc_var += (s.acc_norm_mps2 - acc_mean) * (s.acc_norm_mps2 - acc_mean);
     gyr_var += (s.gyr_radps - gyr_mean).cwiseAbs2();
+    acc_dev = std::max(acc_dev, std::abs(s.acc_norm_mps2 - acc_mean));
+    gyr_dev = std::max(gyr_dev, (s.gyr_radps - gyr_mean).cwiseAbs().maxCoeff());
   }
+  // The spread alone lets the first sample of a motion in (one sample among a hundred hardly
+  // moves it), and a bias learnt from it would be wrong by a share of the whole rate: no
+  // sample may lie further than 3 allowed deviations from the mean either.
   return acc_var / n <= acc_std_mps2_ * acc_std_mps2_ &&
-         gyr_var.maxCoeff() / n <= gyr_std_radps_ * gyr_std_radps_;
+         gyr_var.maxCoeff() / n <= gyr_std_radps_ * gyr_std_radps_ &&
+         acc_dev <= 3.0 * acc_std_mps2_ && gyr_dev <= 3.0 * gyr_std_radps_ &&
+         gyr_mean.norm() <= max_rate_radps_;
 }
 
 void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, double q) {
@@ -89,10 +103,13 @@ FusedHeading::FusedHeading(const FusedParams& params, const FieldCalibration& ca
 FusedHeading::State FusedHeading::initial_state() const {
   return State{GravityFilter(params_.gravity_tau_s),
                StillnessDetector(params_.still_window_s, params_.still_acc_std_mps2,
-                                 params_.still_gyr_std_dps * kDegToRad),
+                                 params_.still_gyr_std_dps * kDegToRad,
+                                 params_.still_max_rate_dps * kDegToRad),
                std::nullopt,
                Eigen::Vector3d::Zero(),
                false,
+               0.0,
+               0.0,
                0.0,
                false,
                false};
@@ -130,6 +147,8 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   State& st = state_;
   const Eigen::Vector3d h = calibration_.apply(s.mag_uT);
   const auto psi = tilt_compensated_heading_rad(h, up, declination_rad_);
+  const double dt = st.last_mag_t_s > 0.0 ? s.t_s - st.last_mag_t_s : 0.0;
+  st.last_mag_t_s = s.t_s;
   st.last_used = false;
   st.last_undisturbed = field_undisturbed(h.norm(), dip_angle_rad(h, up), reference_, params_);
   if (!psi) return;
@@ -137,6 +156,16 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   if (!st.last_undisturbed) return;
   const double r = params_.mag_noise_deg * kDegToRad;
   st.last_used = correct_heading(*st.filter, *psi, r * r, params_.innovation_gate_sigma);
+  if (st.last_used) {
+    st.rejected_s = 0.0;
+    return;
+  }
+  st.rejected_s += dt;
+  if (st.rejected_s >= params_.reacquire_s) {
+    st.filter = HeadingFilterState{*psi, r * r};
+    st.rejected_s = 0.0;
+    st.last_used = true;
+  }
 }
 
 std::optional<double> FusedHeading::heading_rad() const {

@@ -28,10 +28,18 @@ struct FusedParams {
   /// An accepted field also has to agree with the prediction: innovation within this many
   /// standard deviations (sqrt(P + R)) [-]. 0: no innovation gate.
   double innovation_gate_sigma = 3.0;
+  /// A field that passes the norm and dip gate but fails the innovation gate for this long in
+  /// all (since the last accepted one) restarts the filter from it: the gyro heading went
+  /// wrong (through a tumble, or while the field was disturbed) and the magnetometer is
+  /// right again [s].
+  double reacquire_s = 5.0;
   double still_window_s = 1.0;       ///< stillness is judged over this long [s] ...
   double still_acc_std_mps2 = 0.15;  ///< ... from the standard deviation of |a| [m/s^2]
-  double still_gyr_std_dps = 3.0;    ///< ... and of every gyro axis [deg/s]
-  double bias_tau_s = 2.0;           ///< time constant of the bias average while still [s]
+  double still_gyr_std_dps = 3.0;    ///< ... and of every gyro axis [deg/s] ...
+  /// ... and a mean rate below this [deg/s]: a steady turn has no spread either. Above the
+  /// biases of real phones (3-7 deg/s after a reboot).
+  double still_max_rate_dps = 10.0;
+  double bias_tau_s = 2.0;  ///< time constant of the bias average while still [s]
 
   static FusedParams load(const config::Ini& ini);  ///< [fused]
 };
@@ -43,7 +51,8 @@ bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref
 /// Stillness from the spread of |a| and of each gyro axis over a sliding window.
 class StillnessDetector {
  public:
-  StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps);
+  StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps,
+                    double max_rate_radps);
   void reset() { samples_.clear(); }
   /// Adds a sample; true when the last window_s (at least 90% covered) was still.
   bool update(double t_s, const Eigen::Vector3d& acc_mps2, const Eigen::Vector3d& gyr_radps);
@@ -54,7 +63,7 @@ class StillnessDetector {
     double acc_norm_mps2;
     Eigen::Vector3d gyr_radps;
   };
-  double window_s_, acc_std_mps2_, gyr_std_radps_;
+  double window_s_, acc_std_mps2_, gyr_std_radps_, max_rate_radps_;
   std::deque<Sample> samples_;
 };
 
@@ -95,6 +104,8 @@ class FusedHeading : public HeadingEstimator {
     Eigen::Vector3d bias_radps = Eigen::Vector3d::Zero();
     bool have_t = false;
     double last_t_s = 0.0;
+    double last_mag_t_s = 0.0;
+    double rejected_s = 0.0;  ///< undisturbed but innovation-rejected time since an acceptance
     bool last_undisturbed = false, last_used = false;
   };
   State initial_state() const;

@@ -1,0 +1,218 @@
+// The fused heading on exact synthetic physics written here: a sensor turning at known rates
+// in a known field, a magnetic anomaly, a still sensor with a 5 deg/s gyro bias. Also the
+// walk start and the configuration of both.
+#include "spinpdr/pdr/fused.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <random>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pdr/angles.h"
+#include "spinpdr/pdr/walk_start.h"
+
+namespace spinpdr::pdr {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+constexpr double kG = 9.81;
+constexpr double kDt = 0.01;  // 100 Hz
+
+// ENU field of 20 uT horizontal, 60 deg dip, no declination: norm 40 uT.
+const Eigen::Vector3d kField(0.0, 20.0, -20.0 * std::tan(60.0 * kDeg));
+const FieldReference kReference{kField.norm(), 60.0 * kDeg};
+
+Eigen::Matrix3d world_from_body(double psi, double pitch, double roll) {
+  return (Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()) *
+          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+}
+
+// A sensor at a fixed tilt turning about the vertical at rate(t): readings of a rigid body,
+// gyro in the body frame (the vertical rate seen from the tilted axes) plus a bias.
+struct Turning {
+  double pitch = 0.3, roll = -0.2;
+  Eigen::Vector3d bias_radps = Eigen::Vector3d::Zero();
+  double psi = 0.5;
+  BodySample sample(double t, double rate, const Eigen::Vector3d& field) const {
+    const Eigen::Matrix3d r = world_from_body(psi, pitch, roll);
+    BodySample s;
+    s.t_s = t;
+    s.has_acc = s.has_gyr = s.has_mag = true;
+    s.acc_mps2 = r.transpose() * Eigen::Vector3d(0, 0, kG);
+    s.gyr_radps = r.transpose() * Eigen::Vector3d(0, 0, rate) + bias_radps;
+    s.mag_uT = r.transpose() * field;
+    return s;
+  }
+};
+
+TEST(FieldGate, RejectsANormOrDipOffItsCalibration) {
+  const FusedParams p;  // 10 % and 10 deg
+  EXPECT_TRUE(field_undisturbed(40.0, 60.0 * kDeg, kReference, p));
+  EXPECT_TRUE(field_undisturbed(43.0, 52.0 * kDeg, kReference, p));
+  EXPECT_FALSE(field_undisturbed(46.0, 60.0 * kDeg, kReference, p));  // +15 %
+  EXPECT_FALSE(field_undisturbed(40.0, 45.0 * kDeg, kReference, p));  // -15 deg
+  EXPECT_FALSE(field_undisturbed(40.0, 60.0 * kDeg, FieldReference{}, p));
+}
+
+TEST(HeadingFilter, PredictsCorrectsAndGates) {
+  HeadingFilterState s{3.0, 0.01};
+  predict_heading(s, 0.5, 1.0, 0.02);
+  EXPECT_NEAR(s.psi_rad, wrap_pi(3.5), 1e-12);  // wraps
+  EXPECT_NEAR(s.variance_rad2, 0.03, 1e-12);
+  // Equal variances: halfway, across the wrap.
+  HeadingFilterState c{M_PI - 0.1, 0.01};
+  ASSERT_TRUE(correct_heading(c, -M_PI + 0.1, 0.01, 3.0));
+  EXPECT_NEAR(std::abs(c.psi_rad), M_PI, 1e-12);
+  EXPECT_NEAR(c.variance_rad2, 0.005, 1e-12);
+  // 1 rad off with sigma sqrt(0.02) = 0.14 rad: outside 3 sigma, untouched.
+  HeadingFilterState g{0.0, 0.01};
+  EXPECT_FALSE(correct_heading(g, 1.0, 0.01, 3.0));
+  EXPECT_EQ(g.psi_rad, 0.0);
+  EXPECT_TRUE(correct_heading(g, 1.0, 0.01, 0.0));  // no gate
+}
+
+TEST(FusedHeading, GateRejectsAnAnomalyAndTheGyroCarriesTheHeading) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  TiltCompensatedHeading magnetic(Spincal3dParams{}, FieldCalibration{}, 0.0);
+  Turning body;
+  // 0-10 s still-free settling at a slow turn, 10-40 s turning at 0.3 rad/s, with a steel
+  // anomaly from 20 to 30 s: an extra 25 uT field pointing east and down, which turns the
+  // horizontal field by 51 deg and raises the norm by 23 %.
+  const Eigen::Vector3d anomaly(25.0, 0.0, -10.0);
+  int inside = 0, rejected_inside = 0;
+  double worst_inside = 0.0, worst_magnetic = 0.0;
+  for (int i = 0; i <= 4000; ++i) {
+    const double t = i * kDt;
+    const double rate = t < 10.0 ? 0.5 : 0.3;
+    const bool in_anomaly = t >= 20.0 && t < 30.0;
+    const auto s = body.sample(t, rate, in_anomaly ? Eigen::Vector3d(kField + anomaly) : kField);
+    fused.update(s);
+    magnetic.update(s);
+    if (in_anomaly) {
+      ++inside;
+      rejected_inside += !fused.last_field_undisturbed();
+      worst_inside = std::max(worst_inside, std::abs(wrap_pi(*fused.heading_rad() - body.psi)));
+      worst_magnetic =
+          std::max(worst_magnetic, std::abs(wrap_pi(*magnetic.heading_rad() - body.psi)));
+    }
+    body.psi = wrap_pi(body.psi + rate * kDt);  // the rate holds until the next sample
+  }
+  EXPECT_EQ(rejected_inside, inside);      // every anomalous sample gated off
+  EXPECT_GT(worst_magnetic, 30.0 * kDeg);  // the magnetometer alone follows the anomaly
+  // The gyro is exact here (rectangle rule on a constant rate): only the filter's small
+  // corrections before the anomaly remain.
+  EXPECT_LT(worst_inside, 0.5 * kDeg);
+  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
+}
+
+TEST(FusedHeading, DipOnlyAnomalyIsRejectedToo) {
+  FusedHeading fused(FusedParams{}, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  // The same norm, the field turned 20 deg about the east axis: dip 80 or 40 deg.
+  const Eigen::Vector3d tilted = Eigen::AngleAxisd(20.0 * kDeg, Eigen::Vector3d::UnitX()) * kField;
+  ASSERT_NEAR(tilted.norm(), kField.norm(), 1e-9);
+  fused.update(body.sample(0.0, 0.0, kField));
+  EXPECT_TRUE(fused.last_field_undisturbed());
+  fused.update(body.sample(kDt, 0.0, tilted));
+  EXPECT_FALSE(fused.last_field_undisturbed());
+}
+
+TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  body.bias_radps = Eigen::Vector3d(1.0, -2.0, 5.0) * kDeg;  // |b| 5.5 deg/s, 5 about z
+  std::mt19937 rng(7);
+  std::normal_distribution<double> gyro_noise(0.0, 0.2 * kDeg), acc_noise(0.0, 0.02);
+  for (int i = 0; i <= 3000; ++i) {  // 30 s still
+    auto s = body.sample(i * kDt, 0.0, kField);
+    for (int k = 0; k < 3; ++k) {
+      s.gyr_radps[k] += gyro_noise(rng);
+      s.acc_mps2[k] += acc_noise(rng);
+    }
+    fused.update(s);
+  }
+  // Averaging 0.2 deg/s white noise over tau = 2 s at 100 Hz leaves about
+  // 0.2 / sqrt(2 * 2 * 100) = 0.01 deg/s; the window start (1 s) costs nothing after 29 s.
+  EXPECT_LT((fused.gyro_bias_radps() - body.bias_radps).norm(), 0.05 * kDeg);
+  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
+  // Then the magnetometer goes away and the sensor turns at 0.5 rad/s for 20 s: with the
+  // bias left in, the heading would be 100 deg off (5 deg/s x 20 s); with it removed, exact.
+  for (int i = 1; i <= 2000; ++i) {
+    body.psi = wrap_pi(body.psi + 0.5 * kDt);
+    auto s = body.sample(30.0 + i * kDt, 0.5, kField);
+    s.has_mag = false;
+    fused.update(s);
+  }
+  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
+}
+
+TEST(FusedHeading, ASteadyTurnIsNotStillness) {
+  StillnessDetector d(1.0, 0.15, 3.0 * kDeg, 10.0 * kDeg);
+  bool still = false;
+  for (int i = 0; i <= 200; ++i)
+    still = d.update(i * kDt, {0, 0, kG}, {0, 0, 20.0 * kDeg});  // no spread at all
+  EXPECT_FALSE(still);
+  d.reset();
+  for (int i = 0; i <= 200; ++i) still = d.update(i * kDt, {0, 0, kG}, {0, 0, 5.0 * kDeg});
+  EXPECT_TRUE(still);
+}
+
+TEST(FusedHeading, ReacquiresAfterTheGyroWentWrong) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  for (int i = 0; i <= 500; ++i) fused.update(body.sample(i * kDt, 0.0, kField));
+  // A gyro spike the sensor never made: 90 deg in 0.1 s (the tumble the filter cannot follow
+  // when gravity is wrong), then the magnetometer disagrees by 90 deg.
+  for (int i = 1; i <= 10; ++i) {
+    auto s = body.sample(5.0 + i * kDt, 0.0, kField);
+    s.gyr_radps += s.acc_mps2.normalized() * (M_PI / 2 / 0.1);
+    s.has_mag = false;
+    fused.update(s);
+  }
+  EXPECT_GT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 80.0 * kDeg);
+  for (int i = 1; i <= 700; ++i) fused.update(body.sample(5.1 + i * kDt, 0.0, kField));
+  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
+}
+
+TEST(FusedParams, LoadsAndRejects) {
+  auto load = [](const std::string& body) {
+    return FusedParams::load(config::Ini::parse(body, "t.ini", "."));
+  };
+  const auto p = load(
+      "[fused]\nmax_norm_deviation_pct = 15\nmax_dip_deviation_deg = 8\n"
+      "bias_tau_s = 4\n");
+  EXPECT_EQ(p.max_norm_deviation_pct, 15.0);
+  EXPECT_EQ(p.max_dip_deviation_deg, 8.0);
+  EXPECT_EQ(p.bias_tau_s, 4.0);
+  EXPECT_EQ(load("").mag_noise_deg, 20.0);
+  EXPECT_THROW(load("[fused]\nmag_noise_deg = 0\n"), config::ConfigError);
+  EXPECT_THROW(load("[fused]\nmax_norm_deviation = 15\n"), config::ConfigError);
+  EXPECT_THROW(load("[fused]\nbias_tau_s = abc\n"), config::ConfigError);
+}
+
+TEST(WalkStart, FirstLongBoutOfSteps) {
+  WalkStartParams p;  // 20 steps, 2 s gaps, 0.5 s lead
+  std::vector<double> t;
+  for (int i = 0; i < 12; ++i) t.push_back(5.0 + 0.6 * i);   // a short shuffle
+  for (int i = 0; i < 30; ++i) t.push_back(40.0 + 0.6 * i);  // the walk
+  EXPECT_NEAR(*walking_bout_start_s(t, 0.0, p), 39.5, 1e-12);
+  // A missed step (a 1.2 s gap) does not break a bout; a 3 s pause does.
+  t.erase(t.begin() + 20);
+  EXPECT_NEAR(*walking_bout_start_s(t, 0.0, p), 39.5, 1e-12);
+  EXPECT_NEAR(*walking_bout_start_s(t, 39.8, p), 39.8, 1e-12);  // never before after_s
+  p.min_steps = 40;
+  EXPECT_FALSE(walking_bout_start_s(t, 0.0, p));
+  EXPECT_THROW(
+      WalkStartParams::load(config::Ini::parse("[walk_start]\nmin_steps = 0\n", "t.ini", ".")),
+      config::ConfigError);
+}
+
+}  // namespace
+}  // namespace spinpdr::pdr
