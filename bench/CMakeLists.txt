@@ -6,3 +6,8 @@ add_executable(step_counts step_counts.cpp)
 target_link_libraries(step_counts PRIVATE spinpdr::study)
 target_compile_definitions(step_counts PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(step_counts)
+
+add_executable(ipin_closure ipin_closure.cpp)
+target_link_libraries(ipin_closure PRIVATE spinpdr::study)
+target_compile_definitions(ipin_closure PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(ipin_closure)

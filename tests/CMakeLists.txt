@@ -44,7 +44,8 @@ target_link_libraries(test_eval PRIVATE spinpdr::eval spinpdr_test_support GTest
 spinpdr_warnings(test_eval)
 gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
 
-add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp)
+add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp
+  pipeline/test_real_ipin.cpp)
 target_link_libraries(test_pipeline PRIVATE spinpdr::pipeline spinpdr::study spinpdr_test_support
                                             GTest::gtest_main)
 target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -69,6 +69,38 @@ TEST(Run, UnreadableRawlogAndBadConfigAreErrors) {
   EXPECT_THROW(config_for(dir, "[sensor]\nup_axis = +x\n"), config::ConfigError);  // no rawlog
 }
 
+TEST(Run, Spincal3dAndFusedSectionsAreValidatedAtLoad) {
+  test::TempDir dir;
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = a.rawlog\n[heading]\n"
+                              "algorithms = spincal3d, fused\n[spincal3d]\nwindow = motion\n"
+                              "[fused]\nmax_dip_deviation_deg = 8\n[walk_start]\nmin_steps = 10\n");
+  EXPECT_EQ(cfg.heading.algorithms, (std::vector<std::string>{"spincal3d", "fused"}));
+  // A typo in a section fails at load, even when its algorithm is not listed.
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[fused]\nmax_dip_deviaton_deg = 8\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[spincal3d]\nwindow = tumble\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[walk_start]\nmax_gap_s = -1\n"),
+               config::ConfigError);
+}
+
+TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
+  // No spin and no calibration motion: spincal3d fits the samples before walking, a few still
+  // seconds, which are no ellipsoid: it reports why rather than guessing.
+  test::TempDir dir;
+  const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
+                                       "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["calibration_3d"]["source"], "before_walk");
+  EXPECT_EQ(m["algorithms"]["spincal3d"]["status"], "error");
+  EXPECT_EQ(m["algorithms"]["fused"]["status"], "error");
+  EXPECT_EQ(m["walk_start_source"], "walking_bout");
+  EXPECT_EQ(m["steps"]["detected"], 28);  // all 28 steps are in the walk
+}
+
 TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
   test::TempDir dir;
   {

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "spinpdr/config/ini.h"
@@ -54,6 +55,72 @@ std::string step_count_table(const std::vector<RecordingRun>& runs) {
     o << std::showpos << err << std::noshowpos << " | " << std::fixed << std::setprecision(1)
       << std::showpos << (truth > 0 ? 100.0 * err / truth : 0.0) << std::noshowpos
       << std::defaultfloat << " |\n";
+  }
+  return o.str();
+}
+
+std::string ipin_run_ini(const std::string& extra) {
+  return "[sensor]\nup_axis = +z\nforward_axis = +y\n"
+         "[step_detection]\nmin_peak_mps2 = 10.3\n"
+         "[heading]\nalgorithms = spincal, magnetic, rotvec, heuristic, madgwick, mahony, "
+         "spincal3d, fused\n" +
+         extra;
+}
+
+int ClosureTable::best_count(const std::vector<std::string>& names) const {
+  return static_cast<int>(std::count_if(best.begin(), best.end(), [&](const std::string& b) {
+    return std::find(names.begin(), names.end(), b) != names.end();
+  }));
+}
+
+ClosureTable closure_table(const std::vector<RecordingRun>& runs) {
+  ClosureTable t;
+  for (const auto& r : runs)
+    for (const auto& [name, m] : r.metrics["algorithms"].items())
+      if (std::find(t.algorithms.begin(), t.algorithms.end(), name) == t.algorithms.end())
+        t.algorithms.push_back(name);
+  for (const auto& r : runs) {
+    t.runs.push_back(r.name);
+    std::vector<std::optional<double>> row;
+    std::string best;
+    double best_pct = 0.0;
+    const auto& algos = r.metrics["algorithms"];
+    for (const auto& a : t.algorithms) {
+      std::optional<double> v;
+      if (algos.contains(a) && algos[a]["closure_pct"].is_number())
+        v = algos[a]["closure_pct"].get<double>();
+      if (v && (best.empty() || *v < best_pct)) {
+        best = a;
+        best_pct = *v;
+      }
+      row.push_back(v);
+    }
+    t.closure_pct.push_back(row);
+    t.best.push_back(best);
+  }
+  return t;
+}
+
+std::string to_markdown(const ClosureTable& t) {
+  std::ostringstream o;
+  o << "| run |";
+  for (const auto& a : t.algorithms) o << ' ' << a << " |";
+  o << " best |\n|---|";
+  for (std::size_t i = 0; i < t.algorithms.size(); ++i) o << "---:|";
+  o << "---|\n" << std::fixed << std::setprecision(1);
+  for (std::size_t r = 0; r < t.runs.size(); ++r) {
+    o << "| " << t.runs[r] << " |";
+    for (std::size_t a = 0; a < t.algorithms.size(); ++a) {
+      const auto& v = t.closure_pct[r][a];
+      if (!v) {
+        o << " - |";
+      } else if (t.algorithms[a] == t.best[r]) {
+        o << " **" << *v << "** |";
+      } else {
+        o << ' ' << *v << " |";
+      }
+    }
+    o << ' ' << t.best[r] << " |\n";
   }
   return o.str();
 }

@@ -12,7 +12,7 @@ namespace spinpdr::study {
 /// A recording taken from its original format through `spinpdr import` and `spinpdr run`, in
 /// a scratch folder: the figures of that run.
 struct RecordingRun {
-  std::string name;        ///< the input's file name without extension
+  std::string name;                ///< the input's file name without extension
   nlohmann::ordered_json metrics;  ///< the run's metrics.json
 };
 
@@ -29,5 +29,24 @@ std::vector<std::string> files_in(const std::string& dir, const std::string& suf
 /// A Markdown table of detected against true step counts, one row per run, with the error in
 /// steps and percent ("-" where the truth is unknown).
 std::string step_count_table(const std::vector<RecordingRun>& runs);
+
+/// The run INI body (after [input]) for the IPIN 2023 Track 3 phones held in front of the body
+/// (z up when flat, y forward) with every heading algorithm, the step threshold lowered to
+/// 10.3 m/s^2 (the paper's 11 misses many hand-held steps) and `extra` appended.
+std::string ipin_run_ini(const std::string& extra = "");
+
+/// closure_pct per run and algorithm (null where an algorithm could not run).
+struct ClosureTable {
+  std::vector<std::string> algorithms;  ///< in the runs' order
+  std::vector<std::string> runs;
+  std::vector<std::vector<std::optional<double>>> closure_pct;  ///< [run][algorithm]
+  /// The algorithm with the smallest closure per run (empty when none ran).
+  std::vector<std::string> best;
+  /// Runs on which one of `names` has the best closure of all.
+  int best_count(const std::vector<std::string>& names) const;
+};
+ClosureTable closure_table(const std::vector<RecordingRun>& runs);
+/// The table in Markdown, best per row in bold, with a last column naming it.
+std::string to_markdown(const ClosureTable& table);
 
 }  // namespace spinpdr::study

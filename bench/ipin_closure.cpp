@@ -1,0 +1,38 @@
+// ipin_closure [DATASETS_DIR]
+//
+// Every heading algorithm on the six IPIN 2023 Track 3 training trials (closed loops, phone
+// held in front of the body): imports each logfile, runs it with the same INI body
+// (study::ipin_run_ini) and prints closure % per trial and algorithm as a Markdown table, with
+// how many trials spincal3d or fused wins.
+#include <unistd.h>
+#include <filesystem>
+
+#include <iostream>
+
+#include "spinpdr/study/study.h"
+
+int main(int argc, char** argv) try {
+  namespace fs = std::filesystem;
+  const std::string data =
+      argc > 1 ? argv[1] : std::string(SPINPDR_SOURCE_DIR) + "/../shared/datasets";
+  if (!fs::is_directory(data + "/ipin2023-t3")) {
+    std::cerr << "ipin_closure: " << data << "/ipin2023-t3: no such folder (the shared trials)\n";
+    return 1;
+  }
+  const auto work =
+      fs::temp_directory_path() / ("spinpdr-ipin-closure-" + std::to_string(::getpid()));
+  std::vector<spinpdr::study::RecordingRun> runs;
+  for (const auto& f : spinpdr::study::files_in(data + "/ipin2023-t3", ".txt"))
+    runs.push_back(spinpdr::study::import_and_run(spinpdr::io::ImportFormat::kIpin, f,
+                                                  spinpdr::study::ipin_run_ini(), work.string()));
+  const auto table = spinpdr::study::closure_table(runs);
+  std::cout << "IPIN 2023 Track 3 training trials: closure % of the distance walked\n\n"
+            << spinpdr::study::to_markdown(table) << "\nspincal3d or fused best on "
+            << table.best_count({"spincal3d", "fused"}) << " of " << table.runs.size()
+            << " trials\n";
+  fs::remove_all(work);
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "ipin_closure: " << e.what() << "\n";
+  return 1;
+}
