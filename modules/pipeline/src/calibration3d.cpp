@@ -187,6 +187,9 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
     if (f.reference && fit) f.reference->norm_uT = fit->radius_uT;
   }
   f.report = fit_report(f, fit ? &*fit : nullptr);
+  f.report["motion_window_s"] =
+      walk.motion_s ? nlohmann::ordered_json({walk.motion_s->first, walk.motion_s->second})
+                    : nlohmann::ordered_json(nullptr);
   return f;
 }
 

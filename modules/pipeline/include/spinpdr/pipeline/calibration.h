@@ -39,7 +39,7 @@ struct SpinCalibration {
 SpinCalibration calibrate_spin(const SpinData& data, double t0_s, const config::Ini& ini);
 
 /// What the first pass keeps for the 3-D calibration (body frame, samples with gyroscope,
-/// accelerometer and magnetometer, within kSpinSearch_s; about 24 MB at 100 Hz).
+/// accelerometer and magnetometer, within kSpinSearch_s; about 2.4 MB at 100 Hz).
 struct MotionData {
   std::vector<double> t_s;
   std::vector<Eigen::Vector3d> gyr_radps, acc_mps2, mag_uT;
