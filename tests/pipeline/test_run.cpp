@@ -101,6 +101,51 @@ TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
   EXPECT_EQ(m["steps"]["detected"], 28);  // all 28 steps are in the walk
 }
 
+TEST(Run, FlatSpinThenWalkGivesSpincal3dTheSpinsEllipseAndStartsTheWalkAfterIt) {
+  // A level sensor (x up, z forward, as the paper's chest mount) spins 4 turns in 16 s, stands
+  // 4 s, then walks east for 30 s with 1.8 steps/s. A flat spin is no ellipsoid: spincal3d
+  // takes the spin's ellipse with the up axis passed through, and heads east like spincal.
+  test::TempDir dir;
+  {
+    io::RawlogWriter w(dir.file("spin.rawlog"));
+    const double field_h_uT = 20.0, field_up_uT = -35.0;  // north and down
+    const Eigen::Vector2d hard_iron_uT(8.0, -5.0);        // forward, left
+    for (int i = 0; i < 5000; ++i) {
+      const double t = i * 0.01;
+      const double rate = t < 16.0 ? 2.0 * M_PI * 4.0 / 16.0 : 0.0;
+      const double psi = t < 16.0 ? rate * t : 0.0;  // 4 turns end facing east again
+      io::ImuSample s;
+      s.t_s = 1000.0 + t;
+      s.has_acc = s.has_gyr = s.has_mag = true;
+      const double bounce = t >= 20.0 ? 3.0 * std::sin(2.0 * M_PI * 1.8 * (t - 20.0)) : 0.0;
+      // Sensor axes: x up, z forward; body left = up x forward = sensor -y.
+      s.acc_mps2 = {9.81 + bounce, 0.0, 0.0};
+      s.gyr_radps = {rate, 0.0, 0.0};
+      const double m_forward = field_h_uT * std::sin(psi), m_left = field_h_uT * std::cos(psi);
+      s.mag_uT = {field_up_uT, -(m_left + hard_iron_uT.y()), m_forward + hard_iron_uT.x()};
+      w.write(s);
+    }
+    w.commit();
+  }
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = spin.rawlog\n[sensor]\nup_axis = +x\n"
+                              "forward_axis = +z\n[heading]\nalgorithms = spincal, spincal3d\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["calibration_3d"]["source"], "spin_2d");
+  EXPECT_EQ(m["walk_start_source"], "walking_bout");
+  const double walk_s = m["walk_start_s"].get<double>() - m["t0_s"].get<double>();
+  EXPECT_GT(walk_s, 19.0);
+  EXPECT_LT(walk_s, 21.0);
+  for (const char* a : {"spincal", "spincal3d"}) {
+    ASSERT_EQ(m["algorithms"][a]["status"], "ok") << a;
+    const auto track = io::read_track(
+        (std::filesystem::path(out.out_dir) / ("track_" + std::string(a) + ".txt")).string());
+    // Due east: the ellipse fit removes the hard iron exactly on noise-free data.
+    EXPECT_NEAR(std::atan2(track.back().pose.y(), track.back().pose.x()), 0.0, 0.01) << a;
+  }
+}
+
 TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
   test::TempDir dir;
   {
