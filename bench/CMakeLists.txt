@@ -10,3 +10,8 @@ spinpdr_warnings(step_counts)
 add_executable(sim_study sim_study.cpp)
 target_link_libraries(sim_study PRIVATE spinpdr::study)
 spinpdr_warnings(sim_study)
+
+add_executable(ipin_closure ipin_closure.cpp)
+target_link_libraries(ipin_closure PRIVATE spinpdr::study)
+target_compile_definitions(ipin_closure PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(ipin_closure)

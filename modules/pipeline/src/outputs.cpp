@@ -27,14 +27,15 @@ io::Track truth_from(const io::Track& truth, double t_s) {
 
 }  // namespace
 
-RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCalibration& spin,
+RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
                      double rate_hz)
     : config_(config),
       out_dir_(std::move(out_dir)),
-      spin_(spin),
-      detector_(config.step_detection, rate_hz) {
+      calibrations_(calibrations),
+      detector_(config.step_detection, rate_hz),
+      walk_start_s_(calibrations.walk.walk_start_s) {
   for (const auto& name : config.heading.algorithms) {
-    auto built = make_estimator(name, config, spin);
+    auto built = make_estimator(name, config, calibrations);
     Algorithm a;
     a.name = name;
     a.estimator = std::move(built.estimator);
@@ -55,7 +56,7 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const SpinCal
 }
 
 void RunWriter::add(const pdr::BodySample& s) {
-  if (samples_++ == 0) walk_start_s_ = s.t_s + (spin_.end_s > 0.0 ? spin_.end_s : 0.0);
+  ++samples_;
   std::optional<pdr::StepEvent> step;
   if (s.has_acc) {
     ++acc_samples_;
@@ -267,11 +268,13 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
       {"samples", samples_},
       {"t0_s", t0_s},
       {"walk_start_s", walk_start_s_},
+      {"walk_start_source", calibrations_.walk.walk_start_source},
       {"ground_truth", path_or_null(config_.input.ground_truth)},
       {"waypoints", path_or_null(config_.input.waypoints)},
       {"walked_distance_m", ref.length_m > 0.0 ? nlohmann::ordered_json(ref.length_m) : nullptr},
       {"walked_distance_source", path_or_null(ref.length_source)},
-      {"calibration", spin_.report},
+      {"calibration", calibrations_.spin.report},
+      {"calibration_3d", calibrations_.field.report},
       {"steps", steps_metrics()},
       {"algorithms", algos},
       {"warnings", warnings}};
