@@ -146,7 +146,7 @@ void FusedHeading::update(const BodySample& s) {
 void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   State& st = state_;
   const Eigen::Vector3d h = calibration_.apply(s.mag_uT);
-  const auto psi = tilt_compensated_heading_rad(h, up, declination_rad_);
+  const auto psi = calibrated_heading_rad(calibration_, h, up, declination_rad_);
   const double dt = st.last_mag_t_s > 0.0 ? s.t_s - st.last_mag_t_s : 0.0;
   st.last_mag_t_s = s.t_s;
   st.last_used = false;

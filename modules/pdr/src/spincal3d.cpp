@@ -76,13 +76,20 @@ TiltCompensatedHeading::TiltCompensatedHeading(const Spincal3dParams& params,
       declination_rad_(declination_rad),
       state_{GravityFilter(params.gravity_tau_s), std::nullopt} {}
 
+std::optional<double> calibrated_heading_rad(const FieldCalibration& calibration,
+                                             const Eigen::Vector3d& h, const Eigen::Vector3d& up,
+                                             double declination_rad) {
+  if (calibration.horizontal_only) return heading_from_field_rad(h.x(), h.y(), declination_rad);
+  return tilt_compensated_heading_rad(h, up, declination_rad);
+}
+
 void TiltCompensatedHeading::update(const BodySample& s) {
   State& st = state_;
   if (s.has_acc) st.gravity.update(s.t_s, s.acc_mps2);
   const auto up = st.gravity.up();
   if (!s.has_mag || !up) return;
   if (const auto psi =
-          tilt_compensated_heading_rad(calibration_.apply(s.mag_uT), *up, declination_rad_))
+          calibrated_heading_rad(calibration_, calibration_.apply(s.mag_uT), *up, declination_rad_))
     st.heading_rad = psi;
 }
 

@@ -2,9 +2,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <Eigen/Geometry>
-
-#include "spinpdr/magcal/ellipse_fit.h"
 #include "spinpdr/magcal/ellipsoid_fit.h"
 #include "spinpdr/magcal/motion_window.h"
 #include "spinpdr/magcal/spin_detection.h"
@@ -21,8 +18,6 @@ constexpr double kStaticRate_radps = 0.5;
 constexpr double kStaticAcc_mps2 = 0.5;
 // The dip reference may also use the start of the walk, where the phone is held as it will be.
 constexpr double kDipIntoWalk_s = 10.0;
-// Where a flat spin's level comes from: this long before it, else after it.
-constexpr double kStillAround_s = 3.0;
 
 std::size_t index_at(const std::vector<double>& t, double time_s) {
   return std::lower_bound(t.begin(), t.end(), time_s - 1e-9) - t.begin();
@@ -39,43 +34,17 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
-// A flat spin cannot fit an ellipsoid. Fit its ellipse in the levelled frame instead: the
-// sensor leans (a chest mount by some 8 deg), and in the body frame the vertical field's
-// projection on the tilted axes lands in the ellipse's centre, which tilt compensation would
-// then count twice. Levelled, body-fixed hard iron still shows as a constant and the
-// horizontal field turns on a circle; the up axis is passed through. Gravity comes from the
-// still samples just before (or after) the spin, not from the spin itself, where a chest
-// sensor's lever arm adds a centripetal 1-2 m/s^2 that would tilt the level by ~10 deg.
-// W = R^T diag(M, 1) R, c = R^T [c2; 0], with R the levelling rotation.
-std::optional<pdr::FieldCalibration> levelled_spin_2d(const SpinCalibration& spin,
-                                                      const MotionData& d, double t0_s) {
-  const std::size_t first = index_at(d.t_s, t0_s + spin.start_s);
-  const std::size_t end = index_at(d.t_s, t0_s + spin.end_s + 1e-6);
-  if (end <= first + 6) return std::nullopt;
-  Eigen::Vector3d acc = Eigen::Vector3d::Zero();
-  for (const auto& [from_s, to_s] : {std::pair{spin.start_s - kStillAround_s, spin.start_s},
-                                     std::pair{spin.end_s, spin.end_s + kStillAround_s}}) {
-    for (std::size_t i = index_at(d.t_s, t0_s + from_s); i < d.t_s.size() && d.t_s[i] < t0_s + to_s;
-         ++i)
-      if (d.gyr_radps[i].norm() < kStaticRate_radps &&
-          std::abs(d.acc_mps2[i].norm() - kGravity_mps2) < kStaticAcc_mps2)
-        acc += d.acc_mps2[i];
-    if (acc.norm() > 1e-9) break;
-  }
-  if (acc.norm() < 1e-9) return std::nullopt;
-  const Eigen::Matrix3d r =
-      Eigen::Quaterniond::FromTwoVectors(acc.normalized(), Eigen::Vector3d::UnitZ())
-          .toRotationMatrix();
-  std::vector<Eigen::Vector2d> points;
-  for (std::size_t i = first; i < end; ++i) points.push_back((r * d.mag_uT[i]).head<2>());
-  const auto fit = magcal::fit_ellipse(points);
-  if (!fit.ok()) return std::nullopt;
-  Eigen::Matrix3d diag = Eigen::Matrix3d::Identity();
-  diag.topLeftCorner<2, 2>() = fit.fit->soft_iron;
+// A flat spin cannot fit an ellipsoid: its ellipse calibrates the two horizontal body axes,
+// and the heading then comes from them as in the paper (FieldCalibration::horizontal_only).
+// Tilt compensation would need the vertical axis: with a chest sensor's constant lean the
+// vertical field's projection sits in the ellipse's centre, and compensating it again from a
+// walking gravity estimate costs more than it gains (1 % closure against 0.3 % on the
+// simulated paper loop). The up axis is passed through, for the disturbance gate's norm.
+pdr::FieldCalibration from_spin_2d(const SpinCalibration& spin) {
   pdr::FieldCalibration c;
-  c.soft_iron = r.transpose() * diag * r;
-  c.centre_uT =
-      r.transpose() * Eigen::Vector3d(fit.fit->center_uT.x(), fit.fit->center_uT.y(), 0.0);
+  c.soft_iron.topLeftCorner<2, 2>() = spin.horizontal.matrix;
+  c.centre_uT.head<2>() = spin.horizontal.centre_uT;
+  c.horizontal_only = true;
   return c;
 }
 
@@ -210,13 +179,8 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
       f.source = "spin_2d";
       f.start_s = spin.start_s;
       f.end_s = spin.end_s;
-      const auto levelled = levelled_spin_2d(spin, d, t0_s);
-      f.fitted = levelled.has_value();
-      if (levelled) {
-        f.calibration = *levelled;
-      } else {
-        f.error = "spin window: the levelled ellipse fit failed";
-      }
+      f.fitted = true;
+      f.calibration = from_spin_2d(spin);
     } else {
       f.error = f.source + " window " + std::to_string(f.start_s) + "-" + std::to_string(f.end_s) +
                 " s: " + r.error;

@@ -12,6 +12,10 @@ namespace spinpdr::pdr {
 struct FieldCalibration {
   Eigen::Matrix3d soft_iron = Eigen::Matrix3d::Identity();  ///< W [-]
   Eigen::Vector3d centre_uT = Eigen::Vector3d::Zero();      ///< c, the hard-iron offset [uT]
+  /// Only the two horizontal body axes are calibrated (a flat spin): the heading then comes
+  /// from them as in the paper (heading_from_field_rad), without tilt compensation, which
+  /// would need the vertical axis too. A constant lean is absorbed in the centre.
+  bool horizontal_only = false;
   Eigen::Vector3d apply(const Eigen::Vector3d& raw_uT) const {
     return soft_iron * (raw_uT - centre_uT);
   }
@@ -55,6 +59,12 @@ class GravityFilter {
 std::optional<double> tilt_compensated_heading_rad(const Eigen::Vector3d& field_uT,
                                                    const Eigen::Vector3d& up,
                                                    double declination_rad);
+
+/// The heading a calibration supports: tilt-compensated, or for a horizontal-only one the
+/// paper's formula on the calibrated forward and left components.
+std::optional<double> calibrated_heading_rad(const FieldCalibration& calibration,
+                                             const Eigen::Vector3d& calibrated_uT,
+                                             const Eigen::Vector3d& up, double declination_rad);
 
 /// The field's dip: its angle below the plane perpendicular to `up` [rad], positive when it
 /// points downwards (the northern hemisphere). 0 for a zero field.
