@@ -15,3 +15,8 @@ add_executable(ipin_closure ipin_closure.cpp)
 target_link_libraries(ipin_closure PRIVATE spinpdr::study)
 target_compile_definitions(ipin_closure PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(ipin_closure)
+
+add_executable(ipin_loo ipin_loo.cpp)
+target_link_libraries(ipin_loo PRIVATE spinpdr::study)
+target_compile_definitions(ipin_loo PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(ipin_loo)

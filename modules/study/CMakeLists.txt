@@ -2,6 +2,7 @@
 # the tests that hold those figures to their goals.
 spinpdr_add_module(study
   SOURCES
+    src/loo.cpp
     src/sim_study.cpp
     src/study.cpp
   PUBLIC_DEPS

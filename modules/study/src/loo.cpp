@@ -1,0 +1,100 @@
+#include "spinpdr/study/loo.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/pipeline/run.h"
+#include "spinpdr/pipeline/step_fit.h"
+
+namespace spinpdr::study {
+namespace {
+
+// Runs `body` on the imported `name`, with one key overridden as --set would.
+pipeline::RunOutcome run_text(const std::string& dir, const std::string& name,
+                              const std::string& body, const std::string& section,
+                              const std::string& key, const std::string& value) {
+  const std::string path = dir + "/" + name + ".ini";
+  io::write_file_atomically(path, "[input]\nrawlog = " + name + ".rawlog\n" + body);
+  auto ini = config::Ini::load(path);
+  ini.set(section, key, value, "leave-one-out");
+  return pipeline::run(pipeline::RunConfig::load(ini), dir + "/out");
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+LeaveOneOut ipin_leave_one_out(const std::vector<std::string>& trials,
+                               const std::string& run_ini_body, const std::string& work_dir) {
+  namespace fs = std::filesystem;
+  fs::create_directories(work_dir);
+  std::vector<std::string> names;
+  std::vector<pipeline::StepFit> fits;
+  for (const auto& t : trials) {
+    names.push_back(fs::path(t).stem().string());
+    io::run_import(io::ImportFormat::kIpin, t, work_dir + "/" + names.back() + ".rawlog", {});
+    // Steps only: every other section applies.
+    const auto steps = run_text(work_dir, names.back(), run_ini_body, "heading", "algorithms", "");
+    std::string why;
+    const auto fit = pipeline::fit_step_length(steps, why);
+    if (!fit) throw std::runtime_error(why);
+    fits.push_back(*fit);
+  }
+  LeaveOneOut loo;
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    std::vector<pipeline::StepFit> others;
+    for (std::size_t j = 0; j < fits.size(); ++j)
+      if (j != i) others.push_back(fits[j]);
+    const double k = pipeline::pool(others).k;
+    loo.k.push_back(k);
+    loo.own_k.push_back(fits[i].k);
+    std::ostringstream value;
+    value << std::setprecision(6) << k;
+    loo.runs.push_back(
+        {names[i],
+         run_text(work_dir, names[i], run_ini_body, "step_length", "k", value.str()).metrics});
+  }
+  return loo;
+}
+
+std::string leave_one_out_table(const LeaveOneOut& loo) {
+  std::ostringstream o;
+  o << "| algorithm | median closure % | median waypoint p75 m | median aligned p75 m |\n"
+       "|---|---:|---:|---:|\n";
+  if (loo.runs.empty()) return o.str();
+  auto fixed = [](double v) {
+    std::ostringstream s;
+    if (std::isnan(v)) return std::string("-");
+    s << std::fixed << std::setprecision(2) << v;
+    return s.str();
+  };
+  for (const auto& [name, unused] : loo.runs.front().metrics["algorithms"].items()) {
+    (void)unused;
+    std::vector<double> closure, p75, aligned;
+    for (const auto& r : loo.runs) {
+      const auto& a = r.metrics["algorithms"][name];
+      if (a["closure_pct"].is_number()) closure.push_back(a["closure_pct"]);
+      if (a["waypoint_p75_m"].is_number()) p75.push_back(a["waypoint_p75_m"]);
+      if (a["waypoint_aligned_p75_m"].is_number()) aligned.push_back(a["waypoint_aligned_p75_m"]);
+    }
+    o << "| " << name << " | " << fixed(median(closure)) << " | " << fixed(median(p75)) << " | "
+      << fixed(median(aligned)) << " |\n";
+  }
+  o << "\n| recording | k (others) | k (own) |\n|---|---:|---:|\n";
+  for (std::size_t i = 0; i < loo.runs.size(); ++i)
+    o << "| " << loo.runs[i].name << " | " << std::fixed << std::setprecision(4) << loo.k[i]
+      << " | " << loo.own_k[i] << " |\n";
+  return o.str();
+}
+
+}  // namespace spinpdr::study
