@@ -13,16 +13,6 @@
 namespace spinpdr::io {
 namespace {
 
-std::string run(const std::string& cmd, int& status) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  if (!p) return out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  status = pclose(p.release());
-  return out;
-}
-
 TEST(RawlogEditInterop, ListsEveryImuObservationSpinpdrWrote) {
   if (std::system("command -v rawlog-edit >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "rawlog-edit not found on PATH (Debian package mrpt-apps): interop not checked";
@@ -36,9 +26,10 @@ TEST(RawlogEditInterop, ListsEveryImuObservationSpinpdrWrote) {
   }
   // rawlog-edit 2.5.8 writes the list to a text file named after the input.
   int status = -1;
-  const auto out = run("cd '" + dir.path().string() + "' && rawlog-edit -q --list-timestamps -i '" +
-                           path + "' --text-file-output list.txt 2>&1",
-                       status);
+  const auto out = test::run_command("cd '" + dir.path().string() +
+                                         "' && rawlog-edit -q --list-timestamps -i '" + path +
+                                         "' --text-file-output list.txt 2>&1",
+                                     status);
   ASSERT_EQ(status, 0) << out;
   std::istringstream list(test::read_bytes(dir.file("list.txt")));
   std::string line;

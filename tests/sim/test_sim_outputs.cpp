@@ -99,22 +99,13 @@ TEST(SimOutputs, JitterAndDropsAreWhatTheScenarioAsks) {
   EXPECT_NEAR(std::sqrt(sum2 / kept), 0.002, 0.0002);
 }
 
-std::string run_command(const std::string& cmd, int& status) {
-  std::string out;
-  std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);
-  if (!p) return out;
-  std::array<char, 4096> buf{};
-  while (std::fgets(buf.data(), buf.size(), p.get())) out += buf.data();
-  status = pclose(p.release());
-  return out;
-}
-
 TEST(SimOutputs, RawlogEditInfoCountsEveryImuObservation) {
   if (std::system("command -v rawlog-edit >/dev/null 2>&1") != 0)
     GTEST_SKIP() << "rawlog-edit not found on PATH (Debian package mrpt-apps): not checked";
   const auto& run = test::simulated("indoor_disturbed");
   int status = -1;
-  const auto out = run_command("rawlog-edit --info -i '" + run.files.rawlog + "' 2>&1", status);
+  const auto out =
+      spinpdr::test::run_command("rawlog-edit --info -i '" + run.files.rawlog + "' 2>&1", status);
   ASSERT_EQ(status, 0) << out;
   std::smatch m;
   ASSERT_TRUE(std::regex_search(out, m, std::regex(R"(Overall number of objects\s*:\s*(\d+))")))

@@ -32,6 +32,9 @@ io::ImuSample as_stored(const io::ImuSample& s);
 void write_bytes(const std::string& path, const std::string& bytes);
 std::string read_bytes(const std::string& path);
 
+/// Runs a shell command and returns what it printed on stdout; `status` gets pclose's status.
+std::string run_command(const std::string& cmd, int& status);
+
 /// The directory that holds the shared recordings (../shared/datasets from the source tree),
 /// or empty when it is absent.
 std::string shared_datasets_dir();

@@ -7,10 +7,6 @@
 #include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pdr {
-namespace {
-constexpr double kDegToRad = M_PI / 180.0;
-}
-
 FusedParams FusedParams::load(const config::Ini& ini) {
   FusedParams p;
   config::Section s(ini, "fused");

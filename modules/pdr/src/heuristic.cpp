@@ -6,10 +6,6 @@
 
 namespace spinpdr::pdr {
 
-namespace {
-constexpr double kDegToRad = M_PI / 180.0;
-}
-
 HeuristicParams HeuristicParams::load(const config::Ini& ini) {
   HeuristicParams p;
   config::Section s(ini, "heuristic");

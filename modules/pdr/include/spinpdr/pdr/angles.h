@@ -3,6 +3,8 @@
 
 namespace spinpdr::pdr {
 
+constexpr double kDegToRad = M_PI / 180.0;
+
 /// The angle in (-pi, pi].
 double wrap_pi(double angle_rad);
 
