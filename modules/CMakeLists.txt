@@ -1,1 +1,8 @@
+add_subdirectory(config)
 add_subdirectory(io)
+add_subdirectory(magcal)
+add_subdirectory(pdr)
+add_subdirectory(eval)
+add_subdirectory(pipeline)
+add_subdirectory(sim)
+add_subdirectory(study)

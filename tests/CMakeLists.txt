@@ -13,11 +13,84 @@ add_executable(test_io
   io/test_rawlog_writer.cpp
   io/test_rawlog_info.cpp
   io/test_rawlog_edit_interop.cpp
-  io/test_demo_rawlog.cpp)
+  io/test_demo_rawlog.cpp
+  io/test_text_files.cpp)
 target_link_libraries(test_io PRIVATE spinpdr_test_support GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(test_io)
 gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)
 
-add_subdirectory(tools)
+add_executable(test_config config/test_ini.cpp)
+target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_config)
+gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)
+
+add_executable(test_pdr
+  pdr/test_biquad.cpp
+  pdr/test_gyro_heading.cpp
+  pdr/test_marg.cpp
+  pdr/test_heading.cpp
+  pdr/test_heuristic.cpp
+  pdr/test_mounting.cpp
+  pdr/test_step_detector.cpp
+  pdr/test_spincal3d.cpp
+  pdr/test_fused.cpp)
+target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_pdr)
+gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)
+
+add_executable(test_eval eval/test_metrics.cpp)
+target_link_libraries(test_eval PRIVATE spinpdr::eval spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_eval)
+gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
+
+add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp
+                             pipeline/test_sim_study.cpp pipeline/test_step_fit.cpp
+  pipeline/test_real_ipin.cpp)
+target_link_libraries(test_pipeline PRIVATE spinpdr::pipeline spinpdr::study spinpdr_test_support
+                                            GTest::gtest_main)
+target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_pipeline)
+gtest_discover_tests(test_pipeline DISCOVERY_TIMEOUT 60)
+
+add_executable(test_magcal
+  magcal/test_ellipse_fit.cpp
+  magcal/test_ellipsoid_fit.cpp
+  magcal/test_spin_detection.cpp
+  magcal/test_spin_calibration.cpp
+  magcal/test_motion_window.cpp)
+target_link_libraries(test_magcal PRIVATE spinpdr::magcal GTest::gtest_main)
+spinpdr_warnings(test_magcal)
+gtest_discover_tests(test_magcal DISCOVERY_TIMEOUT 60)
+
+add_executable(test_import
+  import/import_test_util.cpp
+  import/test_import_common.cpp
+  import/test_import_csv.cpp
+  import/test_import_xsens.cpp
+  import/test_import_oxford.cpp
+  import/test_import_ipin.cpp
+  import/test_import_run.cpp
+  import/test_import_shared.cpp)
+target_link_libraries(test_import PRIVATE spinpdr::io spinpdr::config spinpdr_test_support
+                                          GTest::gtest_main)
+target_compile_definitions(test_import PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_import)
+gtest_discover_tests(test_import DISCOVERY_TIMEOUT 60)
+
+add_executable(test_sim
+  sim/sim_test_util.cpp
+  sim/test_sim_math.cpp
+  sim/test_sim_path.cpp
+  sim/test_sim_physics.cpp
+  sim/test_sim_sensors.cpp
+  sim/test_sim_steps.cpp
+  sim/test_sim_outputs.cpp
+  sim/test_sim_floorplan.cpp
+  sim/test_sim_scenario.cpp)
+target_link_libraries(test_sim PRIVATE spinpdr::sim spinpdr_test_support GTest::gtest_main)
+target_compile_definitions(test_sim PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_sim)
+gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(cli)

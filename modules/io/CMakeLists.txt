@@ -5,12 +5,22 @@ spinpdr_add_module(io
     src/imu_reader.cpp
     src/rawlog_writer.cpp
     src/rawlog_info.cpp
+    src/text_files.cpp
+    src/import_common.cpp
+    src/import_csv.cpp
+    src/import_xsens.cpp
+    src/import_oxford.cpp
+    src/import_ipin.cpp
+    src/import.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
     mrpt::obs
     mrpt::serialization
     mrpt::io
+    mrpt::poses
     nlohmann_json::nlohmann_json
+    spinpdr::config
   PRIVATE_DEPS
+    GeographicLib::GeographicLib
     mrpt::system
     ZLIB::ZLIB)

@@ -19,3 +19,86 @@ spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PR
 spinpdr_cli_test(info_demo 0 "CObservationIMU +XSENS +1821 .*IMU fields of 'XSENS': acc 1821 gyr 1821 mag 1821" info ${_demo})
 spinpdr_cli_test(info_keeps_going 1 "no such file.*CObservationIMU" info /no/such/walk.rawlog ${_demo})
 spinpdr_cli_test(info_json 0 "\"imu_observations\": 1821" info --json ${_demo})
+
+# spinpdr import: exit codes, messages naming files and lines, and the summary it prints.
+set(_data ${PROJECT_SOURCE_DIR}/tests/data)
+set(_out ${CMAKE_CURRENT_BINARY_DIR}/import)
+file(MAKE_DIRECTORY ${_out})
+# A copy to try to overwrite (never the committed excerpt), and inputs that are bad on purpose.
+configure_file(${_data}/xsens_k_calibration_test1_head.txt ${_out}/xsens_copy.txt COPYONLY)
+file(WRITE ${_out}/bad_unit.ini "[csv]\ntime_column = t\nacc_columns = a, b, c\nacc_unit = mps\n")
+file(WRITE ${_out}/unknown_section.ini "[xsens]\nmag_scale_uT = 50\n[cvs]\n")
+file(WRITE ${_out}/posi_only.txt "POSI;61.4235;1;49.461316433032;11.110964442580;0;100\n")
+file(WRITE ${_out}/oxford_bad.csv
+     "1000000000,0,0,9.8,0,0,0\n1010000000,0,x,9.8,0,1,0\n1020000000,0,0,9.8,0,1,0\n")
+set(_xsens ${_data}/xsens_k_calibration_test1_head.txt)
+set(_fusion_ini ${PROJECT_SOURCE_DIR}/config_ini/import/fusion_ahrs_csv.ini)
+spinpdr_cli_test(import_help 0 "Usage: spinpdr import .*FORMAT.*Formats:.*oxford" import --help)
+spinpdr_cli_test(import_unknown_format 2
+                 "unknown format 'fly' \\(csv, ipin, xsens or oxford\\).*Usage: spinpdr import"
+                 import fly ${_xsens} -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_missing_output 2 "--output is required.*Usage: spinpdr import"
+                 import xsens ${_xsens})
+spinpdr_cli_test(import_bad_gzip_level 2 "--gzip-level: Value 12 not in range"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --gzip-level 12)
+spinpdr_cli_test(import_missing_input 1 "spinpdr import: error: /no/such/walk.txt: no such file"
+                 import xsens /no/such/walk.txt -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_missing_config 1 "error: /no/such/import.ini: no such file"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --config /no/such/import.ini)
+spinpdr_cli_test(import_csv_needs_config 1 "error: the csv importer needs --config FILE"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_bad_unit 1 "bad_unit.ini:4: \\[csv\\] acc_unit: 'mps' is not one of m/s\\^2, g"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/never.rawlog
+                 --config ${_out}/bad_unit.ini)
+spinpdr_cli_test(import_unknown_section 1 "unknown_section.ini:3: unknown section \\[cvs\\]"
+                 import xsens ${_xsens} -o ${_out}/never.rawlog --config ${_out}/unknown_section.ini)
+spinpdr_cli_test(import_over_input 1 "xsens_copy.txt: is the input file: refusing to overwrite it"
+                 import xsens ${_out}/xsens_copy.txt -o ${_out}/xsens_copy.txt)
+spinpdr_cli_test(import_no_inertial 1 "posi_only.txt: no inertial records \\(ACCE, GYRO, MAGN\\) in 1 line"
+                 import ipin ${_out}/posi_only.txt -o ${_out}/never.rawlog)
+spinpdr_cli_test(import_malformed_warns 0
+                 "warning: [^ ]*oxford_bad.csv:2: 1 malformed line skipped \\(first: not a number.*2 IMU samples"
+                 import oxford ${_out}/oxford_bad.csv -o ${_out}/oxford_bad.rawlog)
+spinpdr_cli_test(import_xsens 0 "200 IMU samples labelled 'XSENS' \\(acc 200, gyr 200, mag 200\\).* at 100.00 Hz"
+                 import xsens ${_xsens} -o ${_out}/xsens.rawlog)
+spinpdr_cli_test(import_ipin 0 "2 waypoints -> [^ ]*/ipin_waypoints.txt.*skipped records: AHRS 43 "
+                 import ipin ${_data}/ipin_a5_trial01_excerpt.txt -o ${_out}/ipin.rawlog)
+spinpdr_cli_test(import_oxford 0 "300 IMU samples.*5 true steps -> [^ ]*/oxford_steps.txt"
+                 import oxford ${_data}/oxford_hand_excerpt.csv -o ${_out}/oxford.rawlog)
+spinpdr_cli_test(import_csv_fusion 0 "200 IMU samples labelled 'FUSION'.*units: time s, acc g, gyr deg/s, mag uT"
+                 import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/fusion.rawlog --config ${_fusion_ini})
+
+# spinpdr run
+set(_run ${CMAKE_CURRENT_BINARY_DIR}/run)
+file(MAKE_DIRECTORY ${_run})
+file(WRITE ${_run}/typo.ini "[input]\nrawlog = ${_demo}\n[step_detection]\nlowpas_hz = 5\n")
+file(WRITE ${_run}/bad_number.ini "[input]\nrawlog = ${_demo}\n[step_length]\nk = 0.05x\n")
+file(WRITE ${_run}/missing_rawlog.ini "[input]\nrawlog = nowhere.rawlog\n")
+file(WRITE ${_run}/xsens.ini
+     "[input]\nrawlog = ${_demo}\n[sensor]\nup_axis = +x\nforward_axis = +z\n[step_length]\nk = 0.09\n")
+spinpdr_cli_test(run_help 0 "Usage: spinpdr run.*--out" run --help)
+spinpdr_cli_test(run_missing_ini 1 "error: /no/such/run.ini: no such file" run /no/such/run.ini)
+spinpdr_cli_test(run_unknown_key 1
+                 "typo.ini:4: unknown key 'lowpas_hz' in \\[step_detection\\] \\(did you mean 'lowpass_hz'\\?\\)"
+                 run ${_run}/typo.ini --out ${_run}/out)
+spinpdr_cli_test(run_malformed_number 1 "bad_number.ini:4: \\[step_length\\] k: '0.05x' is not a number"
+                 run ${_run}/bad_number.ini --out ${_run}/out)
+spinpdr_cli_test(run_missing_rawlog 1 "error: [^ ]*/run/nowhere.rawlog: no such file"
+                 run ${_run}/missing_rawlog.ini --out ${_run}/out)
+spinpdr_cli_test(run_real_walk 0
+                 "warning: .*spincal cannot run: no spin found.*28 steps.*spincal .* error.*magnetic .* ok"
+                 run ${_run}/xsens.ini --out ${_run}/out)
+
+set(_paper ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini)
+spinpdr_cli_test(sim_help 0 "Usage: spinpdr sim.*--out.*--seed.*--set" sim --help)
+spinpdr_cli_test(sim_no_out 2 "--out is required.*Usage: spinpdr sim" sim ${_paper})
+spinpdr_cli_test(sim_missing_scenario 1 "spinpdr sim: error: /no/such/walk.ini: no such file" sim /no/such/walk.ini --out ${CMAKE_CURRENT_BINARY_DIR}/never)
+spinpdr_cli_test(sim_unknown_key 1 "error: --set walker.stride_m=1: unknown key 'stride_m' in \\[walker\\]" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set walker.stride_m=1)
+spinpdr_cli_test(sim_bad_set 1 "error: --set spin: expected section.key=value" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set spin)
+spinpdr_cli_test(sim_unwritable 1 "error: /no/such/dir/walk.rawlog: cannot be written" sim ${_paper} --out /no/such/dir/walk)
+spinpdr_cli_test(sim_paper_seed 0 "[0-9]+ samples .* 215 steps over 150.0 m, 3 turns, seed 5.*wrote .*cli_paper_meta.json" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_paper --seed 5)
+spinpdr_cli_test(fit_steps_demo 0
+                 "paper_loop150 +215 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].*\\[step_length\\].*k = 0.09"
+                 fit-steps ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_run}/fit)
+spinpdr_cli_test(fit_steps_no_truth 1 "skipped: .*distance walked is unknown.*no run with a known"
+                 fit-steps ${_run}/xsens.ini --out ${_run}/fit)

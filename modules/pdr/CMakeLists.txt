@@ -1,0 +1,20 @@
+spinpdr_add_module(pdr
+  SOURCES
+    src/attitude.cpp
+    src/biquad.cpp
+    src/gyro_heading.cpp
+    src/marg.cpp
+    src/dead_reckoning.cpp
+    src/heading.cpp
+    src/heuristic.cpp
+    src/mounting.cpp
+    src/step_detector.cpp
+    src/step_length.cpp
+    src/spincal3d.cpp
+    src/fused.cpp
+    src/walk_start.cpp
+  PUBLIC_DEPS
+    spinpdr::io
+    spinpdr::config
+    mrpt::poses
+    Eigen3::Eigen)

@@ -1,0 +1,82 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/pdr/dead_reckoning.h"
+#include "spinpdr/pdr/heading.h"
+#include "spinpdr/pdr/step_detector.h"
+#include "spinpdr/pipeline/calibration.h"
+#include "spinpdr/pipeline/run_config.h"
+
+namespace spinpdr::pipeline {
+
+/// The second pass: feeds every sample to the step detector and to every algorithm, streams
+/// the heading files, builds the tracks, and at the end writes the tracks, steps.csv and
+/// metrics.json.
+class RunWriter {
+ public:
+  RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
+            double rate_hz);
+  void add(const pdr::BodySample& sample);
+  /// Writes every output and returns the metrics (also in metrics.json). Appends to
+  /// `warnings` a line for every algorithm that could not run and for a missing accelerometer.
+  nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
+  /// The walking steps detected so far.
+  std::vector<pdr::StepEvent> step_events() const;
+
+ private:
+  struct Algorithm {
+    std::string name;
+    std::unique_ptr<pdr::HeadingEstimator> estimator;
+    std::string error;
+    pdr::DeadReckoning dr;
+    std::unique_ptr<io::AtomicTextFile> heading_file;
+    std::unique_ptr<io::AtomicTextFile> attitude_file;  ///< MARG filters only
+    std::optional<double> psi_rad;                      ///< this sample's heading
+    // The paper's Table 2 (mean heading difference from the reference) and, with ground
+    // truth, the heading RMSE, both over the walking part.
+    double reference_diff_sum_rad = 0.0;
+    std::uint64_t reference_diff_n = 0;
+    double truth_sq_sum_rad2 = 0.0;
+    std::uint64_t truth_n = 0;
+  };
+  struct Step {
+    pdr::StepEvent event;
+    double length_m = 0.0;
+  };
+  /// What the tracks are judged against.
+  struct Reference {
+    const io::Track* truth = nullptr;  ///< ground truth from the start of walking
+    const std::vector<io::Waypoint>* waypoints = nullptr;
+    double length_m = 0.0;      ///< the distance walked, when known (else 0)
+    std::string length_source;  ///< "ground_truth" or "waypoints"
+  };
+  void on_step(const pdr::StepEvent& event);
+  Reference make_reference();
+  void write_steps_csv() const;
+  void align_relative_estimators();
+  void compare_headings(double t_s);
+  nlohmann::ordered_json algorithm_metrics(Algorithm& a, const Reference& ref);
+  nlohmann::ordered_json steps_metrics() const;
+
+  const RunConfig& config_;
+  std::string out_dir_;
+  const Calibrations& calibrations_;
+  pdr::StepDetector detector_;
+  std::vector<Algorithm> algorithms_;
+  std::vector<Step> steps_;
+  std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
+  double walk_start_s_ = 0.0;  ///< UNIX time, from the first pass
+  bool aligned_ = false;
+  std::optional<io::Track> truth_;          ///< the whole ground truth, when there is one
+  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking
+  std::optional<std::vector<io::Waypoint>> waypoints_;
+  int reference_ = -1;      ///< index of [heading] reference in algorithms_
+  std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
+};
+
+}  // namespace spinpdr::pipeline

@@ -1,0 +1,285 @@
+#include "spinpdr/pipeline/outputs.h"
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <sstream>
+
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/pdr/angles.h"
+#include "spinpdr/pdr/step_length.h"
+#include "spinpdr/pipeline/algorithms.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+nlohmann::ordered_json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+// The part of a ground-truth track from t_s on.
+io::Track truth_from(const io::Track& truth, double t_s) {
+  io::Track out;
+  for (const auto& p : truth)
+    if (p.t_s >= t_s) out.push_back(p);
+  return out;
+}
+
+}  // namespace
+
+RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
+                     double rate_hz)
+    : config_(config),
+      out_dir_(std::move(out_dir)),
+      calibrations_(calibrations),
+      detector_(config.step_detection, rate_hz),
+      walk_start_s_(calibrations.walk.walk_start_s) {
+  for (const auto& name : config.heading.algorithms) {
+    auto built = make_estimator(name, config, calibrations);
+    Algorithm a;
+    a.name = name;
+    a.estimator = std::move(built.estimator);
+    a.error = built.error;
+    if (a.estimator)
+      a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
+    if (a.heading_file) a.heading_file->stream() << "# t psi\n" << std::setprecision(15);
+    if (a.estimator && (name == "madgwick" || name == "mahony")) {
+      a.attitude_file =
+          std::make_unique<io::AtomicTextFile>(out_dir_ + "/attitude_" + name + ".txt");
+      a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)\n"
+                                << std::setprecision(17);
+    }
+    if (name == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
+    algorithms_.push_back(std::move(a));
+  }
+  if (!config.input.ground_truth.empty()) truth_ = io::read_track(config.input.ground_truth);
+}
+
+void RunWriter::add(const pdr::BodySample& s) {
+  ++samples_;
+  std::optional<pdr::StepEvent> step;
+  if (s.has_acc) {
+    ++acc_samples_;
+    step = detector_.update(s.t_s, s.acc_mps2.norm());
+  }
+  for (auto& a : algorithms_)
+    if (a.estimator) a.estimator->update(s);
+  const bool walking = s.t_s >= walk_start_s_;
+  if (walking && !aligned_) align_relative_estimators();
+  for (auto& a : algorithms_) a.psi_rad = a.estimator ? a.estimator->heading_rad() : std::nullopt;
+  if (walking) compare_headings(s.t_s);
+  for (auto& a : algorithms_) {
+    if (!a.estimator) continue;
+    if (a.attitude_file) {
+      if (const auto q = a.estimator->attitude())
+        a.attitude_file->stream() << s.t_s << ' ' << q->w() << ' ' << q->x() << ' ' << q->y() << ' '
+                                  << q->z() << '\n';
+    }
+    const auto& psi = a.psi_rad;
+    if (!psi) continue;
+    a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
+    if (!walking) continue;
+    if (!a.dr.started()) {
+      a.dr.start(s.t_s, *psi);
+    } else {
+      a.dr.add_heading(*psi);
+    }
+  }
+  if (step) on_step(*step);
+}
+
+void RunWriter::compare_headings(double t_s) {
+  // Plain values: GCC 12 warns falsely about a maybe-uninitialised std::optional here.
+  const bool have_ref =
+      reference_ >= 0 && algorithms_[static_cast<std::size_t>(reference_)].psi_rad.has_value();
+  const double ref = have_ref ? *algorithms_[static_cast<std::size_t>(reference_)].psi_rad : 0.0;
+  const auto truth = truth_ ? eval::interpolate(*truth_, t_s) : std::nullopt;
+  for (auto& a : algorithms_) {
+    if (!a.psi_rad) continue;
+    if (have_ref) {
+      a.reference_diff_sum_rad += pdr::wrap_pi(*a.psi_rad - ref);
+      ++a.reference_diff_n;
+    }
+    if (truth) {
+      const double e = pdr::wrap_pi(*a.psi_rad - truth->phi());
+      a.truth_sq_sum_rad2 += e * e;
+      ++a.truth_n;
+    }
+  }
+}
+
+void RunWriter::align_relative_estimators() {
+  // Gyro-only methods start in the magnetic frame, so that every track shares one frame: the
+  // calibrated heading where the spin fit succeeded, else the raw magnetic one.
+  aligned_ = true;
+  std::optional<double> reference;
+  for (const char* source : {"spincal", "magnetic"}) {
+    for (auto& a : algorithms_)
+      if (!reference && a.name == source && a.estimator) {
+        reference = a.estimator->heading_rad();
+        if (reference) aligned_to_ = source;
+      }
+  }
+  if (!reference) return;
+  for (auto& a : algorithms_)
+    if (a.estimator && a.estimator->relative()) a.estimator->align_heading(*reference);
+}
+
+void RunWriter::on_step(const pdr::StepEvent& e) {
+  if (e.t_s < walk_start_s_) {
+    ++spin_steps_;  // turning in place: no displacement
+    return;
+  }
+  const double length = pdr::step_length_m(config_.step_length, e);
+  steps_.push_back({e, length});
+  for (auto& a : algorithms_)
+    if (a.dr.started()) a.dr.step(e.t_s, length);
+}
+
+nlohmann::ordered_json RunWriter::steps_metrics() const {
+  nlohmann::ordered_json j = {{"detected", steps_.size()}, {"during_spin_ignored", spin_steps_}};
+  j["true"] = nullptr;
+  j["error"] = nullptr;
+  if (!config_.input.true_steps.empty()) {
+    std::size_t n = 0;
+    for (const auto& s : io::read_steps(config_.input.true_steps)) n += s.t_s >= walk_start_s_;
+    j["true"] = n;
+    j["error"] = static_cast<long long>(steps_.size()) - static_cast<long long>(n);
+  }
+  return j;
+}
+
+nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Reference& ref) {
+  nlohmann::ordered_json m = {{"status", "ok"},
+                              {"steps", steps_.size()},
+                              {"distance_m", nullptr},
+                              {"closure_error_m", nullptr},
+                              {"closure_pct", nullptr},
+                              {"distance_source", nullptr},
+                              {"ate_rmse_m", nullptr},
+                              {"final_error_m", nullptr},
+                              {"heading_vs_reference_rad", nullptr},
+                              {"heading_rmse_rad", nullptr}};
+  for (const char* k :
+       {"waypoint_mean_m", "waypoint_p75_m", "waypoint_max_m", "waypoint_aligned_mean_m",
+        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
+    m[k] = nullptr;
+  if (a.error.empty() && !a.dr.started())
+    a.error = "no heading estimate during the walk (no magnetometer samples?)";
+  if (!a.error.empty()) {
+    m["status"] = "error";
+    m["error"] = a.error;
+    return m;
+  }
+  const auto& track = a.dr.track();
+  io::write_track(out_dir_ + "/track_" + a.name + ".txt", track,
+                  "spinpdr " + a.name + " track of run " + config_.name);
+  io::write_track_tum(out_dir_ + "/track_" + a.name + ".tum", track);
+  a.heading_file->commit();
+  if (a.attitude_file) a.attitude_file->commit();
+  if (a.estimator->relative())
+    m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
+  const double closure = eval::closure_error_m(track);
+  const bool known = ref.length_m > 0.0;
+  const double distance = known ? ref.length_m : a.dr.distance_m();
+  m["distance_m"] = a.dr.distance_m();
+  m["closure_error_m"] = closure;
+  m["distance_source"] = known ? ref.length_source : "estimated";
+  m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
+  if (ref.truth) {
+    const auto e = eval::compare_to_ground_truth(track, *ref.truth);
+    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
+    m["final_error_m"] = or_null(e.final_error_m);
+  }
+  if (ref.waypoints) {
+    const auto w = eval::waypoint_errors(track, *ref.waypoints);
+    m["waypoint_mean_m"] = or_null(w.mean_m);
+    m["waypoint_p75_m"] = or_null(w.p75_m);
+    m["waypoint_max_m"] = or_null(w.max_m);
+    m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
+    m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
+    m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
+  }
+  m["heading_vs_reference_rad"] =
+      a.reference_diff_n > 0 ? nlohmann::ordered_json(a.reference_diff_sum_rad /
+                                                      static_cast<double>(a.reference_diff_n))
+                             : nullptr;
+  m["heading_rmse_rad"] =
+      a.truth_n > 0
+          ? nlohmann::ordered_json(std::sqrt(a.truth_sq_sum_rad2 / static_cast<double>(a.truth_n)))
+          : nullptr;
+  return m;
+}
+
+RunWriter::Reference RunWriter::make_reference() {
+  Reference ref;
+  if (truth_) {
+    walking_truth_ = truth_from(*truth_, walk_start_s_);
+    ref.truth = &*walking_truth_;
+    ref.length_m = eval::path_length_m(*walking_truth_);
+    ref.length_source = "ground_truth";
+  }
+  if (!config_.input.waypoints.empty()) {
+    waypoints_ = io::read_waypoints(config_.input.waypoints);
+    ref.waypoints = &*waypoints_;
+    if (!truth_) {
+      // The polyline through the surveyed points: a lower bound of the distance walked.
+      io::Track path;
+      for (const auto& w : *waypoints_) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
+      ref.length_m = eval::path_length_m(path);
+      ref.length_source = "waypoints";
+    }
+  }
+  return ref;
+}
+
+void RunWriter::write_steps_csv() const {
+  std::ostringstream csv;
+  csv << "t_s,length_m,peak_mps2,valley_mps2\n" << std::setprecision(15);
+  for (const auto& s : steps_)
+    csv << s.event.t_s << ',' << s.length_m << ',' << s.event.peak_mps2 << ','
+        << s.event.valley_mps2 << '\n';
+  io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
+}
+
+std::vector<pdr::StepEvent> RunWriter::step_events() const {
+  std::vector<pdr::StepEvent> v;
+  for (const auto& s : steps_) v.push_back(s.event);
+  return v;
+}
+
+nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+  const Reference ref = make_reference();
+  nlohmann::ordered_json algos = nlohmann::ordered_json::object();
+  for (auto& a : algorithms_) {
+    algos[a.name] = algorithm_metrics(a, ref);
+    if (!a.error.empty())
+      warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);
+  }
+  if (acc_samples_ == 0)
+    warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");
+  write_steps_csv();
+  const auto path_or_null = [](const std::string& p) {
+    return p.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(p);
+  };
+  nlohmann::ordered_json m = {
+      {"run", config_.name},
+      {"rawlog", config_.input.rawlog},
+      {"samples", samples_},
+      {"t0_s", t0_s},
+      {"walk_start_s", walk_start_s_},
+      {"walk_start_source", calibrations_.walk.walk_start_source},
+      {"ground_truth", path_or_null(config_.input.ground_truth)},
+      {"waypoints", path_or_null(config_.input.waypoints)},
+      {"walked_distance_m", ref.length_m > 0.0 ? nlohmann::ordered_json(ref.length_m) : nullptr},
+      {"walked_distance_source", path_or_null(ref.length_source)},
+      {"calibration", calibrations_.spin.report},
+      {"calibration_3d", calibrations_.field.report},
+      {"steps", steps_metrics()},
+      {"algorithms", algos},
+      {"warnings", warnings}};
+  io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
+  return m;
+}
+
+}  // namespace spinpdr::pipeline

@@ -1,0 +1,132 @@
+#include "spinpdr/pipeline/run.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <memory>
+
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/import.h"
+#include "spinpdr/io/imu_reader.h"
+#include "spinpdr/pdr/step_detector.h"
+#include "spinpdr/pipeline/calibration.h"
+#include "spinpdr/pipeline/outputs.h"
+#include "spinpdr/pipeline/sample_checks.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+// Everything the first pass learns: the clock, the rate, the calibrations, the walk start.
+struct FirstPass {
+  double t0_s = 0.0;
+  double rate_hz = 0.0;
+  std::uint64_t samples = 0;
+  Calibrations calibrations;
+};
+
+// The step detector over the first pass's accelerometer, for the walk start.
+std::vector<double> first_pass_steps(const RunConfig& cfg, double rate_hz,
+                                     const std::vector<std::pair<double, double>>& acc_norms) {
+  pdr::StepDetector detector(cfg.step_detection, rate_hz);
+  std::vector<double> steps;
+  for (const auto& [t, a] : acc_norms)
+    if (const auto e = detector.update(t, a)) steps.push_back(e->t_s);
+  return steps;
+}
+
+FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sensor) {
+  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
+  FirstPass fp;
+  SpinData data;
+  MotionData motion;
+  std::vector<std::pair<double, double>> acc_norms;
+  SampleChecks checks(cfg.input.rawlog);
+  io::ImuSample s;
+  std::vector<double> dts;
+  double last_t = 0.0;
+  while (reader.next(s)) {
+    if (!checks.accept(s)) continue;
+    if (fp.samples == 0) fp.t0_s = s.t_s;
+    if (fp.samples > 0 && dts.size() < 500) dts.push_back(s.t_s - last_t);
+    last_t = s.t_s;
+    ++fp.samples;
+    if (s.t_s - fp.t0_s > kSpinSearch_s) break;
+    const auto b = pdr::to_body(s, body_from_sensor);
+    if (b.has_acc) acc_norms.emplace_back(b.t_s, b.acc_mps2.norm());
+    if (!b.has_gyr || !b.has_mag) continue;
+    data.t_s.push_back(b.t_s);
+    data.yaw_rate_radps.push_back(b.gyr_radps.z());
+    data.mag_uT.emplace_back(b.mag_uT.x(), b.mag_uT.y());
+    if (!b.has_acc) continue;
+    motion.t_s.push_back(b.t_s);
+    motion.gyr_radps.push_back(b.gyr_radps);
+    motion.acc_mps2.push_back(b.acc_mps2);
+    motion.mag_uT.push_back(b.mag_uT);
+  }
+  if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_message());
+  if (dts.empty()) throw io::IoError(cfg.input.rawlog, "only one usable IMU sample");
+  std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
+  fp.rate_hz = 1.0 / dts[dts.size() / 2];
+  Calibrations& c = fp.calibrations;
+  c.spin = calibrate_spin(data, fp.t0_s, cfg.ini);
+  c.walk = find_walk_windows(motion, c.spin, first_pass_steps(cfg, fp.rate_hz, acc_norms), fp.t0_s,
+                             cfg.ini);
+  c.field = calibrate_field_3d(motion, c.spin, c.walk, fp.t0_s, cfg.ini);
+  return fp;
+}
+
+// Converts [input] source into `<out_dir>/<name>.rawlog` unless that file is newer than the
+// source and the import configuration: one INI goes from the recording to the report, and a
+// second run does not convert again.
+void import_source(RunConfig& cfg, const std::string& out_dir, std::vector<std::string>& notes) {
+  namespace fs = std::filesystem;
+  const std::string rawlog = (fs::path(out_dir) / (cfg.name + ".rawlog")).string();
+  std::error_code ec;
+  const auto cached = fs::last_write_time(rawlog, ec);
+  bool fresh = !ec && fs::last_write_time(cfg.input.source, ec) <= cached && !ec;
+  if (fresh && !cfg.input.import_config.empty())
+    fresh = fs::last_write_time(cfg.input.import_config, ec) <= cached && !ec;
+  if (!fresh) {
+    io::ImportOptions options;
+    if (!cfg.input.import_config.empty())
+      options = io::load_import_options(config::Ini::load(cfg.input.import_config));
+    const auto report = io::run_import(*io::parse_import_format(cfg.input.importer),
+                                       cfg.input.source, rawlog, options);
+    for (const auto& w : io::issue_warnings(report)) notes.push_back(w);
+    for (const auto& w : report.warnings) notes.push_back(cfg.input.source + ": " + w);
+  }
+  cfg.input.rawlog = rawlog;
+  cfg.input.find_side_files();
+}
+
+}  // namespace
+
+RunOutcome run(const RunConfig& config, const std::string& out_root) {
+  RunOutcome outcome;
+  outcome.out_dir = (std::filesystem::path(out_root) / config.name).string();
+  std::error_code ec;
+  std::filesystem::create_directories(outcome.out_dir, ec);
+  if (ec) throw io::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
+  RunConfig cfg = config;
+  if (!cfg.input.source.empty()) import_source(cfg, outcome.out_dir, outcome.warnings);
+
+  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  const FirstPass fp = first_pass(cfg, r);
+
+  RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
+  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
+  SampleChecks checks(cfg.input.rawlog);
+  io::ImuSample s;
+  while (reader.next(s)) {
+    if (checks.accept(s)) writer.add(pdr::to_body(s, r));
+  }
+  for (auto& w : checks.warnings()) outcome.warnings.push_back(w);
+  if (reader.damage()) outcome.warnings.push_back(*reader.damage());
+  outcome.metrics = writer.finish(fp.t0_s, outcome.warnings);
+  outcome.steps = writer.step_events();
+  return outcome;
+}
+
+}  // namespace spinpdr::pipeline

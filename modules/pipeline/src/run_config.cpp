@@ -1,0 +1,115 @@
+#include "spinpdr/pipeline/run_config.h"
+
+#include <algorithm>
+#include <filesystem>
+
+#include "spinpdr/config/section.h"
+#include "spinpdr/io/import.h"
+#include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/spincal3d.h"
+#include "spinpdr/pdr/walk_start.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+// `<stem><suffix>` beside the rawlog when it exists, else empty.
+std::string beside(const std::string& rawlog, const std::string& suffix) {
+  namespace fs = std::filesystem;
+  const fs::path p(rawlog);
+  const fs::path candidate = p.parent_path() / (p.stem().string() + suffix);
+  std::error_code ec;
+  return fs::is_regular_file(candidate, ec) ? candidate.string() : std::string();
+}
+
+}  // namespace
+
+InputParams InputParams::load(const config::Ini& ini) {
+  InputParams p;
+  config::Section s(ini, "input");
+  const bool has_rawlog = s.get_path("rawlog", p.rawlog);
+  const bool has_source = s.get_path("source", p.source);
+  s.get_choice("importer", p.importer, io::import_format_names());
+  s.get_path("import_config", p.import_config);
+  const std::string where = ini.section_origin("input") + ": [input] ";
+  if (has_rawlog == has_source)
+    throw config::ConfigError(where + (has_rawlog
+                                           ? "rawlog and source exclude each other"
+                                           : "rawlog (or source with importer) is required"));
+  if (has_source && p.importer.empty())
+    throw config::ConfigError(where + "source needs importer = " + [] {
+      std::string all;
+      for (const auto& n : io::import_format_names()) all += (all.empty() ? "" : "|") + n;
+      return all;
+    }());
+  if (!has_source && (!p.importer.empty() || !p.import_config.empty()))
+    throw config::ConfigError(where + "importer and import_config go with source");
+  s.get_path("ground_truth", p.ground_truth);
+  s.get_path("true_steps", p.true_steps);
+  s.get_path("waypoints", p.waypoints);
+  s.get("sensor_label", p.sensor_label);
+  s.finish();
+  if (has_rawlog) p.find_side_files();
+  return p;
+}
+
+void InputParams::find_side_files() {
+  if (ground_truth.empty()) ground_truth = beside(rawlog, "_gt.txt");
+  if (true_steps.empty()) true_steps = beside(rawlog, "_steps.txt");
+  if (waypoints.empty()) waypoints = beside(rawlog, "_waypoints.txt");
+}
+
+const std::vector<std::string>& known_algorithms() {
+  static const std::vector<std::string> names = {"spincal",  "magnetic", "rotvec",    "heuristic",
+                                                 "madgwick", "mahony",   "spincal3d", "fused"};
+  return names;
+}
+
+HeadingParams HeadingParams::load(const config::Ini& ini) {
+  HeadingParams p;
+  config::Section s(ini, "heading");
+  s.get_list("algorithms", p.algorithms);
+  s.get_choice("reference", p.reference, known_algorithms());
+  s.finish();
+  const auto* v = ini.find("heading", "algorithms");
+  for (std::size_t i = 0; i < p.algorithms.size(); ++i) {
+    const auto& a = p.algorithms[i];
+    const auto& known = known_algorithms();
+    if (std::find(known.begin(), known.end(), a) == known.end()) {
+      const auto near = config::nearest_name(a, known);
+      throw config::ConfigError(v->origin + ": [heading] algorithms: unknown algorithm '" + a +
+                                "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+    }
+    if (std::find(p.algorithms.begin(), p.algorithms.begin() + i, a) != p.algorithms.begin() + i)
+      throw config::ConfigError(v->origin + ": [heading] algorithms: '" + a + "' listed twice");
+  }
+  return p;
+}
+
+const std::vector<std::string>& known_sections() {
+  static const std::vector<std::string> names = {
+      "input",    "sensor", "step_detection", "step_length", "heading", "spin_calibration",
+      "madgwick", "mahony", "heuristic",      "spincal3d",   "fused",   "walk_start"};
+  return names;
+}
+
+RunConfig RunConfig::load(const config::Ini& ini) {
+  ini.check_sections(known_sections());
+  RunConfig c;
+  c.ini = ini;
+  c.input = InputParams::load(ini);
+  c.sensor = pdr::SensorParams::load(ini);
+  c.step_detection = pdr::StepDetectionParams::load(ini);
+  c.step_length = pdr::StepLengthParams::load(ini);
+  c.heading = HeadingParams::load(ini);
+  // Sections read only by the algorithms that run, and by the first pass, are checked here,
+  // so that a typo fails at load time whatever runs.
+  pdr::Spincal3dParams::load(ini);
+  pdr::FusedParams::load(ini);
+  pdr::WalkStartParams::load(ini);
+  c.name = std::filesystem::path(c.input.source.empty() ? c.input.rawlog : c.input.source)
+               .stem()
+               .string();
+  return c;
+}
+
+}  // namespace spinpdr::pipeline

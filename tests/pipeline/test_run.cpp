@@ -1,0 +1,216 @@
+// spinpdr run end to end on the committed real Xsens walk (no spin) and on bad input.
+#include "spinpdr/pipeline/run.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/import.h"
+#include "spinpdr/io/rawlog_writer.h"
+#include "spinpdr/io/text_files.h"
+#include "test_support.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+const std::string kXsens =
+    std::string(SPINPDR_SOURCE_DIR) + "/rawlogs/xsens_k_calibration_test1.rawlog";
+
+RunConfig config_for(const test::TempDir& dir, const std::string& body) {
+  test::write_bytes(dir.file("run.ini"), body);
+  return RunConfig::load(config::Ini::load(dir.file("run.ini")));
+}
+
+TEST(Run, RealXsensWalkWithoutSpinRunsMagneticAndReportsSpincal) {
+  test::TempDir dir;
+  const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
+                                       "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[heading]\nalgorithms = spincal, magnetic\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["run"], "xsens_k_calibration_test1");
+  EXPECT_EQ(m["samples"], 1821);
+  // A straight walk of 28 steps; the paper's detector finds them all on this chest recording.
+  EXPECT_EQ(m["steps"]["detected"], 28);
+  EXPECT_EQ(m["algorithms"]["spincal"]["status"], "error");
+  EXPECT_NE(m["algorithms"]["spincal"]["error"].get<std::string>().find("spin"), std::string::npos);
+  EXPECT_TRUE(m["algorithms"]["spincal"]["closure_pct"].is_null());
+  EXPECT_EQ(m["algorithms"]["magnetic"]["status"], "ok");
+  EXPECT_EQ(m["algorithms"]["magnetic"]["distance_source"], "estimated");
+  EXPECT_TRUE(m["algorithms"]["magnetic"]["ate_rmse_m"].is_null());  // no ground truth
+  bool warned = false;
+  for (const auto& w : out.warnings)
+    warned = warned || w.find("spincal cannot run") != std::string::npos;
+  EXPECT_TRUE(warned);
+
+  const auto run_dir = std::filesystem::path(out.out_dir);
+  for (const char* f : {"metrics.json", "steps.csv", "track_magnetic.txt", "track_magnetic.tum",
+                        "heading_magnetic.txt"})
+    EXPECT_TRUE(std::filesystem::exists(run_dir / f)) << f;
+  EXPECT_FALSE(std::filesystem::exists(run_dir / "track_spincal.txt"));
+  const auto track = io::read_track((run_dir / "track_magnetic.txt").string());
+  EXPECT_EQ(track.size(), 29u);  // the start pose and one per step
+  // The walk is straight: the track's end lies within 30 deg of its mean heading's line.
+  const double dx = track.back().pose.x(), dy = track.back().pose.y();
+  EXPECT_GT(std::hypot(dx, dy), 0.8 * m["algorithms"]["magnetic"]["distance_m"].get<double>());
+}
+
+TEST(Run, UnreadableRawlogAndBadConfigAreErrors) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("text.rawlog"), "not a rawlog\n");
+  const auto cfg = config_for(dir, "[input]\nrawlog = text.rawlog\n");
+  EXPECT_THROW(run(cfg, dir.file("out")), io::IoError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nalgorithms = spinkal\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[step_detektion]\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[sensor]\nup_axis = +x\n"), config::ConfigError);  // no rawlog
+}
+
+TEST(Run, Spincal3dAndFusedSectionsAreValidatedAtLoad) {
+  test::TempDir dir;
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = a.rawlog\n[heading]\n"
+                              "algorithms = spincal3d, fused\n[spincal3d]\nwindow = motion\n"
+                              "[fused]\nmax_dip_deviation_deg = 8\n[walk_start]\nmin_steps = 10\n");
+  EXPECT_EQ(cfg.heading.algorithms, (std::vector<std::string>{"spincal3d", "fused"}));
+  // A typo in a section fails at load, even when its algorithm is not listed.
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[fused]\nmax_dip_deviaton_deg = 8\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[spincal3d]\nwindow = tumble\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[walk_start]\nmax_gap_s = -1\n"),
+               config::ConfigError);
+}
+
+TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
+  // No spin and no calibration motion: spincal3d fits the samples before walking, a few still
+  // seconds, which are no ellipsoid: it reports why rather than guessing.
+  test::TempDir dir;
+  const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
+                                       "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["calibration_3d"]["source"], "before_walk");
+  EXPECT_EQ(m["algorithms"]["spincal3d"]["status"], "error");
+  EXPECT_EQ(m["algorithms"]["fused"]["status"], "error");
+  EXPECT_EQ(m["walk_start_source"], "walking_bout");
+  EXPECT_EQ(m["steps"]["detected"], 28);  // all 28 steps are in the walk
+}
+
+TEST(Run, FlatSpinThenWalkGivesSpincal3dTheSpinsEllipseAndStartsTheWalkAfterIt) {
+  // A level sensor (x up, z forward, as the paper's chest mount) spins 4 turns in 16 s, stands
+  // 4 s, then walks east for 30 s with 1.8 steps/s. A flat spin is no ellipsoid: spincal3d
+  // takes the spin's ellipse with the up axis passed through, and heads east like spincal.
+  test::TempDir dir;
+  {
+    io::RawlogWriter w(dir.file("spin.rawlog"));
+    const double field_h_uT = 20.0, field_up_uT = -35.0;  // north and down
+    const Eigen::Vector2d hard_iron_uT(8.0, -5.0);        // forward, left
+    for (int i = 0; i < 5000; ++i) {
+      const double t = i * 0.01;
+      const double rate = t < 16.0 ? 2.0 * M_PI * 4.0 / 16.0 : 0.0;
+      const double psi = t < 16.0 ? rate * t : 0.0;  // 4 turns end facing east again
+      io::ImuSample s;
+      s.t_s = 1000.0 + t;
+      s.has_acc = s.has_gyr = s.has_mag = true;
+      const double bounce = t >= 20.0 ? 3.0 * std::sin(2.0 * M_PI * 1.8 * (t - 20.0)) : 0.0;
+      // Sensor axes: x up, z forward; body left = up x forward = sensor -y.
+      s.acc_mps2 = {9.81 + bounce, 0.0, 0.0};
+      s.gyr_radps = {rate, 0.0, 0.0};
+      const double m_forward = field_h_uT * std::sin(psi), m_left = field_h_uT * std::cos(psi);
+      s.mag_uT = {field_up_uT, -(m_left + hard_iron_uT.y()), m_forward + hard_iron_uT.x()};
+      w.write(s);
+    }
+    w.commit();
+  }
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = spin.rawlog\n[sensor]\nup_axis = +x\n"
+                              "forward_axis = +z\n[heading]\nalgorithms = spincal, spincal3d\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["calibration_3d"]["source"], "spin_2d");
+  EXPECT_EQ(m["walk_start_source"], "walking_bout");
+  const double walk_s = m["walk_start_s"].get<double>() - m["t0_s"].get<double>();
+  EXPECT_GT(walk_s, 19.0);
+  EXPECT_LT(walk_s, 21.0);
+  for (const char* a : {"spincal", "spincal3d"}) {
+    ASSERT_EQ(m["algorithms"][a]["status"], "ok") << a;
+    const auto track = io::read_track(
+        (std::filesystem::path(out.out_dir) / ("track_" + std::string(a) + ".txt")).string());
+    // Due east: the ellipse fit removes the hard iron exactly on noise-free data.
+    EXPECT_NEAR(std::atan2(track.back().pose.y(), track.back().pose.x()), 0.0, 0.01) << a;
+  }
+}
+
+TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
+  test::TempDir dir;
+  {
+    io::RawlogWriter w(dir.file("acc.rawlog"));
+    for (int i = 0; i < 1000; ++i) {
+      io::ImuSample s;
+      s.t_s = 100.0 + i * 0.01;
+      s.has_acc = true;
+      s.acc_mps2 = {0.0, 0.0, 9.81 + 3.0 * std::sin(2.0 * M_PI * 1.8 * s.t_s)};
+      w.write(s);
+    }
+    w.commit();
+  }
+  const auto cfg = config_for(dir, "[input]\nrawlog = acc.rawlog\n[heading]\nalgorithms =\n");
+  const auto out = run(cfg, dir.file("out"));
+  EXPECT_GT(out.metrics["steps"]["detected"].get<int>(), 15);
+  EXPECT_TRUE(out.metrics["algorithms"].empty());
+  EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out.out_dir) / "steps.csv"));
+}
+
+TEST(Run, WaypointsBesideTheRawlogAreEvaluated) {
+  // A real IPIN trial: the importer writes its surveyed points beside the rawlog, where the
+  // run finds them.
+  const auto data = test::shared_datasets_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+  test::TempDir dir;
+  io::run_import(io::ImportFormat::kIpin,
+                 data + "/ipin2023-t3/IPIN2023_T3_TrainingTrial21_repetition01.txt",
+                 dir.file("walk.rawlog"), {});
+  const auto cfg = config_for(dir,
+                              "[input]\nrawlog = walk.rawlog\n[sensor]\nup_axis = +z\n"
+                              "forward_axis = +y\n[heading]\nalgorithms = magnetic\n");
+  EXPECT_EQ(cfg.input.waypoints, dir.file("walk_waypoints.txt"));
+  const auto m = run(cfg, dir.file("out")).metrics["algorithms"]["magnetic"];
+  ASSERT_TRUE(m["waypoint_max_m"].is_number()) << m.dump();
+  for (const char* k : {"waypoint_mean_m", "waypoint_p75_m", "waypoint_aligned_mean_m",
+                        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
+    ASSERT_TRUE(m[k].is_number()) << k;
+  EXPECT_LE(m["waypoint_mean_m"].get<double>(), m["waypoint_max_m"].get<double>());
+  EXPECT_LE(m["waypoint_p75_m"].get<double>(), m["waypoint_max_m"].get<double>());
+  EXPECT_GT(m["waypoint_max_m"].get<double>(), 0.0);
+  EXPECT_EQ(m["distance_source"], "waypoints");
+}
+
+TEST(Run, SourceIsImportedOnceAndCachedInTheOutputFolder) {
+  test::TempDir dir;
+  const std::string excerpt =
+      std::string(SPINPDR_SOURCE_DIR) + "/tests/data/oxford_hand_excerpt.csv";
+  const auto cfg = config_for(
+      dir, "[input]\nsource = " + excerpt + "\nimporter = oxford\n[heading]\nalgorithms =\n");
+  EXPECT_EQ(cfg.name, "oxford_hand_excerpt");
+  const auto first = run(cfg, dir.file("out"));
+  const auto cached = std::filesystem::path(first.out_dir) / "oxford_hand_excerpt.rawlog";
+  ASSERT_TRUE(std::filesystem::exists(cached));
+  EXPECT_TRUE(std::filesystem::exists(first.out_dir + "/oxford_hand_excerpt_steps.txt"));
+  EXPECT_FALSE(first.metrics["steps"]["true"].is_null());  // the importer's true steps found
+  const auto stamp = std::filesystem::last_write_time(cached);
+  const auto second = run(cfg, dir.file("out"));
+  EXPECT_EQ(std::filesystem::last_write_time(cached), stamp) << "imported again";
+  EXPECT_EQ(second.metrics["steps"], first.metrics["steps"]);
+  EXPECT_THROW(config_for(dir, "[input]\nsource = x.csv\n"), config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\nsource = x.csv\nimporter = csv\n"),
+               config::ConfigError);
+}
+
+}  // namespace
+}  // namespace spinpdr::pipeline
