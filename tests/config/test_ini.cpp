@@ -155,6 +155,25 @@ TEST(Ini, OverridesReplaceValuesAndCarryTheirOrigin) {
   EXPECT_EQ(p, "/cwd/rel.rawlog");
 }
 
+TEST(Ini, OverridesFromTheFileNameTheirLineAndSectionsCanBeDropped) {
+  auto ini = Ini::parse("[batch]\nruns = a\n[input]\nrawlog = x.rawlog\n", "b.ini", "/data");
+  ini.set("sensr", "up_axis", "+x", "b.ini:7", "/data", 7);
+  EXPECT_EQ(ini.section_origin("sensr"), "b.ini:7");
+  EXPECT_EQ(ini.find("sensr", "up_axis")->line, 7);
+  expect_error(
+      [&] {
+        ini.check_sections({"batch", "input", "sensor"});
+      },
+      "b.ini:7: unknown section [sensr] (did you mean [sensor]?)");
+  ini.set("input", "rawlog", "y.rawlog", "b.ini:8", "/data", 8);
+  EXPECT_EQ(ini.section_origin("input"), "b.ini:3");  // an existing section keeps its line
+  ini.remove_section("batch");
+  ini.remove_section("absent");
+  EXPECT_FALSE(ini.has_section("batch"));
+  EXPECT_EQ(ini.sections(), (std::vector<std::string>{"input", "sensr"}));
+  EXPECT_EQ(ini.find("input", "rawlog")->text, "y.rawlog");
+}
+
 TEST(NearestName, SuggestsOnlyCloseNames) {
   EXPECT_EQ(nearest_name("lowpas_hz", {"lowpass_hz", "k"}), "lowpass_hz");
   EXPECT_EQ(nearest_name("zzz", {"lowpass_hz", "k"}), "");

@@ -119,11 +119,19 @@ Ini Ini::parse(const std::string& text, const std::string& name, const std::stri
 }
 
 void Ini::set(const std::string& section, const std::string& key, const std::string& text,
-              const std::string& origin, const std::string& base_dir) {
-  if (!sections_.count(section)) order_.push_back(section);
+              const std::string& origin, const std::string& base_dir, int line) {
+  if (!sections_.count(section)) {
+    order_.push_back(section);
+    sections_[section].line = line;
+  }
   auto& sec = sections_[section];
   if (!sec.values.count(key)) sec.key_order.push_back(key);
-  sec.values[key] = IniValue{text, origin, 0, base_dir};
+  sec.values[key] = IniValue{text, origin, line, base_dir};
+}
+
+void Ini::remove_section(const std::string& section) {
+  if (sections_.erase(section) == 0) return;
+  order_.erase(std::find(order_.begin(), order_.end(), section));
 }
 
 bool Ini::has_section(const std::string& section) const {

@@ -37,9 +37,14 @@ class Ini {
   static Ini parse(const std::string& text, const std::string& name, const std::string& base_dir);
 
   /// Adds or replaces a value (for overrides such as --set section.key=value). Relative paths
-  /// in it are relative to `base_dir`, by default the current directory.
+  /// in it are relative to `base_dir`, by default the current directory. `line` (0: none) is
+  /// the value's line in this INI's file, and the line of the section when set() creates it,
+  /// so that messages about an override written in the file (a batch's [run.NAME]) name it.
   void set(const std::string& section, const std::string& key, const std::string& text,
-           const std::string& origin, const std::string& base_dir = ".");
+           const std::string& origin, const std::string& base_dir = ".", int line = 0);
+  /// Drops a section and its keys (no-op when absent): a batch INI keeps its own sections out
+  /// of the run INIs it makes.
+  void remove_section(const std::string& section);
 
   bool has_section(const std::string& section) const;
   /// Section names in order of first appearance.
