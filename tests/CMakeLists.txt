@@ -93,4 +93,5 @@ target_compile_definitions(test_sim PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE
 spinpdr_warnings(test_sim)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
+add_subdirectory(batch)
 add_subdirectory(cli)

@@ -83,7 +83,7 @@ spinpdr_cli_test(run_unknown_key 1
                  run ${_run}/typo.ini --out ${_run}/out)
 spinpdr_cli_test(run_malformed_number 1 "bad_number.ini:4: \\[step_length\\] k: '0.05x' is not a number"
                  run ${_run}/bad_number.ini --out ${_run}/out)
-spinpdr_cli_test(run_missing_rawlog 1 "error: [^ ]*/run/nowhere.rawlog: no such file"
+spinpdr_cli_test(run_missing_rawlog 1 "error: run nowhere: [^ ]*/run/nowhere.rawlog: no such file.*1 of 1 runs done, 1 failed"
                  run ${_run}/missing_rawlog.ini --out ${_run}/out)
 spinpdr_cli_test(run_real_walk 0
                  "warning: .*spincal cannot run: no spin found.*28 steps.*spincal .* error.*magnetic .* ok"
@@ -99,6 +99,37 @@ spinpdr_cli_test(sim_unwritable 1 "error: /no/such/dir/walk.rawlog: cannot be wr
 spinpdr_cli_test(sim_paper_seed 0 "[0-9]+ samples .* 215 steps over 150.0 m, 3 turns, seed 5.*wrote .*cli_paper_meta.json" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_paper --seed 5)
 spinpdr_cli_test(fit_steps_demo 0
                  "paper_loop150 +215 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].*\\[step_length\\].*k = 0.09"
-                 fit-steps ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_run}/fit)
+                 fit-steps ${PROJECT_SOURCE_DIR}/config_ini/paper_chest.ini --out ${_run}/fit)
 spinpdr_cli_test(fit_steps_no_truth 1 "skipped: .*distance walked is unknown.*no run with a known"
                  fit-steps ${_run}/xsens.ini --out ${_run}/fit)
+
+# spinpdr run on batches, and spinpdr merge (tests/batch runs shards, merges and Ctrl-C)
+set(_batch ${CMAKE_CURRENT_BINARY_DIR}/batch)
+file(MAKE_DIRECTORY ${_batch})
+file(WRITE ${_batch}/three.ini
+     "[batch]\nruns = good, bad, good2\n[heading]\nalgorithms = magnetic, madgwick\n"
+     "[run.good]\ninput.rawlog = ${_demo}\n"
+     "[run.bad]\ninput.rawlog = ${PROJECT_SOURCE_DIR}/CMakeLists.txt\n"
+     "[run.good2]\ninput.rawlog = ${_demo}\nstep_length.k = 0.08\n")
+file(WRITE ${_batch}/unknown_key.ini
+     "[batch]\nruns = a\n[step_length]\nk = 0.1\n[run.a]\ninput.rawlog = ${_demo}\n"
+     "step_length.kk = 0.2\n")
+spinpdr_cli_test(batch_bad_run 1
+                 "error: run bad: [^ ]*/CMakeLists.txt: not an MRPT rawlog.* 3 of 3 runs done, 1 failed"
+                 run ${_batch}/three.ini --out ${_batch}/out --quiet)
+spinpdr_cli_test(batch_unknown_key 1
+                 "error: [^ ]*unknown_key.ini:7: unknown key 'kk' in \\[step_length\\] \\(did you mean 'k'\\?\\)"
+                 run ${_batch}/unknown_key.ini --out ${_batch}/never)
+spinpdr_cli_test(batch_dry_run 0
+                 "\\[run 0: good\\] -> [^ ]*/never/good.*input.rawlog = [^ ]+  ; [^ ]*three.ini:6 .*\\[run 2: good2\\].*step_length.k = 0.3  ; --set step_length.k=0.3"
+                 run ${_batch}/three.ini --out ${_batch}/never --dry-run --set step_length.k=0.3)
+spinpdr_cli_test(batch_bad_shard 2 "--shard: --shard 2/2: K must be in 0..1.*Usage: spinpdr run"
+                 run ${_batch}/three.ini --shard 2/2)
+spinpdr_cli_test(batch_bad_set 1 "error: --set k=1: expected section.key=value"
+                 run ${_batch}/three.ini --set k=1)
+spinpdr_cli_test(batch_demo 0
+                 "run paper_loop150: 14080 samples.*run xsens_k_calibration_test1: 1821 samples, 28 steps.*spincal .* error"
+                 run ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_batch}/demo --jobs 2)
+spinpdr_cli_test(merge_help 0 "Usage: spinpdr merge.*--out.*--move" merge --help)
+spinpdr_cli_test(merge_no_summary 1 "spinpdr merge: error: /no/such/out/summary.json: cannot be read"
+                 merge /no/such/out -o ${_batch}/never)

@@ -1,5 +1,5 @@
 // The paper's experiment, simulated: 10 seeds of config_ini/scenarios/paper_loop150.ini run
-// with config_ini/demo.ini (bench/sim_study prints the same figures for the README).
+// with config_ini/paper_chest.ini (bench/sim_study prints the same figures for the README).
 #include "spinpdr/study/sim_study.h"
 
 #include <gtest/gtest.h>
@@ -17,7 +17,7 @@ TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
   std::iota(seeds.begin(), seeds.end(), 1);
   const std::string src = SPINPDR_SOURCE_DIR;
   const auto runs = simulate_and_run(src + "/config_ini/scenarios/paper_loop150.ini",
-                                     src + "/config_ini/demo.ini", seeds, dir.path().string());
+                                     src + "/config_ini/paper_chest.ini", seeds, dir.path().string());
   ASSERT_EQ(runs.size(), 10u);
   const double spincal = median_over_seeds(runs, "spincal", "closure_pct");
   const double magnetic = median_over_seeds(runs, "magnetic", "closure_pct");

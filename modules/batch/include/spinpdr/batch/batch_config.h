@@ -1,0 +1,67 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pipeline/run_config.h"
+
+namespace spinpdr::batch {
+
+/// A command-line override `section.key=value`, applied to every run.
+struct SetOverride {
+  std::string section;
+  std::string key;
+  std::string value;
+  std::string text;  ///< as typed, for messages ("--set step_length.k=0.1")
+};
+
+/// Parses "section.key=value"; throws config::ConfigError "--set TEXT: expected
+/// section.key=value" otherwise.
+SetOverride parse_set(const std::string& text);
+
+/// One run of a batch: its name (its folder under OUT) and its single-run INI, resolved.
+struct RunSpec {
+  std::string name;
+  config::Ini ini;  ///< defaults < global sections < [run.NAME] < --set
+};
+
+/// A batch INI resolved into runs, in batch order.
+struct BatchSpec {
+  std::string config_path;  ///< the batch INI as given
+  std::vector<RunSpec> runs;
+};
+
+/// Reads a batch INI. The sections of the single-run format (pipeline::known_sections()) apply
+/// to every run; `[batch] runs = a, b` names runs defined by `[run.a]`, `[run.b]` sections, or
+/// `[batch] rawlogs = GLOB` (relative to the INI) makes one run per matching file, sorted by
+/// path, named after the file's stem (a `[run.STEM]` section may then override that run). In a
+/// `[run.NAME]` section every key is `section.key = value`. An INI without [batch] is a batch
+/// of one run named by RunConfig (the rawlog's stem). `sets` override every run.
+///
+/// Every run's RunConfig is loaded here, so that a typo anywhere fails before anything runs:
+/// unknown sections and keys, malformed values, duplicate run names, a [run.NAME] no run uses
+/// and a glob matching nothing throw config::ConfigError "file:line: ..." with the nearest name.
+BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& sets = {});
+
+/// The run's configuration: its INI loaded by pipeline::RunConfig::load, named `spec.name`.
+pipeline::RunConfig load_run_config(const RunSpec& spec);
+
+/// `section.key = value  ; origin` for every key a run sets, in section order, for --dry-run.
+/// Keys it does not set keep the defaults documented in config_ini/demo.ini.
+std::string describe_run(const RunSpec& spec);
+
+/// Which runs a shard runs: those whose batch index i has i mod count == index.
+struct Shard {
+  int index = 0;
+  int count = 1;
+  std::string text() const { return std::to_string(index) + "/" + std::to_string(count); }
+};
+
+/// Parses "K/N" with 0 <= K < N; throws config::ConfigError "--shard TEXT: ...".
+Shard parse_shard(const std::string& text);
+
+/// The batch indices of the runs `shard` selects out of `n_runs` (all of them without one).
+std::vector<std::size_t> shard_indices(std::size_t n_runs, const std::optional<Shard>& shard);
+
+}  // namespace spinpdr::batch

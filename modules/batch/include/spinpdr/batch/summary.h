@@ -1,0 +1,63 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spinpdr/batch/batch_config.h"
+#include "spinpdr/batch/batch_run.h"
+
+namespace spinpdr::batch {
+
+/// One run as OUT/summary.json lists it.
+struct SummaryRun {
+  std::string name;
+  bool ok = false;
+  std::string error;  ///< when !ok
+  std::string dir;    ///< the run's folder, relative to OUT (its name)
+};
+
+/// OUT/summary.json:
+///   {"batch": {"config": PATH, "runs_total": N, "runs_done": n, "runs_failed": f,
+///              "interrupted": bool, "shard": null | "K/N"},
+///    "runs": [{"name": ..., "status": "ok" | "error", "error": null | MESSAGE, "dir": NAME}]}
+/// runs_total counts the runs selected (the shard's, with --shard); runs_done those that
+/// finished, failed ones included; runs_failed those that failed. `runs` lists the finished
+/// runs in batch order; an interrupted batch lists fewer than runs_total.
+struct Summary {
+  std::string config;
+  std::size_t runs_total = 0;
+  std::size_t runs_done = 0;
+  std::size_t runs_failed = 0;
+  bool interrupted = false;
+  std::optional<Shard> shard;
+  std::vector<SummaryRun> runs;
+};
+
+Summary make_summary(const std::string& config_path, const BatchResult& result,
+                     const std::optional<Shard>& shard);
+
+nlohmann::ordered_json to_json(const Summary& s);
+/// Throws io::IoError naming `where` when `j` does not have the schema above.
+Summary summary_from_json(const nlohmann::json& j, const std::string& where);
+Summary read_summary(const std::string& out_dir);
+
+/// OUT/summary.csv: `run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,
+/// waypoint_p75_m,status`, a row per run and algorithm from OUT/<dir>/metrics.json, in the
+/// order of the summary and of the algorithms in metrics.json; empty cells for null metrics;
+/// a failed run is one row with an empty algorithm and status `error`.
+std::string summary_csv(const Summary& s, const std::string& out_dir);
+
+/// Writes OUT/summary.json and OUT/summary.csv, each atomically.
+void write_summary(const std::string& out_dir, const Summary& s);
+
+/// Everything a finished batch (or a merge) does once OUT/summary.json and summary.csv are
+/// written: `spinpdr run` and `spinpdr merge` both end here, and nothing else calls it.
+///
+/// INTEGRATION POINT: this is the single call site for `report::write_report(out_dir,
+/// options)` (modules/report, built separately); it goes here once that module is merged.
+/// It is empty until then, on purpose: no placeholder report is written.
+void finish_batch(const std::string& out_dir);
+
+}  // namespace spinpdr::batch

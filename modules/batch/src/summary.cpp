@@ -1,0 +1,160 @@
+#include "spinpdr/batch/summary.h"
+
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/text_files.h"
+
+namespace spinpdr::batch {
+namespace {
+
+const char* kCsvHeader =
+    "run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,waypoint_p75_m,"
+    "status\n";
+
+// RFC 4180: quote a cell holding a comma, a quote or a line break.
+std::string csv_cell(const std::string& s) {
+  if (s.find_first_of(",\"\r\n") == std::string::npos) return s;
+  std::string q = "\"";
+  for (char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
+  return q + "\"";
+}
+
+// Six decimals: micrometres and millionths of a percent, more than any metric here is worth,
+// and the same text whether the value comes from memory or from metrics.json.
+std::string number_cell(const nlohmann::ordered_json& v) {
+  if (!v.is_number()) return "";
+  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(6) << v.get<double>();
+  return o.str();
+}
+
+// Ordered: summary.csv lists the algorithms in the order metrics.json has them.
+nlohmann::ordered_json read_json(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw io::IoError(path, "cannot be read");
+  try {
+    return nlohmann::ordered_json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::IoError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+template <typename T>
+T field(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key))
+    throw io::IoError(where, std::string("no \"") + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    throw io::IoError(where, std::string("\"") + key + "\" has the wrong type");
+  }
+}
+
+}  // namespace
+
+Summary make_summary(const std::string& config_path, const BatchResult& result,
+                     const std::optional<Shard>& shard) {
+  Summary s;
+  s.config = config_path;
+  s.runs_total = result.total;
+  s.runs_done = result.results.size();
+  s.runs_failed = result.failed();
+  s.interrupted = result.interrupted;
+  s.shard = shard;
+  for (const auto& r : result.results) s.runs.push_back({r.name, r.ok, r.error, r.name});
+  return s;
+}
+
+nlohmann::ordered_json to_json(const Summary& s) {
+  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  for (const auto& r : s.runs)
+    runs.push_back(
+        {{"name", r.name},
+         {"status", r.ok ? "ok" : "error"},
+         {"error", r.ok ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error)},
+         {"dir", r.dir}});
+  return {{"batch",
+           {{"config", s.config},
+            {"runs_total", s.runs_total},
+            {"runs_done", s.runs_done},
+            {"runs_failed", s.runs_failed},
+            {"interrupted", s.interrupted},
+            {"shard", s.shard ? nlohmann::ordered_json(s.shard->text()) : nullptr}}},
+          {"runs", runs}};
+}
+
+Summary summary_from_json(const nlohmann::json& j, const std::string& where) {
+  Summary s;
+  const auto b = field<nlohmann::json>(j, "batch", where);
+  s.config = field<std::string>(b, "config", where);
+  s.runs_total = field<std::size_t>(b, "runs_total", where);
+  s.runs_done = field<std::size_t>(b, "runs_done", where);
+  s.runs_failed = field<std::size_t>(b, "runs_failed", where);
+  s.interrupted = field<bool>(b, "interrupted", where);
+  const auto shard = field<nlohmann::json>(b, "shard", where);
+  if (!shard.is_null()) {
+    try {
+      s.shard = parse_shard(shard.get<std::string>());
+    } catch (const std::exception&) {
+      throw io::IoError(where, "\"shard\" is not null or \"K/N\"");
+    }
+  }
+  for (const auto& r : field<nlohmann::json>(j, "runs", where)) {
+    SummaryRun run;
+    run.name = field<std::string>(r, "name", where);
+    const auto status = field<std::string>(r, "status", where);
+    if (status != "ok" && status != "error")
+      throw io::IoError(where, "run '" + run.name + "': status must be ok or error");
+    run.ok = status == "ok";
+    if (!run.ok) run.error = field<std::string>(r, "error", where);
+    run.dir = field<std::string>(r, "dir", where);
+    s.runs.push_back(std::move(run));
+  }
+  return s;
+}
+
+Summary read_summary(const std::string& out_dir) {
+  const std::string path = out_dir + "/summary.json";
+  return summary_from_json(read_json(path), path);
+}
+
+std::string summary_csv(const Summary& s, const std::string& out_dir) {
+  std::ostringstream csv;
+  csv << kCsvHeader;
+  for (const auto& r : s.runs) {
+    if (!r.ok) {
+      csv << csv_cell(r.name) << ",,,,,,,,error\n";
+      continue;
+    }
+    const std::string path = out_dir + "/" + r.dir + "/metrics.json";
+    const auto m = read_json(path);
+    if (!m.contains("algorithms") || !m["algorithms"].is_object())
+      throw io::IoError(path, "no \"algorithms\" object");
+    for (const auto& [algo, a] : m["algorithms"].items()) {
+      csv << csv_cell(r.name) << ',' << csv_cell(algo);
+      for (const char* k : {"steps", "distance_m", "closure_error_m", "closure_pct", "ate_rmse_m",
+                            "waypoint_p75_m"})
+        csv << ',' << number_cell(a.contains(k) ? a[k] : nlohmann::ordered_json());
+      csv << ',' << csv_cell(a.value("status", "")) << '\n';
+    }
+  }
+  return csv.str();
+}
+
+void write_summary(const std::string& out_dir, const Summary& s) {
+  const std::string csv = summary_csv(s, out_dir);  // reads the runs first: fails before writing
+  io::write_file_atomically(out_dir + "/summary.json", to_json(s).dump(2) + "\n");
+  io::write_file_atomically(out_dir + "/summary.csv", csv);
+}
+
+void finish_batch(const std::string& out_dir) {
+  // INTEGRATION POINT (issue 7): report::write_report(out_dir, options) is called here, after
+  // write_summary(), by both `spinpdr run` and `spinpdr merge`. Nothing to do until then.
+  (void)out_dir;
+}
+
+}  // namespace spinpdr::batch
