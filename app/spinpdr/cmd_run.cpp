@@ -105,6 +105,12 @@ class Reporter {
     }
   }
 
+  void start(std::size_t total) {
+    if (quiet_ || !tty_) return;
+    std::cerr << "[0/" << total << "] started" << std::flush;
+    drawn_ = true;
+  }
+
   // Before any other output, so that it does not land on the progress line.
   void clear() {
     if (drawn_) std::cerr << "\r\033[K" << std::flush;
@@ -156,6 +162,7 @@ int run_command(const RunArgs& args) {
       if (!r.ok) std::cerr << "spinpdr run: error: run " << r.name << ": " << r.error << "\n";
       if (r.ok && !args.quiet) print_summary(r);
     };
+    reporter.start(batch::shard_indices(spec.runs.size(), shard).size());
     const auto result = batch::run_batch(spec, args.out, options);
     reporter.clear();
     const auto summary = batch::make_summary(args.config, result, shard);

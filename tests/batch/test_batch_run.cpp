@@ -129,6 +129,18 @@ TEST_F(Batch, ShardsMergedEqualTheWholeBatch) {
   EXPECT_TRUE(fs::exists(out("s0") + "/w1/metrics.json"));  // copied, not moved
 }
 
+TEST_F(Batch, AShardWithoutRunsWritesAnEmptySummary) {
+  const auto r = run(out("none/deeper"), 1, Shard{5, 8});  // four runs: indices 0..3
+  EXPECT_TRUE(r.results.empty());
+  EXPECT_FALSE(r.interrupted);
+  const auto s = read_summary(out("none/deeper"));
+  EXPECT_EQ(s.runs_total, 0u);
+  EXPECT_EQ(s.shard->text(), "5/8");
+  EXPECT_EQ(spinpdr::test::read_bytes(out("none/deeper") + "/summary.csv"),
+            "run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,"
+            "waypoint_p75_m,status\n");
+}
+
 TEST_F(Batch, MergeRefusesDuplicatesMissingShardsAndExistingFolders) {
   run(out("s0"), 1, Shard{0, 2});
   run(out("s1"), 1, Shard{1, 2});

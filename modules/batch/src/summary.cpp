@@ -1,5 +1,6 @@
 #include "spinpdr/batch/summary.h"
 
+#include <filesystem>
 #include <fstream>
 #include <iomanip>
 #include <sstream>
@@ -147,6 +148,9 @@ std::string summary_csv(const Summary& s, const std::string& out_dir) {
 
 void write_summary(const std::string& out_dir, const Summary& s) {
   const std::string csv = summary_csv(s, out_dir);  // reads the runs first: fails before writing
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);  // a shard may have no run at all
+  if (ec) throw io::IoError(out_dir, "cannot create the output folder: " + ec.message());
   io::write_file_atomically(out_dir + "/summary.json", to_json(s).dump(2) + "\n");
   io::write_file_atomically(out_dir + "/summary.csv", csv);
 }

@@ -1,5 +1,6 @@
-// Ctrl-C in the middle of a batch, through the real command line: SIGINT after the first run
-// has finished must leave complete files only, a summary that says so, and exit status 130.
+// Batches through the real command line: shards merged by `spinpdr merge` equal the whole
+// batch, and Ctrl-C after the first run leaves complete files only, a summary that says so and
+// exit status 130.
 #include <gtest/gtest.h>
 #include <signal.h>
 #include <sys/wait.h>
@@ -18,7 +19,47 @@ namespace {
 
 namespace fs = std::filesystem;
 
-TEST(BatchSignal, SigintAfterTheFirstRunWritesAnInterruptedSummaryAndExits130) {
+// Three short walks and a file that is no rawlog.
+std::string write_batch(const spinpdr::test::TempDir& dir) {
+  std::string ini = "[batch]\nruns = w1, bad, w2, w3\n[heading]\nalgorithms = spincal, rotvec\n";
+  for (unsigned seed = 1; seed <= 3; ++seed) {
+    const std::string w = "w" + std::to_string(seed);
+    test::short_walk(dir.path().string(), w, seed);
+    ini += "[run." + w + "]\ninput.rawlog = " + w + ".rawlog\n";
+  }
+  spinpdr::test::write_bytes(dir.file("bad.rawlog"), "not a rawlog\n");
+  ini += "[run.bad]\ninput.rawlog = bad.rawlog\n";
+  spinpdr::test::write_bytes(dir.file("batch.ini"), ini);
+  return dir.file("batch.ini");
+}
+
+int spinpdr_exit(const std::string& args) {
+  int status = 0;
+  spinpdr::test::run_command(std::string(SPINPDR_EXE) + " " + args + " 2>/dev/null", status);
+  return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+TEST(BatchCli, ShardsMergedBySpinpdrMergeEqualTheWholeBatch) {
+  spinpdr::test::TempDir dir;
+  const std::string ini = write_batch(dir);
+  const auto out = [&](const std::string& n) { return dir.file(n); };
+  EXPECT_EQ(spinpdr_exit("run " + ini + " --quiet --out " + out("whole")), 1);  // 'bad' fails
+  EXPECT_EQ(spinpdr_exit("run " + ini + " --quiet --jobs 2 --shard 0/2 --out " + out("s0")), 0);
+  EXPECT_EQ(spinpdr_exit("run " + ini + " --quiet --jobs 1 --shard 1/2 --out " + out("s1")), 1);
+  EXPECT_EQ(spinpdr_exit("merge " + out("s1") + " " + out("s0") + " -o " + out("merged")), 0);
+  for (const char* f :
+       {"summary.csv", "summary.json", "w1/metrics.json", "w2/metrics.json", "w3/metrics.json"}) {
+    ASSERT_TRUE(fs::exists(out("whole") + "/" + f)) << f;
+    EXPECT_EQ(spinpdr::test::read_bytes(out("merged") + "/" + f),
+              spinpdr::test::read_bytes(out("whole") + "/" + f))
+        << f;
+  }
+  EXPECT_EQ(test::tree(out("merged")), test::tree(out("whole")));
+  // A second merge into the same folder would overwrite runs: refused.
+  EXPECT_EQ(spinpdr_exit("merge " + out("s0") + " " + out("s1") + " -o " + out("merged")), 1);
+}
+
+TEST(BatchCli, SigintAfterTheFirstRunWritesAnInterruptedSummaryAndExits130) {
   spinpdr::test::TempDir dir;
   const int kRuns = 8;
   std::string ini = "[batch]\nruns = r1";
