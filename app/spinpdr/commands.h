@@ -12,6 +12,7 @@ using Action = std::function<int()>;
 Action add_info_command(CLI::App& app);
 Action add_fit_steps_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
+Action add_report_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
 Action add_sim_command(CLI::App& app);
 

@@ -3,6 +3,7 @@ spinpdr_add_module(pipeline
     src/algorithms.cpp
     src/calibration.cpp
     src/calibration3d.cpp
+    src/diagnostics.cpp
     src/outputs.cpp
     src/run.cpp
     src/run_config.cpp

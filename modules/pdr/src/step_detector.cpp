@@ -52,6 +52,7 @@ std::optional<StepEvent> StepDetector::update(double t_s, double acc_norm_mps2) 
   const double y = filter(lowpass_, s.lowpass, acc_norm_mps2);
   // The level as it was before this sample judges the peak one sample back.
   const double limit = threshold(y, s.have1 ? t_s - s.t1 : 0.0);
+  s.limit_mps2 = limit;
   std::optional<StepEvent> step;
   const double valley = s.valley_window.empty() ? s.y1 : s.valley_window.front().second;
   const bool prominent =

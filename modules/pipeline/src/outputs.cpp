@@ -33,6 +33,7 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
       out_dir_(std::move(out_dir)),
       calibrations_(calibrations),
       detector_(config.step_detection, rate_hz),
+      diagnostics_(out_dir_, calibrations, config.step_detection),
       walk_start_s_(calibrations.walk.walk_start_s) {
   for (const auto& name : config.heading.algorithms) {
     auto built = make_estimator(name, config, calibrations);
@@ -62,6 +63,7 @@ void RunWriter::add(const pdr::BodySample& s) {
     ++acc_samples_;
     step = detector_.update(s.t_s, s.acc_mps2.norm());
   }
+  diagnostics_.add(s, detector_);
   for (auto& a : algorithms_)
     if (a.estimator) a.estimator->update(s);
   const bool walking = s.t_s >= walk_start_s_;
@@ -278,6 +280,7 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
       {"steps", steps_metrics()},
       {"algorithms", algos},
       {"warnings", warnings}};
+  diagnostics_.finish(m);
   io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
   return m;
 }

@@ -44,6 +44,8 @@ class StepDetector {
   std::optional<StepEvent> update(double t_s, double acc_norm_mps2);
   /// The low-passed |a| of the last sample.
   double filtered_mps2() const { return state_.y1; }
+  /// The threshold the last sample's peak test used (min_peak_mps2 for the paper's method).
+  double threshold_mps2() const { return state_.limit_mps2; }
 
  private:
   struct State {
@@ -55,6 +57,7 @@ class StepDetector {
     std::deque<std::pair<double, double>> valley_window;
     bool have_level = false;
     double level_mean = 0.0, level_var = 0.0;  ///< running level of y (adaptive)
+    double limit_mps2 = 0.0;                   ///< the last threshold, for diagnostics
   };
   /// The threshold a peak must pass now; updates the running level with y.
   double threshold(double y, double dt_s);

@@ -10,6 +10,7 @@
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/calibration.h"
+#include "spinpdr/pipeline/diagnostics.h"
 #include "spinpdr/pipeline/run_config.h"
 
 namespace spinpdr::pipeline {
@@ -67,6 +68,7 @@ class RunWriter {
   std::string out_dir_;
   const Calibrations& calibrations_;
   pdr::StepDetector detector_;
+  RunDiagnostics diagnostics_;  ///< step_signal.txt, spin_field.txt for the report
   std::vector<Algorithm> algorithms_;
   std::vector<Step> steps_;
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;

@@ -1,0 +1,109 @@
+#pragma once
+#include <Eigen/Core>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/render/image.h"
+#include "spinpdr/render/options.h"
+
+namespace mrpt::maps {
+class COccupancyGridMap2D;
+}
+
+namespace spinpdr::render {
+
+/// One algorithm's track; series are coloured in the order given (series_colour).
+struct NamedTrack {
+  std::string name;
+  io::Track track;
+};
+
+/// Figure 1: every track on the floor plan (or on a metric grid), ground truth in black,
+/// waypoints with the error vector of every track at the waypoint's time.
+struct MapFigure {
+  std::string title;
+  std::vector<NamedTrack> tracks;
+  std::optional<io::Track> ground_truth;
+  std::vector<io::Waypoint> waypoints;
+  const mrpt::maps::COccupancyGridMap2D* map = nullptr;  ///< nullptr: a metric grid
+};
+
+/// World (x east, y north) [m] to pixel, as drawn: equal scale on both axes.
+struct MapProjection {
+  double x0_m = 0.0, y0_m = 0.0;  ///< world point at pixel (px0, py0)
+  double px0 = 0.0, py0 = 0.0;
+  double px_per_m = 1.0;
+  double x_px(double x_m) const { return px0 + (x_m - x0_m) * px_per_m; }
+  double y_px(double y_m) const { return py0 - (y_m - y0_m) * px_per_m; }
+};
+/// The projection render_map uses for this figure at this size.
+MapProjection map_projection(const MapFigure& figure, const RenderOptions& options);
+Image render_map(const MapFigure& figure, const RenderOptions& options);
+
+/// A time series: t [s], values in the figure's unit.
+struct Series {
+  std::string name;
+  std::vector<double> t_s;
+  std::vector<double> values;
+};
+
+/// Figure 2 (the paper's Fig. 10): heading [rad, from east, CCW] against time of every
+/// algorithm; drawn in degrees in (-180, 180], the line broken where it wraps.
+struct HeadingFigure {
+  std::string title;
+  std::vector<Series> headings_rad;
+  double t0_s = 0.0;  ///< the time axis counts from here
+};
+Image render_heading(const HeadingFigure& figure, const RenderOptions& options);
+
+/// Figure 3 (the paper's Fig. 8): low-passed |a| as the step detector sees it, the threshold
+/// a peak must pass, and the detected peaks, between from_s and to_s (absolute).
+struct StepSignalFigure {
+  std::string title;
+  std::vector<double> t_s, acc_lp_mps2, threshold_mps2;  ///< threshold: empty or one per t
+  std::vector<double> peak_t_s, peak_mps2;
+  double t0_s = 0.0;  ///< the time axis counts from here
+  double from_s = -1e300, to_s = 1e300;
+};
+Image render_step_signal(const StepSignalFigure& figure, const RenderOptions& options);
+
+/// Figure 4 (the paper's Fig. 9): the horizontal field of the spin before calibration with
+/// the fitted ellipse (X - X0)^T A (X - X0) = 1, and after (soft_iron (X - X0)) with the
+/// calibrated circle of radius_uT.
+struct SpinFieldFigure {
+  std::string title;
+  std::vector<Eigen::Vector2d> raw_uT;  ///< (forward, left) body-frame components
+  bool fitted = false;                  ///< false: only the raw points are drawn
+  Eigen::Vector2d centre_uT = Eigen::Vector2d::Zero();
+  Eigen::Matrix2d A_per_uT2 = Eigen::Matrix2d::Identity();
+  Eigen::Matrix2d soft_iron = Eigen::Matrix2d::Identity();
+  double radius_uT = 0.0;
+};
+Image render_spin_field(const SpinFieldFigure& figure, const RenderOptions& options);
+
+struct Particle {
+  double x_m = 0.0, y_m = 0.0, phi_rad = 0.0, weight = 0.0;
+};
+struct ParticleSnapshot {
+  double t_s = 0.0;
+  std::vector<Particle> particles;
+};
+/// Figure 5: particle clouds at a few moments, each in its own colour, over the filtered
+/// track (grey) and the floor plan.
+struct ParticleFigure {
+  std::string title;
+  std::vector<ParticleSnapshot> snapshots;  ///< drawn as given; pick them before
+  io::Track track;
+  double t0_s = 0.0;  ///< the legend counts times from here
+  const mrpt::maps::COccupancyGridMap2D* map = nullptr;
+};
+Image render_particles(const ParticleFigure& figure, const RenderOptions& options);
+
+/// Up to n snapshots evenly spaced over `all` (the first and the last among them).
+std::vector<ParticleSnapshot> pick_snapshots(const std::vector<ParticleSnapshot>& all,
+                                             std::size_t n);
+
+}  // namespace spinpdr::render

@@ -1,0 +1,225 @@
+// Figures in the world frame: the map overlay and the particle clouds.
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "canvas.h"
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/render/figures.h"
+#include "spinpdr/render/ticks.h"
+
+namespace spinpdr::render {
+namespace {
+
+using detail::Canvas;
+using detail::Frame;
+using detail::LegendEntry;
+
+struct Bounds {
+  double xlo = 1e300, xhi = -1e300, ylo = 1e300, yhi = -1e300;
+  void add(double x, double y) {
+    if (!std::isfinite(x) || !std::isfinite(y)) return;
+    xlo = std::min(xlo, x);
+    xhi = std::max(xhi, x);
+    ylo = std::min(ylo, y);
+    yhi = std::max(yhi, y);
+  }
+  void add(const io::Track& t) {
+    for (const auto& p : t) add(p.pose.x(), p.pose.y());
+  }
+  bool empty() const { return xlo > xhi; }
+};
+
+// The data's extent with a margin (at least 5 m across, so that a standing walk shows); the
+// map's extent when there is no data.
+Frame world_frame(const cv::Rect& rect, Bounds b, const mrpt::maps::COccupancyGridMap2D* map) {
+  if (b.empty() && map) {
+    b.add(map->getXMin(), map->getYMin());
+    b.add(map->getXMax(), map->getYMax());
+  }
+  if (b.empty()) b.add(0.0, 0.0);
+  const double margin = std::max(0.06 * std::max(b.xhi - b.xlo, b.yhi - b.ylo), 2.5);
+  return detail::equal_aspect_frame(rect, b.xlo - margin, b.xhi + margin, b.ylo - margin,
+                                    b.yhi + margin);
+}
+
+Bounds map_bounds(const MapFigure& f) {
+  Bounds b;
+  for (const auto& t : f.tracks) b.add(t.track);
+  if (f.ground_truth) b.add(*f.ground_truth);
+  for (const auto& w : f.waypoints) b.add(w.x_m, w.y_m);
+  return b;
+}
+
+// The grid's free-space probability as grey levels (free white, occupied black); outside the
+// grid the background stays white.
+void draw_grid_map(Canvas& c, const Frame& f, const mrpt::maps::COccupancyGridMap2D& map) {
+  cv::Mat roi = c.mat()(f.rect);
+  const double m_per_px = (f.x1 - f.x0) / f.rect.width;
+  for (int r = 0; r < roi.rows; ++r) {
+    const double y = f.y1 - (r + 0.5) * m_per_px;
+    if (y < map.getYMin() || y >= map.getYMax()) continue;
+    auto* row = roi.ptr<cv::Vec3b>(r);
+    for (int col = 0; col < roi.cols; ++col) {
+      const double x = f.x0 + (col + 0.5) * m_per_px;
+      if (x < map.getXMin() || x >= map.getXMax()) continue;
+      const auto g = static_cast<std::uint8_t>(std::lround(255.0 * map.getPos(x, y)));
+      row[col] = cv::Vec3b(g, g, g);
+    }
+  }
+}
+
+void line_of(Canvas& c, const Frame& f, const io::Track& t, Rgb colour, int th, bool dashed) {
+  std::vector<double> x, y;
+  for (const auto& p : t) {
+    x.push_back(p.pose.x());
+    y.push_back(p.pose.y());
+  }
+  c.line(f, x, y, colour, th, dashed);
+}
+
+std::string metres(double v) {
+  std::ostringstream o;
+  o << std::setprecision(3) << v << " m";
+  return o.str();
+}
+
+// The largest of 1, 2, 5 times a power of ten that is at most x.
+double nice_floor(double x) {
+  const double p = std::pow(10.0, std::floor(std::log10(x)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= x) return m * p;
+  return p;
+}
+
+// A scale bar and a north arrow (ENU: north is +y, up), at the foot of the legend column so
+// that they never hide a track.
+void draw_scale_and_north(Canvas& c, const Frame& f) {
+  cv::Mat& m = c.mat();
+  const cv::Rect& box = c.legend_rect();
+  if (box.width < 40) return;
+  const double px_per_m = f.rect.width / (f.x1 - f.x0);
+  const double len_m = nice_floor(std::min(0.25 * (f.x1 - f.x0), (box.width - 20) / px_per_m));
+  const int len_px = static_cast<int>(std::lround(len_m * px_per_m));
+  const cv::Point a(box.x + 5, box.y + box.height - 10);
+  const cv::Point b(a.x + len_px, a.y);
+  cv::line(m, a, b, detail::scalar(detail::kBlack), 3);
+  cv::line(m, {a.x, a.y - 6}, {a.x, a.y + 6}, detail::scalar(detail::kBlack), 2);
+  cv::line(m, {b.x, b.y - 6}, {b.x, b.y + 6}, detail::scalar(detail::kBlack), 2);
+  c.text("scale " + metres(len_m), {a.x, a.y - 14}, 0.5, detail::kBlack);
+  const cv::Point tip(box.x + 20, a.y - 100);
+  cv::arrowedLine(m, {tip.x, tip.y + 50}, tip, detail::scalar(detail::kBlack), 2, cv::LINE_AA, 0,
+                  0.3);
+  c.text("N", {tip.x - 7, tip.y - 8}, 0.6, detail::kBlack);
+}
+
+void draw_waypoints(Canvas& c, const Frame& f, const MapFigure& fig) {
+  for (const auto& w : fig.waypoints) {
+    for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
+      const auto est = eval::interpolate(fig.tracks[i].track, w.t_s);
+      if (!est) continue;
+      c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, series_colour(i), 1, false);
+    }
+    c.dot(f, w.x_m, w.y_m, 5, detail::kBlack, false);
+  }
+}
+
+void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig) {
+  for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
+    const auto& t = fig.tracks[i].track;
+    if (t.empty()) continue;
+    const cv::Point2d p = f.px(t.back().pose.x(), t.back().pose.y());
+    const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
+    cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5}, detail::scalar(series_colour(i)),
+                  cv::FILLED);
+    cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5}, detail::scalar(detail::kBlack),
+                  1);
+  }
+  const io::Track* first = fig.ground_truth ? &*fig.ground_truth : nullptr;
+  if (!first && !fig.tracks.empty()) first = &fig.tracks.front().track;
+  if (first && !first->empty())
+    c.dot(f, first->front().pose.x(), first->front().pose.y(), 9, detail::kBlack, false);
+}
+
+}  // namespace
+
+MapProjection map_projection(const MapFigure& figure, const RenderOptions& options) {
+  const Frame f = world_frame(Canvas::plot_rect(options, true), map_bounds(figure), figure.map);
+  MapProjection p;
+  p.x0_m = f.x0;
+  p.y0_m = f.y1;
+  p.px0 = f.rect.x;
+  p.py0 = f.rect.y;
+  p.px_per_m = f.rect.width / (f.x1 - f.x0);
+  return p;
+}
+
+Image render_map(const MapFigure& fig, const RenderOptions& options) {
+  Canvas c(options, true);
+  const Frame f = world_frame(c.plot(), map_bounds(fig), fig.map);
+  if (fig.map) draw_grid_map(c, f, *fig.map);
+  c.axes(f, "x (east) [m]", "y (north) [m]", fig.map == nullptr);
+  std::vector<LegendEntry> legend;
+  if (fig.ground_truth) {
+    line_of(c, f, *fig.ground_truth, detail::kBlack, 2, false);
+    legend.push_back({"ground truth", detail::kBlack, LegendEntry::kLine});
+  }
+  for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
+    line_of(c, f, fig.tracks[i].track, series_colour(i), 2, series_dashed(i));
+    legend.push_back({fig.tracks[i].name, series_colour(i),
+                      series_dashed(i) ? LegendEntry::kDashed : LegendEntry::kLine});
+  }
+  draw_waypoints(c, f, fig);
+  draw_ends(c, f, fig);
+  if (!fig.waypoints.empty())
+    legend.push_back({"waypoint, errors", detail::kBlack, LegendEntry::kMarker});
+  legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
+  legend.push_back({"ends (squares)", detail::kGrey, LegendEntry::kDot});
+  c.legend(legend);
+  draw_scale_and_north(c, f);
+  c.title(fig.title);
+  return c.image();
+}
+
+std::vector<ParticleSnapshot> pick_snapshots(const std::vector<ParticleSnapshot>& all,
+                                             std::size_t n) {
+  if (all.size() <= n || n == 0) return n == 0 ? std::vector<ParticleSnapshot>{} : all;
+  std::vector<ParticleSnapshot> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const std::size_t k = n == 1 ? 0 : i * (all.size() - 1) / (n - 1);
+    out.push_back(all[k]);
+  }
+  return out;
+}
+
+Image render_particles(const ParticleFigure& fig, const RenderOptions& options) {
+  Canvas c(options, true);
+  Bounds b;
+  b.add(fig.track);
+  for (const auto& s : fig.snapshots)
+    for (const auto& p : s.particles) b.add(p.x_m, p.y_m);
+  const Frame f = world_frame(c.plot(), b, fig.map);
+  if (fig.map) draw_grid_map(c, f, *fig.map);
+  c.axes(f, "x (east) [m]", "y (north) [m]", fig.map == nullptr);
+  line_of(c, f, fig.track, detail::kGrey, 1, false);
+  std::vector<LegendEntry> legend = {{"filtered track", detail::kGrey, LegendEntry::kLine}};
+  for (std::size_t i = 0; i < fig.snapshots.size(); ++i) {
+    const auto& s = fig.snapshots[i];
+    for (const auto& p : s.particles) c.dot(f, p.x_m, p.y_m, 1, series_colour(i));
+    std::ostringstream label;
+    label << "t = " << std::fixed << std::setprecision(1) << s.t_s - fig.t0_s << " s ("
+          << s.particles.size() << ")";
+    legend.push_back({label.str(), series_colour(i), LegendEntry::kDot});
+  }
+  c.legend(legend);
+  draw_scale_and_north(c, f);
+  c.title(fig.title);
+  return c.image();
+}
+
+}  // namespace spinpdr::render

@@ -1,0 +1,157 @@
+// The two report pages: Markdown with linked figures, HTML5 with the figures embedded.
+#include <mrpt/system/string_utils.h>
+
+#include <sstream>
+
+#include "report_data.h"
+
+namespace spinpdr::report::detail {
+namespace {
+
+std::string base64(const std::string& bytes) {
+  std::string out;
+  mrpt::system::encodeBase64(std::vector<std::uint8_t>(bytes.begin(), bytes.end()), out);
+  std::string compact;  // MRPT wraps its output in lines; a data URI is one line
+  compact.reserve(out.size());
+  for (char c : out)
+    if (c != '\n' && c != '\r') compact.push_back(c);
+  return compact;
+}
+
+std::string md_cell(const std::string& s) {
+  std::string o;
+  for (char c : s) o += c == '|' ? std::string("\\|") : std::string(1, c);
+  return o;
+}
+
+void md_table(std::ostringstream& o, const Table& t) {
+  o << '|';
+  for (const auto& h : t.header) o << ' ' << md_cell(h) << " |";
+  o << "\n|";
+  for (std::size_t i = 0; i < t.header.size(); ++i) o << (i == 0 ? " --- |" : " ---: |");
+  o << '\n';
+  for (const auto& r : t.rows) {
+    o << '|';
+    for (const auto& c : r) o << ' ' << md_cell(c) << " |";
+    o << '\n';
+  }
+  o << '\n';
+}
+
+void html_table(std::ostringstream& o, const Table& t, const std::string& caption) {
+  o << "<table>\n<caption>" << html_escape(caption) << "</caption>\n<thead><tr>";
+  for (const auto& h : t.header) o << "<th scope=\"col\">" << html_escape(h) << "</th>";
+  o << "</tr></thead>\n<tbody>\n";
+  for (const auto& r : t.rows) {
+    o << "<tr>";
+    for (std::size_t i = 0; i < r.size(); ++i)
+      o << (i == 0 ? "<th scope=\"row\">" : "<td>") << html_escape(r[i])
+        << (i == 0 ? "</th>" : "</td>");
+    o << "</tr>\n";
+  }
+  o << "</tbody>\n</table>\n";
+}
+
+std::string batch_line(const Batch& b) {
+  std::ostringstream o;
+  std::size_t ok = 0;
+  for (const auto& r : b.runs) ok += r.status == "ok";
+  o << b.runs.size() << " run(s), " << ok << " ok, " << b.runs.size() - ok << " failed";
+  if (b.info.is_object()) {
+    if (b.info.contains("config") && b.info["config"].is_string())
+      o << "; configuration " << b.info["config"].get<std::string>();
+    if (b.info.value("interrupted", false)) o << "; the batch was interrupted";
+    if (b.info.contains("shard") && b.info["shard"].is_string())
+      o << "; shard " << b.info["shard"].get<std::string>();
+  }
+  return o.str();
+}
+
+const char* const kTable2 =
+    "Table 2: mean heading difference from the reference algorithm over the walk [deg]";
+const char* const kTable3 =
+    "Table 3: closure error (start-to-end distance) [m] and as a share "
+    "of the distance walked [%]";
+
+}  // namespace
+
+std::string html_escape(const std::string& s) {
+  std::string o;
+  for (char c : s) {
+    switch (c) {
+      case '&':
+        o += "&amp;";
+        break;
+      case '<':
+        o += "&lt;";
+        break;
+      case '>':
+        o += "&gt;";
+        break;
+      case '"':
+        o += "&quot;";
+        break;
+      case '\'':
+        o += "&#39;";
+        break;
+      default:
+        o += c;
+    }
+  }
+  return o;
+}
+
+std::string markdown_page(const Batch& b, const Table& t2, const Table& t3) {
+  std::ostringstream o;
+  o << "# " << b.title << "\n\n" << batch_line(b) << ".\n\n";
+  o << "## " << kTable2 << "\n\n";
+  md_table(o, t2);
+  o << "## " << kTable3 << "\n\n";
+  md_table(o, t3);
+  o << "## Runs\n\n";
+  for (const auto& r : b.runs) {
+    o << "### " << r.name << "\n\n";
+    if (r.status != "ok") o << "**error:** " << r.error << "\n\n";
+    for (const auto& n : r.notes) o << "- warning: " << n << "\n";
+    if (!r.notes.empty()) o << '\n';
+    for (const auto& f : r.figures)
+      o << "![" << f.alt << "](" << f.file << ")\n\n" << f.caption << "\n\n";
+  }
+  return o.str();
+}
+
+std::string html_page(const Batch& b, const Table& t2, const Table& t3) {
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+       "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
+    << html_escape(b.title)
+    << "</title>\n<style>\n"
+       "body{font-family:sans-serif;max-width:1250px;margin:1em auto;padding:0 1em;color:#111}\n"
+       "table{border-collapse:collapse;margin:1em 0}caption{text-align:left;font-weight:bold;"
+       "padding:.3em 0}\nth,td{border:1px solid #bbb;padding:.25em .6em}td{text-align:right}\n"
+       "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}\n"
+       ".error{color:#a00}\n</style>\n</head>\n<body>\n<main>\n<h1>"
+    << html_escape(b.title) << "</h1>\n<p>" << html_escape(batch_line(b)) << ".</p>\n";
+  html_table(o, t2, kTable2);
+  html_table(o, t3, kTable3);
+  o << "<h2>Runs</h2>\n";
+  for (const auto& r : b.runs) {
+    o << "<section id=\"run-" << html_escape(r.name) << "\">\n<h3>" << html_escape(r.name)
+      << "</h3>\n";
+    if (r.status != "ok") o << "<p class=\"error\">error: " << html_escape(r.error) << "</p>\n";
+    if (!r.notes.empty()) {
+      o << "<ul>\n";
+      for (const auto& n : r.notes) o << "<li>warning: " << html_escape(n) << "</li>\n";
+      o << "</ul>\n";
+    }
+    for (const auto& f : r.figures)
+      o << "<figure>\n<img src=\"data:image/png;base64," << base64(f.png) << "\" alt=\""
+        << html_escape(f.alt) << "\" width=\"" << f.width_px << "\" height=\"" << f.height_px
+        << "\">\n<figcaption>" << html_escape(f.caption) << "</figcaption>\n</figure>\n";
+    o << "</section>\n";
+  }
+  o << "</main>\n</body>\n</html>\n";
+  return o.str();
+}
+
+}  // namespace spinpdr::report::detail

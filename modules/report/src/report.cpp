@@ -1,0 +1,311 @@
+#include "spinpdr/report/report.h"
+
+#include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <Eigen/Eigenvalues>
+
+#include "report_data.h"
+#include "run_files.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/render/figures.h"
+
+namespace spinpdr::report {
+namespace {
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+using detail::Batch;
+using detail::RunEntry;
+
+Json read_json(const std::string& path) {
+  std::ifstream in(path);
+  if (!in) throw io::IoError(path, "cannot be opened");
+  try {
+    return Json::parse(in);
+  } catch (const nlohmann::json::exception& e) {
+    throw io::IoError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+std::string string_or(const Json& j, const char* key, const std::string& fallback) {
+  const auto it = j.find(key);
+  return it != j.end() && it->is_string() ? it->get<std::string>() : fallback;
+}
+
+// The runs of summary.json, or every sub-folder with a metrics.json when there is none.
+Batch read_batch(const std::string& out, std::vector<std::string>& warnings) {
+  Batch b;
+  b.title = "spinpdr report: " + fs::path(out).lexically_normal().filename().string();
+  const std::string summary = (fs::path(out) / "summary.json").string();
+  if (!fs::exists(summary)) {
+    warnings.push_back(summary + ": not found; reporting every " + out + "/*/metrics.json");
+    std::vector<std::string> dirs;
+    for (const auto& e : fs::directory_iterator(out))
+      if (e.is_directory() && fs::exists(e.path() / "metrics.json"))
+        dirs.push_back(e.path().filename().string());
+    std::sort(dirs.begin(), dirs.end());
+    for (const auto& d : dirs) b.runs.push_back({d, d, "ok", "", nullptr, {}, {}});
+    return b;
+  }
+  const Json j = read_json(summary);
+  if (!j.is_object() || !j.contains("runs") || !j["runs"].is_array())
+    throw io::IoError(summary, "has no \"runs\" array");
+  if (j.contains("batch")) b.info = j["batch"];
+  for (std::size_t i = 0; i < j["runs"].size(); ++i) {
+    const Json& r = j["runs"][i];
+    if (!r.is_object() || !r.contains("name") || !r["name"].is_string())
+      throw io::IoError(summary, "runs[" + std::to_string(i) + "] has no \"name\"");
+    RunEntry e;
+    e.name = r["name"].get<std::string>();
+    e.dir = string_or(r, "dir", e.name);
+    e.status = string_or(r, "status", "error");
+    e.error = string_or(r, "error", e.status == "ok" ? "" : "no error recorded");
+    b.runs.push_back(std::move(e));
+  }
+  return b;
+}
+
+class RunFigures {
+ public:
+  RunFigures(RunEntry& run, const std::string& out, const ReportOptions& options)
+      : run_(run), out_(out), dir_((fs::path(out) / run.dir).string()), options_(options) {}
+  void render_all();
+
+ private:
+  std::string path(const std::string& file) const { return (fs::path(dir_) / file).string(); }
+  bool exists(const std::string& file) const { return fs::exists(path(file)); }
+  void add(const std::string& file, const std::string& caption, const render::Image& image);
+  /// Runs one figure; a missing or malformed input becomes a note, not a failed report.
+  template <typename F>
+  void guarded(const char* what, F&& f) {
+    try {
+      f();
+    } catch (const std::exception& e) {
+      run_.notes.push_back(std::string(what) + ": " + e.what());
+    }
+  }
+  void map_figure();
+  void heading_figure();
+  void steps_figure();
+  void spin_figure();
+  void particle_figures();
+
+  RunEntry& run_;
+  std::string out_, dir_;
+  const ReportOptions& options_;
+  std::vector<detail::AlgorithmStatus> algorithms_;
+  std::optional<mrpt::maps::COccupancyGridMap2D> map_;
+  double t0_s_ = 0.0, walk_start_s_ = 0.0;
+};
+
+void RunFigures::add(const std::string& file, const std::string& caption,
+                     const render::Image& image) {
+  detail::FigureFile f;
+  f.file = (fs::path(run_.dir) / file).generic_string();
+  f.caption = caption;
+  f.alt = run_.name + ": " + caption;
+  f.png = render::encode_png(image);
+  f.width_px = image.width_px;
+  f.height_px = image.height_px;
+  io::write_file_atomically(path(file), f.png);
+  run_.figures.push_back(std::move(f));
+}
+
+void RunFigures::render_all() {
+  run_.metrics = read_json(path("metrics.json"));
+  const Json& m = run_.metrics;
+  t0_s_ = m.value("t0_s", 0.0);
+  walk_start_s_ = m.value("walk_start_s", t0_s_);
+  algorithms_ = detail::algorithms_of(m);
+  const std::string map_path = string_or(m, "map", "");
+  if (!map_path.empty() && options_.map_loader) {
+    guarded("map", [&] {
+      map_ = options_.map_loader(map_path);
+      if (!map_) run_.notes.push_back(map_path + ": the map could not be loaded");
+    });
+  }
+  const auto& r = options_.render;
+  if (r.enabled("map")) guarded("map figure", [&] { map_figure(); });
+  if (r.enabled("heading")) guarded("heading figure", [&] { heading_figure(); });
+  if (r.enabled("steps")) guarded("step figure", [&] { steps_figure(); });
+  if (r.enabled("spin")) guarded("spin figure", [&] { spin_figure(); });
+  if (r.enabled("particles")) guarded("particle figure", [&] { particle_figures(); });
+}
+
+void RunFigures::map_figure() {
+  render::MapFigure f;
+  f.title = run_.name + ": tracks";
+  f.map = map_ ? &*map_ : nullptr;
+  for (const auto& a : algorithms_)
+    if (a.ok && exists("track_" + a.name + ".txt"))
+      f.tracks.push_back({a.name, io::read_track(path("track_" + a.name + ".txt"))});
+  const std::string truth = string_or(run_.metrics, "ground_truth", "");
+  if (!truth.empty()) {
+    // The tracks start with the walk; so does the truth drawn beside them.
+    io::Track walking;
+    for (const auto& p : io::read_track(truth))
+      if (p.t_s >= walk_start_s_) walking.push_back(p);
+    f.ground_truth = walking;
+  }
+  const std::string waypoints = string_or(run_.metrics, "waypoints", "");
+  if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
+  add("fig_map.png",
+      "Tracks of every algorithm" + std::string(truth.empty() ? "" : ", ground truth in black") +
+          (f.waypoints.empty() ? "" : ", waypoints with each track's error") + " (" +
+          (f.map ? "on the map" : "metric grid") + ")",
+      render::render_map(f, options_.render));
+}
+
+void RunFigures::heading_figure() {
+  render::HeadingFigure f;
+  f.title = run_.name + ": heading";
+  f.t0_s = t0_s_;
+  for (const auto& a : algorithms_) {
+    if (!a.ok || !exists("heading_" + a.name + ".txt")) continue;
+    auto c = detail::read_columns(path("heading_" + a.name + ".txt"), 2);
+    f.headings_rad.push_back({a.name, std::move(c[0]), std::move(c[1])});
+  }
+  add("fig_heading.png", "Heading against time of every algorithm (the paper's Fig. 10)",
+      render::render_heading(f, options_.render));
+}
+
+void RunFigures::steps_figure() {
+  render::StepSignalFigure f;
+  f.title = run_.name + ": step detection";
+  auto s = detail::read_columns(path("step_signal.txt"), 3);
+  f.t_s = std::move(s[0]);
+  f.acc_lp_mps2 = std::move(s[1]);
+  f.threshold_mps2 = std::move(s[2]);
+  auto steps = detail::read_csv_columns(path("steps.csv"), 3);
+  f.peak_t_s = std::move(steps[0]);
+  f.peak_mps2 = std::move(steps[2]);
+  f.t0_s = t0_s_;
+  const double window = options_.render.step_window_s;
+  if (window > 0.0) {
+    f.from_s = walk_start_s_;
+    f.to_s = walk_start_s_ + window;
+  }
+  add("fig_steps.png",
+      "Low-passed |a| with the detected steps and the threshold (the paper's Fig. 8)" +
+          std::string(window > 0.0 ? ", the first " + std::to_string(static_cast<int>(window)) +
+                                         " s of walking"
+                                   : ""),
+      render::render_step_signal(f, options_.render));
+}
+
+Eigen::Matrix2d matrix_of(const Json& j) {
+  Eigen::Matrix2d m;
+  for (int r = 0; r < 2; ++r)
+    for (int c = 0; c < 2; ++c) m(r, c) = j.at(r).at(c).get<double>();
+  return m;
+}
+
+void RunFigures::spin_figure() {
+  const Json& cal = run_.metrics.at("calibration");
+  if (!exists("spin_field.txt")) throw io::IoError(path("spin_field.txt"), "not found");
+  render::SpinFieldFigure f;
+  f.title = run_.name + ": spin calibration";
+  const auto c = detail::read_columns(path("spin_field.txt"), 3);
+  for (std::size_t i = 0; i < c[0].size(); ++i) f.raw_uT.emplace_back(c[1][i], c[2][i]);
+  f.fitted = string_or(cal, "status", "") == "ok" && cal.contains("A") && cal["A"].is_array();
+  if (f.fitted) {
+    f.centre_uT = {cal.at("center").at(0).get<double>(), cal.at("center").at(1).get<double>()};
+    f.A_per_uT2 = matrix_of(cal["A"]);
+    f.radius_uT = cal.at("radius").get<double>();
+    const Json* soft = nullptr;
+    if (run_.metrics.contains("diagnostics") &&
+        run_.metrics["diagnostics"].contains("spin_soft_iron") &&
+        run_.metrics["diagnostics"]["spin_soft_iron"].is_array())
+      soft = &run_.metrics["diagnostics"]["spin_soft_iron"];
+    // soft_iron = radius A^(1/2) (magcal's EllipseFit) where an older run did not record it.
+    f.soft_iron =
+        soft ? matrix_of(*soft)
+             : Eigen::Matrix2d(
+                   f.radius_uT *
+                   Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(f.A_per_uT2).operatorSqrt());
+  }
+  if (f.raw_uT.empty() && !f.fitted) return;  // no spin in this recording: nothing to show
+  add("fig_spin.png",
+      f.fitted ? "Horizontal field of the spin before calibration with the fitted ellipse, and "
+                 "after with the calibrated circle (the paper's Fig. 9)"
+               : "Horizontal field of the spin (the ellipse fit failed: " +
+                     string_or(cal, "error", "no fit") + ")",
+      render::render_spin_field(f, options_.render));
+}
+
+void RunFigures::particle_figures() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator(dir_)) {
+    const std::string n = e.path().filename().string();
+    if (n.rfind("particles_", 0) == 0 && e.path().extension() == ".txt") files.push_back(n);
+  }
+  std::sort(files.begin(), files.end());
+  for (const auto& file : files) {
+    const std::string algo = file.substr(10, file.size() - 14);
+    guarded(file.c_str(), [&] {
+      render::ParticleFigure f;
+      f.title = run_.name + ": particle filter on " + algo;
+      f.t0_s = t0_s_;
+      f.map = map_ ? &*map_ : nullptr;
+      f.snapshots =
+          render::pick_snapshots(detail::read_particles(path(file)),
+                                 static_cast<std::size_t>(options_.render.particle_snapshots));
+      for (const char* suffix : {"_pf.txt", ".txt"})
+        if (f.track.empty() && exists("track_" + algo + suffix))
+          f.track = io::read_track(path("track_" + algo + suffix));
+      add("fig_particles_" + algo + ".png",
+          "Particle clouds of the particle filter on " + algo + " at " +
+              std::to_string(f.snapshots.size()) + " moments",
+          render::render_particles(f, options_.render));
+    });
+  }
+}
+
+void collect_algorithms(Batch& b) {
+  for (const auto& r : b.runs)
+    for (const auto& a : detail::algorithms_of(r.metrics))
+      if (std::find(b.algorithms.begin(), b.algorithms.end(), a.name) == b.algorithms.end())
+        b.algorithms.push_back(a.name);
+}
+
+}  // namespace
+
+ReportResult write_report(const std::string& out, const ReportOptions& options) {
+  if (!fs::is_directory(out)) throw io::IoError(out, "is not a folder");
+  ReportResult result;
+  Batch b = read_batch(out, result.warnings);
+  for (auto& run : b.runs) {
+    if (run.status != "ok") {
+      ++result.runs_failed;
+      continue;
+    }
+    ++result.runs_ok;
+    RunFigures figures(run, out, options);
+    try {
+      figures.render_all();
+    } catch (const std::exception& e) {
+      run.notes.push_back(e.what());
+    }
+    for (const auto& n : run.notes) result.warnings.push_back(run.name + ": " + n);
+    for (const auto& f : run.figures) result.figures.push_back((fs::path(out) / f.file).string());
+  }
+  collect_algorithms(b);
+  const auto t2 = detail::heading_table(b);
+  const auto t3 = detail::closure_table(b);
+  io::write_file_atomically((fs::path(out) / "report.md").string(),
+                            detail::markdown_page(b, t2, t3));
+  io::write_file_atomically((fs::path(out) / "report.html").string(), detail::html_page(b, t2, t3));
+  return result;
+}
+
+ReportResult write_report(const std::string& out, const render::RenderOptions& options) {
+  ReportOptions o;
+  o.render = options;
+  return write_report(out, o);
+}
+
+}  // namespace spinpdr::report

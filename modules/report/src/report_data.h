@@ -1,0 +1,51 @@
+#pragma once
+// What the report pages show, gathered before any page is written.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+namespace spinpdr::report::detail {
+
+struct FigureFile {
+  std::string file;  ///< relative to OUT, forward slashes
+  std::string caption;
+  std::string alt;
+  std::string png;  ///< the bytes, for embedding
+  int width_px = 0, height_px = 0;
+};
+
+struct RunEntry {
+  std::string name;
+  std::string dir;                 ///< relative to OUT
+  std::string status;              ///< "ok" | "error"
+  std::string error;               ///< the run's error, when status is "error"
+  nlohmann::ordered_json metrics;  ///< null when not read
+  std::vector<FigureFile> figures;
+  std::vector<std::string> notes;  ///< this run's warnings (missing or malformed files)
+};
+
+struct Batch {
+  std::string title;
+  nlohmann::ordered_json info;  ///< summary.json "batch", or null
+  std::vector<RunEntry> runs;
+  std::vector<std::string> algorithms;  ///< every algorithm of any run, in first-seen order
+};
+
+struct Table {
+  std::vector<std::string> header;
+  std::vector<std::vector<std::string>> rows;
+};
+
+/// The paper's Table 2: mean heading difference from the reference [deg], a row per run and a
+/// mean row over the runs that have a value.
+Table heading_table(const Batch& batch);
+/// The paper's Table 3: closure error [m] and as a share of the distance [%].
+Table closure_table(const Batch& batch);
+
+std::string markdown_page(const Batch& batch, const Table& t2, const Table& t3);
+std::string html_page(const Batch& batch, const Table& t2, const Table& t3);
+/// Text with &, <, >, " and ' escaped.
+std::string html_escape(const std::string& s);
+
+}  // namespace spinpdr::report::detail

@@ -1,0 +1,28 @@
+#pragma once
+// Reading one run's output folder into the render module's figure data.
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <vector>
+
+#include "spinpdr/render/figures.h"
+
+namespace spinpdr::report::detail {
+
+/// Columns of a whitespace-separated numeric text file, '#' comments and blank lines skipped;
+/// every row must have at least `columns` numbers (io::IoError "file:line: ..." otherwise).
+std::vector<std::vector<double>> read_columns(const std::string& path, std::size_t columns);
+/// The same for a CSV file with one header line.
+std::vector<std::vector<double>> read_csv_columns(const std::string& path, std::size_t columns);
+
+/// particles_<algo>.txt: `t x y phi weight` a line, one snapshot per distinct t, in order.
+std::vector<render::ParticleSnapshot> read_particles(const std::string& path);
+
+/// A run's algorithms in metrics order, with their status.
+struct AlgorithmStatus {
+  std::string name;
+  bool ok = false;
+};
+std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics);
+
+}  // namespace spinpdr::report::detail

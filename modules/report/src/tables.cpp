@@ -1,0 +1,99 @@
+#include <cmath>
+#include <iomanip>
+#include <optional>
+#include <sstream>
+
+#include "report_data.h"
+
+namespace spinpdr::report::detail {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+const char* const kNone = "-";
+
+std::optional<double> number(const nlohmann::ordered_json& j, const char* key) {
+  const auto it = j.find(key);
+  if (it == j.end() || !it->is_number()) return std::nullopt;
+  return it->get<double>();
+}
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(decimals) << v;
+  return o.str();
+}
+
+// The algorithm's metrics in a run, or nullptr when the run has none for it.
+const nlohmann::ordered_json* algorithm(const RunEntry& run, const std::string& name) {
+  if (!run.metrics.is_object()) return nullptr;
+  const auto a = run.metrics.find("algorithms");
+  if (a == run.metrics.end() || !a->is_object()) return nullptr;
+  const auto m = a->find(name);
+  return m == a->end() ? nullptr : &*m;
+}
+
+Table empty_table(const Batch& batch, const std::string& first) {
+  Table t;
+  t.header.push_back(first);
+  for (const auto& a : batch.algorithms) t.header.push_back(a);
+  return t;
+}
+
+}  // namespace
+
+Table heading_table(const Batch& batch) {
+  Table t = empty_table(batch, "run");
+  std::vector<double> sum(batch.algorithms.size(), 0.0);
+  std::vector<int> n(batch.algorithms.size(), 0);
+  for (const auto& run : batch.runs) {
+    std::vector<std::string> row = {run.name};
+    for (std::size_t i = 0; i < batch.algorithms.size(); ++i) {
+      const auto* m = algorithm(run, batch.algorithms[i]);
+      const auto v = m ? number(*m, "heading_vs_reference_rad") : std::nullopt;
+      if (run.status != "ok") {
+        row.push_back("error");
+      } else if (!v) {
+        row.push_back(m && m->value("status", "") == "error" ? "error" : kNone);
+      } else {
+        row.push_back(fixed(*v * kRadToDeg, 2));
+        sum[i] += *v * kRadToDeg;
+        ++n[i];
+      }
+    }
+    t.rows.push_back(row);
+  }
+  if (batch.runs.size() > 1) {
+    std::vector<std::string> row = {"mean"};
+    for (std::size_t i = 0; i < sum.size(); ++i)
+      row.push_back(n[i] > 0 ? fixed(sum[i] / n[i], 2) : kNone);
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+Table closure_table(const Batch& batch) {
+  Table t = empty_table(batch, "run");
+  t.header.insert(t.header.begin() + 1, "walked [m]");
+  for (const auto& run : batch.runs) {
+    std::vector<std::string> row = {run.name};
+    const auto walked =
+        run.metrics.is_object() ? number(run.metrics, "walked_distance_m") : std::nullopt;
+    row.push_back(walked ? fixed(*walked, 1) : kNone);
+    for (const auto& name : batch.algorithms) {
+      const auto* m = algorithm(run, name);
+      const auto e = m ? number(*m, "closure_error_m") : std::nullopt;
+      const auto pct = m ? number(*m, "closure_pct") : std::nullopt;
+      if (run.status != "ok" || (m && m->value("status", "") == "error")) {
+        row.push_back("error");
+      } else if (!e) {
+        row.push_back(kNone);
+      } else {
+        row.push_back(fixed(*e, 2) + " m (" + (pct ? fixed(*pct, 2) : std::string("?")) + " %)");
+      }
+    }
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
+}  // namespace spinpdr::report::detail
