@@ -123,7 +123,7 @@ void draw_waypoints(Canvas& c, const Frame& f, const MapFigure& fig) {
     for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
       const auto est = eval::interpolate(fig.tracks[i].track, w.t_s);
       if (!est) continue;
-      c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, series_colour(i), 1, false);
+      c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, series_colour(i), 2, false);
     }
     c.dot(f, w.x_m, w.y_m, 5, detail::kBlack, false);
   }

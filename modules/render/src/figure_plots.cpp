@@ -94,10 +94,13 @@ Image render_step_signal(const StepSignalFigure& fig, const RenderOptions& optio
     c.line(f, t, th, detail::kBlack, 1, true, 1.0);
     legend.push_back({"threshold", detail::kBlack, LegendEntry::kDashed});
   }
+  std::size_t shown = 0;
   for (std::size_t i = 0; i < std::min(fig.peak_t_s.size(), fig.peak_mps2.size()); ++i)
-    if (fig.peak_t_s[i] >= fig.from_s && fig.peak_t_s[i] <= fig.to_s)
+    if (fig.peak_t_s[i] >= fig.from_s && fig.peak_t_s[i] <= fig.to_s) {
       c.dot(f, fig.peak_t_s[i] - fig.t0_s, fig.peak_mps2[i], 5, peaks);
-  legend.push_back({"detected steps", peaks, LegendEntry::kDot});
+      ++shown;
+    }
+  legend.push_back({"detected steps (" + std::to_string(shown) + ")", peaks, LegendEntry::kDot});
   c.legend(legend);
   c.title(fig.title);
   return c.image();

@@ -1,0 +1,238 @@
+#include <gtest/gtest.h>
+#include <mrpt/maps/COccupancyGridMap2D.h>
+
+#include <cmath>
+
+#include "spinpdr/render/figures.h"
+#include "test_support.h"
+
+namespace spinpdr::render {
+namespace {
+
+RenderOptions small() {
+  RenderOptions o;
+  o.width_px = 800;
+  o.height_px = 600;
+  return o;
+}
+
+// A 10 m square walked counter-clockwise from the origin, a pose every 0.5 m.
+io::Track square(double offset_m = 0.0) {
+  io::Track t;
+  double time = 0.0;
+  const auto add = [&](double x, double y) {
+    t.push_back({time, {x + offset_m, y, 0.0}});
+    time += 0.5;
+  };
+  for (int i = 0; i < 20; ++i) add(0.5 * i, 0.0);
+  for (int i = 0; i < 20; ++i) add(10.0, 0.5 * i);
+  for (int i = 0; i < 20; ++i) add(10.0 - 0.5 * i, 10.0);
+  for (int i = 0; i <= 20; ++i) add(0.0, 10.0 - 0.5 * i);
+  return t;
+}
+
+// Whether `c` is at (x, y) or one of its 8 neighbours: an anti-aliased 2 px line through a
+// sub-pixel point covers at least one pixel fully within a pixel of it.
+bool colour_near(const Image& img, double x, double y, Rgb c) {
+  const int px = static_cast<int>(std::floor(x)), py = static_cast<int>(std::floor(y));
+  for (int dy = -1; dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (img.at(px + dx, py + dy) == c) return true;
+  return false;
+}
+
+// Pixels of exactly colour c left of x_end (default: the whole width).
+std::size_t count(const Image& img, Rgb c, int x_end = 1 << 30) {
+  std::size_t n = 0;
+  for (int y = 0; y < img.height_px; ++y)
+    for (int x = 0; x < std::min(x_end, img.width_px); ++x) n += img.at(x, y) == c;
+  return n;
+}
+
+// At 800 px wide the plot ends before x = 570 and the legend column starts after it.
+constexpr int kPlotEnd_px = 570;
+
+TEST(MapFigure, TrackColourAtProjectedPointsBackgroundElsewhere) {
+  MapFigure f;
+  f.title = "square";
+  f.tracks.push_back({"spincal", square()});
+  const auto o = small();
+  const Image img = render_map(f, o);
+  ASSERT_EQ(img.width_px, 800);
+  ASSERT_EQ(img.height_px, 600);
+  const auto p = map_projection(f, o);
+  // Mid-edge points, away from the start circle and the end square.
+  int hits = 0, tried = 0;
+  for (const auto& pose : f.tracks[0].track) {
+    const double x = pose.pose.x(), y = pose.pose.y();
+    const bool near_corner = std::hypot(x, y) < 2.0 || std::hypot(x - 10, y) < 1.0 ||
+                             std::hypot(x - 10, y - 10) < 1.0 || std::hypot(x, y - 10) < 1.0;
+    if (near_corner) continue;
+    ++tried;
+    hits += colour_near(img, p.x_px(x), p.y_px(y), series_colour(0));
+  }
+  EXPECT_EQ(hits, tried);
+  EXPECT_GT(tried, 50);
+  // Inside the square, off the grid lines (which sit on whole multiples of the tick
+  // spacing) and 2 m from the track: white background.
+  for (const auto& [x, y] : {std::pair{3.3, 6.7}, {6.7, 3.3}, {7.7, 7.7}})
+    EXPECT_EQ(img.at(static_cast<int>(p.x_px(x)), static_cast<int>(p.y_px(y))),
+              (Rgb{255, 255, 255}))
+        << x << ", " << y;
+}
+
+TEST(MapFigure, GroundTruthBlackAndSecondTrackInItsOwnColour) {
+  MapFigure f;
+  f.ground_truth = square();
+  f.tracks.push_back({"a", square(30.0)});
+  f.tracks.push_back({"b", square(15.0)});
+  const auto o = small();
+  const Image img = render_map(f, o);
+  const auto p = map_projection(f, o);
+  // Points on the top edges (y = 10), between the corners.
+  for (double x : {3.0, 4.5, 6.0}) {
+    EXPECT_TRUE(colour_near(img, p.x_px(x), p.y_px(10.0), Rgb{0, 0, 0})) << x;
+    EXPECT_TRUE(colour_near(img, p.x_px(x + 30.0), p.y_px(10.0), series_colour(0))) << x;
+    EXPECT_TRUE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), series_colour(1))) << x;
+    EXPECT_FALSE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), series_colour(0))) << x;
+  }
+  EXPECT_NE(series_colour(0), series_colour(1));
+}
+
+TEST(MapFigure, OccupancyGridUnderTheTrack) {
+  // Free space with a wall (occupied) along x = 5 m, y 2..8 m.
+  mrpt::maps::COccupancyGridMap2D grid(-5.0f, 15.0f, -5.0f, 15.0f, 0.1f);
+  grid.fill(1.0f);
+  for (double y = 2.0; y <= 8.0; y += 0.05)
+    for (double x = 4.8; x <= 5.2; x += 0.05) grid.setPos(x, y, 0.0f);
+  MapFigure f;
+  f.tracks.push_back({"spincal", square()});
+  f.map = &grid;
+  const auto o = small();
+  const Image img = render_map(f, o);
+  const auto p = map_projection(f, o);
+  EXPECT_EQ(img.at(static_cast<int>(p.x_px(5.0)), static_cast<int>(p.y_px(5.0))), (Rgb{0, 0, 0}));
+  EXPECT_EQ(img.at(static_cast<int>(p.x_px(2.3)), static_cast<int>(p.y_px(6.7))),
+            (Rgb{255, 255, 255}));
+  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(10.0), series_colour(0)));
+}
+
+TEST(MapFigure, WaypointErrorVectorsInTheTrackColour) {
+  MapFigure f;
+  f.tracks.push_back({"a", square()});
+  // Surveyed at (5, 4) at t = 5 s, where the track is at (5, 0): a 4 m error vector.
+  f.waypoints.push_back({5.0, 5.0, 4.0, 0});
+  const auto o = small();
+  const Image img = render_map(f, o);
+  const auto p = map_projection(f, o);
+  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(2.0), series_colour(0)));
+  MapFigure without = f;
+  without.waypoints.clear();
+  EXPECT_FALSE(colour_near(render_map(without, o), p.x_px(5.0), p.y_px(2.0), series_colour(0)));
+}
+
+TEST(Png, SameInputSameBytesOtherInputOtherBytes) {
+  MapFigure f;
+  f.title = "determinism";
+  f.tracks.push_back({"a", square()});
+  f.ground_truth = square(0.5);
+  const auto o = small();
+  const std::string a = encode_png(render_map(f, o)), b = encode_png(render_map(f, o));
+  EXPECT_EQ(a, b);
+  EXPECT_EQ(a.substr(1, 3), "PNG");
+  f.tracks[0].track.back().pose.x_incr(0.5);
+  EXPECT_NE(encode_png(render_map(f, o)), a);
+  // The bytes decode back to the pixels.
+  const Image img = render_map(f, o);
+  EXPECT_EQ(decode_png(encode_png(img)).rgb, img.rgb);
+  test::TempDir dir;
+  write_png(dir.file("x.png"), img);
+  EXPECT_EQ(test::read_bytes(dir.file("x.png")), encode_png(img));
+}
+
+TEST(HeadingFigure, EverySeriesDrawnInItsColour) {
+  HeadingFigure f;
+  f.t0_s = 100.0;
+  for (int k = 0; k < 3; ++k) {
+    Series s;
+    s.name = "algo" + std::to_string(k);
+    for (int i = 0; i < 1000; ++i) {
+      s.t_s.push_back(100.0 + 0.1 * i);
+      s.values.push_back(0.01 * i + k);  // ramps that wrap past 180 deg
+    }
+    f.headings_rad.push_back(s);
+  }
+  const Image img = render_heading(f, small());
+  for (std::size_t k = 0; k < 3; ++k) EXPECT_GT(count(img, series_colour(k)), 300u) << k;
+  EXPECT_EQ(count(img, series_colour(3)), 0u);
+  EXPECT_EQ(encode_png(img), encode_png(render_heading(f, small())));
+}
+
+TEST(StepSignalFigure, PeaksAndThresholdOnlyWhenGiven) {
+  StepSignalFigure f;
+  for (int i = 0; i < 2000; ++i) {
+    const double t = 0.01 * i;
+    f.t_s.push_back(t);
+    f.acc_lp_mps2.push_back(9.81 + 3.0 * std::sin(2.0 * M_PI * 1.8 * t));
+    f.threshold_mps2.push_back(11.0);
+  }
+  const Rgb signal = okabe_ito()[1], peak = okabe_ito()[0];
+  const Image without = render_step_signal(f, small());
+  EXPECT_GT(count(without, signal), 1000u);
+  EXPECT_EQ(count(without, peak, kPlotEnd_px), 0u);
+  for (int k = 0; k < 36; ++k) {
+    f.peak_t_s.push_back((k + 0.25) / 1.8);
+    f.peak_mps2.push_back(12.81);
+  }
+  const Image with = render_step_signal(f, small());
+  // 36 filled dots of radius 5: about 36 * 60 pixels of exactly the peak colour, inner parts.
+  EXPECT_GT(count(with, peak, kPlotEnd_px), 36u * 30u);
+  // The window cuts peaks outside it.
+  f.from_s = 0.0;
+  f.to_s = 5.0;
+  EXPECT_LT(count(render_step_signal(f, small()), peak, kPlotEnd_px),
+            count(with, peak, kPlotEnd_px) / 3);
+}
+
+TEST(SpinFieldFigure, EllipseAndCircleWhenFitted) {
+  SpinFieldFigure f;
+  const Eigen::Vector2d centre(8.0, -15.0);
+  for (int k = 0; k < 720; ++k) {
+    const double a = k * M_PI / 180.0;
+    f.raw_uT.push_back(centre + Eigen::Vector2d(30.0 * std::cos(a), 20.0 * std::sin(a)));
+  }
+  const Rgb fit = okabe_ito()[0], ring = okabe_ito()[1];
+  EXPECT_EQ(count(render_spin_field(f, small()), fit, kPlotEnd_px), 0u);
+  f.fitted = true;
+  f.centre_uT = centre;
+  f.A_per_uT2 << 1.0 / 900.0, 0.0, 0.0, 1.0 / 400.0;
+  f.radius_uT = std::sqrt(600.0);
+  f.soft_iron << f.radius_uT / 30.0, 0.0, 0.0, f.radius_uT / 20.0;
+  const Image img = render_spin_field(f, small());
+  EXPECT_GT(count(img, fit), 200u);
+  EXPECT_GT(count(img, ring), 200u);
+}
+
+TEST(ParticleFigure, SnapshotsPickedEvenlyAndDrawn) {
+  std::vector<ParticleSnapshot> all;
+  for (int k = 0; k < 10; ++k) {
+    ParticleSnapshot s{static_cast<double>(k), {}};
+    for (int i = 0; i < 200; ++i)
+      s.particles.push_back({2.0 * k + 0.01 * i, 0.005 * i, 0.0, 1.0 / 200});
+    all.push_back(s);
+  }
+  const auto picked = pick_snapshots(all, 4);
+  ASSERT_EQ(picked.size(), 4u);
+  EXPECT_DOUBLE_EQ(picked.front().t_s, 0.0);
+  EXPECT_DOUBLE_EQ(picked[1].t_s, 3.0);
+  EXPECT_DOUBLE_EQ(picked.back().t_s, 9.0);
+  EXPECT_EQ(pick_snapshots(all, 20).size(), 10u);
+  ParticleFigure f;
+  f.snapshots = picked;
+  f.track = square();
+  const Image img = render_particles(f, small());
+  for (std::size_t k = 0; k < 4; ++k) EXPECT_GT(count(img, series_colour(k)), 50u) << k;
+}
+
+}  // namespace
+}  // namespace spinpdr::render
