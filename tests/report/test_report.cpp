@@ -1,0 +1,222 @@
+// write_report on a real batch: figures, the paper's tables, failed runs, determinism.
+#include "spinpdr/report/report.h"
+
+#include <gtest/gtest.h>
+#include <mrpt/system/string_utils.h>
+
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <regex>
+#include <sstream>
+
+#include "report_fixture.h"
+#include "spinpdr/io/errors.h"
+#include "spinpdr/render/image.h"
+#include "test_support.h"
+
+namespace spinpdr::report {
+namespace {
+
+namespace fs = std::filesystem;
+using test::ReportBatch;
+
+render::RenderOptions small() {
+  render::RenderOptions o;
+  o.width_px = 640;
+  o.height_px = 480;
+  return o;
+}
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(decimals) << v;
+  return o.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& what) {
+  std::size_t n = 0;
+  for (auto p = text.find(what); p != std::string::npos; p = text.find(what, p + 1)) ++n;
+  return n;
+}
+
+TEST(Report, RealBatchFiguresTablesAndFailedRun) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  const auto r = write_report(out, small());
+  EXPECT_EQ(r.runs_ok, 2);
+  EXPECT_EQ(r.runs_failed, 1);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  // map, heading, steps, spin for each good run; no particle filter ran.
+  ASSERT_EQ(r.figures.size(), 8u);
+  for (const char* run : {"loop_a", "loop_b"})
+    for (const char* fig : {"fig_map.png", "fig_heading.png", "fig_steps.png", "fig_spin.png"}) {
+      const std::string path = out + "/" + run + "/" + fig;
+      ASSERT_TRUE(fs::exists(path)) << path;
+      const auto img = render::decode_png(test::read_bytes(path));
+      EXPECT_EQ(img.width_px, 640);
+      EXPECT_EQ(img.height_px, 480);
+    }
+  EXPECT_FALSE(fs::exists(out + "/broken"));
+
+  const std::string html = test::read_bytes(out + "/report.html");
+  const std::string md = test::read_bytes(out + "/report.md");
+  EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0), 0u);
+  EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
+  EXPECT_NE(html.find("<title>spinpdr report: out</title>"), std::string::npos);
+  EXPECT_EQ(occurrences(html, "<img "), 8u);
+  EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 8u);
+  EXPECT_EQ(occurrences(html, " alt=\"loop_"), 8u);
+  EXPECT_EQ(html.find("src=\"loop_"), std::string::npos);  // self-contained: nothing linked
+  // The failed run is listed with its error, escaped, and without figures.
+  EXPECT_NE(html.find("error: /data/broken.rawlog: not an MRPT rawlog &lt;truncated&gt;"),
+            std::string::npos);
+  EXPECT_NE(md.find("**error:** /data/broken.rawlog: not an MRPT rawlog <truncated>"),
+            std::string::npos);
+  EXPECT_EQ(html.find("alt=\"broken"), std::string::npos);
+  EXPECT_NE(md.find("![loop_a: Tracks of every algorithm"), std::string::npos);
+  EXPECT_NE(md.find("](loop_b/fig_spin.png)"), std::string::npos);
+
+  // The first embedded image is loop_a's map, byte for byte.
+  const auto start = html.find("base64,") + 7;
+  std::vector<std::uint8_t> bytes;
+  ASSERT_TRUE(mrpt::system::decodeBase64(html.substr(start, html.find('"', start) - start), bytes));
+  EXPECT_EQ(std::string(bytes.begin(), bytes.end()), test::read_bytes(out + "/loop_a/fig_map.png"));
+
+  // Table 2 and Table 3 rows, cell by cell from metrics.json, one column per algorithm.
+  const auto m = ReportBatch::get().metrics("loop_a");
+  std::string t2 = "| loop_a |", t3 = "| loop_a | " + fixed(m["walked_distance_m"], 1) + " |",
+              header = "| run |";
+  for (const auto& [name, a] : m["algorithms"].items()) {
+    header += " " + name + " |";
+    t2 += " " + fixed(a["heading_vs_reference_rad"].get<double>() * 180.0 / M_PI, 2) + " |";
+    t3 += " " + fixed(a["closure_error_m"], 2) + " m (" + fixed(a["closure_pct"], 2) + " %) |";
+  }
+  EXPECT_NE(md.find(header + "\n"), std::string::npos) << header;
+  EXPECT_NE(md.find(t2 + "\n"), std::string::npos) << t2 << "\n" << md;
+  EXPECT_NE(md.find(t3 + "\n"), std::string::npos) << t3;
+  EXPECT_NE(md.find("| broken | error |"), std::string::npos);
+  // spincal is the reference: its own difference is zero.
+  EXPECT_NE(md.find("| loop_a | 0.00 |"), std::string::npos);
+  EXPECT_NE(html.find("<th scope=\"col\">mahony</th>"), std::string::npos);
+}
+
+TEST(Report, SameBatchSameBytes) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  write_report(out, small());
+  const std::string html = test::read_bytes(out + "/report.html");
+  const std::string png = test::read_bytes(out + "/loop_b/fig_heading.png");
+  write_report(out, small());
+  EXPECT_EQ(test::read_bytes(out + "/report.html"), html);
+  EXPECT_EQ(test::read_bytes(out + "/loop_b/fig_heading.png"), png);
+  // loop_a and loop_b are the same walk: their figures differ only in the title.
+  EXPECT_NE(test::read_bytes(out + "/loop_a/fig_heading.png"), png);
+}
+
+TEST(Report, FigureSelectionAndSize) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto o = small();
+  o.figures = {"spin"};
+  o.width_px = 500;
+  const auto r = write_report(out, o);
+  ASSERT_EQ(r.figures.size(), 2u);
+  EXPECT_EQ(render::decode_png(test::read_bytes(r.figures[0])).width_px, 500);
+  EXPECT_FALSE(fs::exists(out + "/loop_a/fig_map.png"));
+}
+
+TEST(Report, MapLoaderGetsTheMetricsPath) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_a");
+  m["map"] = "/maps/floor.yaml";
+  test::write_bytes(out + "/loop_a/metrics.json", m.dump(2));
+  ReportOptions o;
+  o.render = small();
+  o.render.figures = {"map"};
+  std::vector<std::string> asked;
+  o.map_loader = [&](const std::string& path) -> std::optional<mrpt::maps::COccupancyGridMap2D> {
+    asked.push_back(path);
+    mrpt::maps::COccupancyGridMap2D grid(-200.0f, 200.0f, -200.0f, 200.0f, 1.0f);
+    grid.fill(0.0f);  // all occupied: the plot's background turns black
+    return grid;
+  };
+  const auto r = write_report(out, o);
+  ASSERT_EQ(asked, std::vector<std::string>{"/maps/floor.yaml"});
+  const std::string html = test::read_bytes(out + "/report.html");
+  EXPECT_NE(html.find("(on the map)"), std::string::npos);
+  EXPECT_NE(html.find("(metric grid)"), std::string::npos);  // loop_b has no map
+  const auto img = render::decode_png(test::read_bytes(out + "/loop_a/fig_map.png"));
+  EXPECT_EQ(img.at(100, 60), (render::Rgb{0, 0, 0}));  // just inside the plot's top left
+  const auto plain = render::decode_png(test::read_bytes(out + "/loop_b/fig_map.png"));
+  EXPECT_EQ(plain.at(100, 60), (render::Rgb{255, 255, 255}));
+
+  // Without a loader the map is not loaded at all, and the run is still drawn.
+  o.map_loader = nullptr;
+  EXPECT_EQ(write_report(out, o).figures.size(), 2u);
+}
+
+TEST(Report, ParticleSnapshotsBecomeAFigure) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  std::ostringstream p;
+  p << "# t x y phi weight\n";
+  for (int k = 0; k < 6; ++k)
+    for (int i = 0; i < 50; ++i)
+      p << 1700000010.0 + 10 * k << ' ' << 5 * k + 0.02 * i << ' ' << 0.01 * i << " 0 0.02\n";
+  test::write_bytes(out + "/loop_a/particles_spincal.txt", p.str());
+  test::write_bytes(out + "/loop_b/particles_spincal.txt", "1 2 3 4 5\n1 2 x 4 5\n");
+  auto o = small();
+  o.figures = {"particles"};
+  const auto r = write_report(out, o);
+  ASSERT_EQ(r.figures.size(), 1u);
+  EXPECT_TRUE(fs::exists(out + "/loop_a/fig_particles_spincal.png"));
+  ASSERT_EQ(r.warnings.size(), 1u);
+  // A malformed file is named with its line, and the report is still written.
+  EXPECT_NE(r.warnings[0].find("loop_b/particles_spincal.txt:2"), std::string::npos)
+      << r.warnings[0];
+  EXPECT_NE(test::read_bytes(out + "/report.html").find("particles_spincal.txt:2"),
+            std::string::npos);
+}
+
+TEST(Report, MissingRunFilesAreWarningsNotFailures) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  fs::remove(out + "/loop_b/step_signal.txt");
+  fs::remove_all(out + "/loop_a");
+  const auto r = write_report(out, small());
+  EXPECT_EQ(r.figures.size(), 3u);  // loop_b without its step figure
+  std::string all;
+  for (const auto& w : r.warnings) all += w + "\n";
+  EXPECT_NE(all.find("loop_a/metrics.json: cannot be opened"), std::string::npos) << all;
+  EXPECT_NE(all.find("loop_b/step_signal.txt: cannot be opened"), std::string::npos) << all;
+}
+
+TEST(Report, WithoutSummaryEveryRunFolderIsReported) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  fs::remove(out + "/summary.json");
+  const auto r = write_report(out, small());
+  EXPECT_EQ(r.runs_ok, 2);
+  ASSERT_FALSE(r.warnings.empty());
+  EXPECT_NE(r.warnings[0].find("summary.json: not found"), std::string::npos);
+}
+
+TEST(Report, BadSummaryNamesTheFile) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("summary.json"), "{\"runs\": [ {\"name\": \"a\" ");
+  try {
+    write_report(dir.path().string(), small());
+    FAIL() << "no error";
+  } catch (const io::IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("summary.json: not valid JSON"), std::string::npos)
+        << e.what();
+  }
+  test::write_bytes(dir.file("summary.json"), "{\"batch\": {}}");
+  EXPECT_THROW(write_report(dir.path().string(), small()), io::IoError);
+  EXPECT_THROW(write_report(dir.file("nothing"), small()), io::IoError);
+}
+
+}  // namespace
+}  // namespace spinpdr::report
