@@ -136,6 +136,10 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
       case LegendEntry::kMarker:
         cv::circle(mat_, {a.x + 15, y}, 6, scalar(e.colour), 2, cv::LINE_AA);
         break;
+      case LegendEntry::kSquare:
+        cv::rectangle(mat_, {a.x + 10, y - 5}, {a.x + 20, y + 5}, scalar(e.colour), cv::FILLED);
+        cv::rectangle(mat_, {a.x + 10, y - 5}, {a.x + 20, y + 5}, scalar(kBlack), 1);
+        break;
     }
     text(e.label, {legend_.x + 38, y + 5}, 0.5, kBlack);
     y += 24;

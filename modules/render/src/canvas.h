@@ -33,7 +33,7 @@ Frame equal_aspect_frame(const cv::Rect& rect, double xlo, double xhi, double yl
 struct LegendEntry {
   std::string label;
   Rgb colour;
-  enum Kind { kLine, kDashed, kDot, kMarker } kind = kLine;
+  enum Kind { kLine, kDashed, kDot, kMarker, kSquare } kind = kLine;
 };
 
 class Canvas {

@@ -179,7 +179,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   if (!fig.waypoints.empty())
     legend.push_back({"waypoint, errors", detail::kBlack, LegendEntry::kMarker});
   legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
-  legend.push_back({"ends (squares)", detail::kGrey, LegendEntry::kDot});
+  legend.push_back({"ends (track colour)", detail::kGrey, LegendEntry::kSquare});
   c.legend(legend);
   draw_scale_and_north(c, f);
   c.title(fig.title);

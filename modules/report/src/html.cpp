@@ -128,7 +128,8 @@ std::string html_page(const Batch& b, const Table& t2, const Table& t3) {
     << "</title>\n<style>\n"
        "body{font-family:sans-serif;max-width:1250px;margin:1em auto;padding:0 1em;color:#111}\n"
        "table{border-collapse:collapse;margin:1em 0}caption{text-align:left;font-weight:bold;"
-       "padding:.3em 0}\nth,td{border:1px solid #bbb;padding:.25em .6em}td{text-align:right}\n"
+       "padding:.3em 0}\nth,td{border:1px solid #bbb;padding:.25em "
+       ".6em}td{text-align:right;white-space:nowrap}\n"
        "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}\n"
        ".error{color:#a00}\n</style>\n</head>\n<body>\n<main>\n<h1>"
     << html_escape(b.title) << "</h1>\n<p>" << html_escape(batch_line(b)) << ".</p>\n";
