@@ -95,3 +95,5 @@ gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(batch)
 add_subdirectory(cli)
+add_subdirectory(render)
+add_subdirectory(report)
