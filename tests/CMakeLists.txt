@@ -94,3 +94,4 @@ spinpdr_warnings(test_sim)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
+add_subdirectory(mapmatch)

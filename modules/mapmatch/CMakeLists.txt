@@ -1,0 +1,13 @@
+spinpdr_add_module(mapmatch
+  SOURCES
+    src/grid.cpp
+    src/map_file.cpp
+    src/params.cpp
+    src/particle_filter.cpp
+  PUBLIC_DEPS
+    spinpdr::io
+    spinpdr::config
+    mrpt::maps
+  PRIVATE_DEPS
+    mrpt::serialization
+    mrpt::io)

@@ -1,0 +1,68 @@
+#pragma once
+#include <string>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+
+namespace spinpdr::mapmatch {
+
+/// `[particle_filter]` of a run INI: the map-constrained particle filter. Every key is
+/// documented at the end of config_ini/demo.ini.
+///
+/// Model. Each particle is a walker hypothesis (x, y, heading) in the map frame plus the two
+/// errors PDR makes slowly: a heading bias (the PDR heading's offset from the map frame,
+/// e.g. a soft-iron residue or declination) and a step-length scale (a wrong k). Per detected
+/// step of length L and PDR heading psi:
+///   bias  += N(0, bias_walk_deg)              scale += N(0, scale_walk), kept in scale_min..max
+///   dir    = psi + heading_offset + bias + N(0, heading_sigma_deg)
+///   (x, y) += L * scale * (1 + N(0, length_sigma)) * (cos dir, sin dir)
+/// A particle whose step segment touches a wall cell gets weight 0 (exact grid traversal,
+/// not the end point only); with `mag_algorithm` each weight is also multiplied by a Gaussian
+/// in the difference between the particle's heading and that algorithm's heading. Resampling
+/// is systematic, when the effective sample size drops below `resample_ess` * particles.
+/// When every particle dies the cloud is re-seeded around the last estimate (moved by the
+/// step) with spread reseed_spread_m * reseed_growth^(n-1) for the n-th re-seed in a row
+/// (capped at reseed_max_spread_m; "in a row" ends after reseed_reset_steps quiet steps).
+struct FilterParams {
+  bool enabled = false;
+  std::string map;                      ///< occupancy grid (see load_map); required when enabled
+  std::vector<std::string> algorithms;  ///< heading algorithms to filter; empty: the reference
+  int particles = 2000;
+  int seed = 1;
+  std::string init = "pose";  ///< pose: around start_x_m, start_y_m; uniform: all free space
+  bool has_start = false;     ///< start_x_m and start_y_m were given
+  double start_x_m = 0.0;     ///< map position of the start of walking
+  double start_y_m = 0.0;
+  double start_spread_m = 0.5;      ///< std of the initial position around the start (init = pose)
+  double heading_offset_deg = 0.0;  ///< map frame minus PDR (ENU) frame, when the map is rotated
+  double bias_spread_deg = 5.0;     ///< std of the initial heading bias
+  double scale_spread = 0.1;        ///< std of the initial step-length scale around 1
+  double scale_min = 0.5, scale_max = 1.5;
+  double length_sigma = 0.05;      ///< relative step-length noise per step
+  double heading_sigma_deg = 2.0;  ///< heading noise per step (white)
+  double bias_walk_deg = 0.2;      ///< heading bias random walk per step
+  double scale_walk = 0.003;       ///< step-scale random walk per step
+  double free_threshold = 0.5;     ///< a cell is free when MRPT's P(free) is above this
+  double resample_ess = 0.5;       ///< resample when ESS < resample_ess * particles
+  std::string mag_algorithm;       ///< heading algorithm used as magnetometer evidence; empty: none
+  double mag_sigma_deg = 20.0;
+  double reseed_spread_m = 1.0;
+  double reseed_growth = 2.0;
+  double reseed_max_spread_m = 20.0;
+  int reseed_reset_steps = 20;
+  int snapshots = 4;  ///< particle clouds written for the report (first step to last)
+
+  static FilterParams load(const config::Ini& ini);
+};
+
+/// `[perturb]`: known errors injected into the PDR input for robustness studies, applied to
+/// the unconstrained tracks and to the filter's input alike.
+struct PerturbParams {
+  double heading_bias_deg = 0.0;  ///< added to every heading
+  double step_scale = 1.0;        ///< multiplies every step length
+
+  static PerturbParams load(const config::Ini& ini);
+  bool active() const { return heading_bias_deg != 0.0 || step_scale != 1.0; }
+};
+
+}  // namespace spinpdr::mapmatch

@@ -1,0 +1,320 @@
+#include "spinpdr/mapmatch/particle_filter.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace spinpdr::mapmatch {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+double wrap(double a) {
+  a = std::fmod(a + M_PI, 2.0 * M_PI);
+  return a < 0.0 ? a + M_PI : a - M_PI;
+}
+
+std::uint64_t splitmix64(std::uint64_t& x) {
+  std::uint64_t z = (x += 0x9e3779b97f4a7c15ull);
+  z = (z ^ (z >> 30)) * 0xbf58476d1ce4e5b9ull;
+  z = (z ^ (z >> 27)) * 0x94d049bb133111ebull;
+  return z ^ (z >> 31);
+}
+
+}  // namespace
+
+ParticleFilter::Rng::Rng(std::uint64_t seed) {
+  for (auto& s : s_) s = splitmix64(seed);
+}
+
+ParticleFilter::Rng::result_type ParticleFilter::Rng::operator()() {
+  const std::uint64_t result = s_[0] + s_[3];
+  const std::uint64_t t = s_[1] << 17;
+  s_[2] ^= s_[0];
+  s_[3] ^= s_[1];
+  s_[1] ^= s_[2];
+  s_[0] ^= s_[3];
+  s_[2] ^= t;
+  s_[3] = (s_[3] << 45) | (s_[3] >> 19);
+  return result;
+}
+
+double ParticleFilter::Rng::uniform() {
+  return static_cast<double>((*this)() >> 11) * 0x1.0p-53;
+}
+
+double ParticleFilter::Rng::normal() {
+  // Marsaglia's polar method; the second value of each pair is kept for the next call.
+  if (has_spare_) {
+    has_spare_ = false;
+    return spare_;
+  }
+  double u, v, s;
+  do {
+    u = 2.0 * uniform() - 1.0;
+    v = 2.0 * uniform() - 1.0;
+    s = u * u + v * v;
+  } while (s >= 1.0 || s == 0.0);
+  const double f = std::sqrt(-2.0 * std::log(s) / s);
+  spare_ = v * f;
+  has_spare_ = true;
+  return u * f;
+}
+
+double effective_sample_size(const std::vector<double>& w) {
+  double sq = 0.0;
+  for (const double v : w) sq += v * v;
+  return sq > 0.0 ? 1.0 / sq : 0.0;
+}
+
+void systematic_resample(const std::vector<double>& w, double u0, std::vector<std::uint32_t>& out) {
+  const std::size_t n = out.size();
+  const double step = 1.0 / static_cast<double>(n);
+  double cumulative = w.empty() ? 0.0 : w[0];
+  std::size_t j = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double u = u0 + static_cast<double>(i) * step;
+    // Rounding can leave the total a hair below 1: the last particle takes the rest.
+    while (u > cumulative && j + 1 < w.size()) cumulative += w[++j];
+    out[i] = static_cast<std::uint32_t>(j);
+  }
+}
+
+ParticleFilter::ParticleFilter(const FilterParams& params, const OccupancyBitmap& map)
+    : params_(params), map_(map), rng_(static_cast<std::uint64_t>(params.seed)) {
+  const auto n = static_cast<std::size_t>(params_.particles);
+  for (auto* v : {&state_.x, &state_.y, &state_.phi, &state_.bias, &state_.scale, &state_.w,
+                  &state_.lik, &state_.scratch})
+    v->assign(n, 0.0);
+  state_.origin.assign(n, kNoParent);
+  state_.pick.assign(n, 0);
+}
+
+void ParticleFilter::draw_free_around(std::size_t i, double x_m, double y_m, double spread_m) {
+  // Rejection sampling in free cells; a cloud centred in a wall keeps its centre rather
+  // than loop for ever (such particles die on the next step and trigger a re-seed).
+  auto& s = state_;
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    const double px = x_m + spread_m * rng_.normal(), py = y_m + spread_m * rng_.normal();
+    if (!map_.blocked_at(px, py)) {
+      s.x[i] = px;
+      s.y[i] = py;
+      return;
+    }
+  }
+  s.x[i] = x_m;
+  s.y[i] = y_m;
+}
+
+void ParticleFilter::reset_at(double t_s, double x_m, double y_m, double heading_rad) {
+  auto& s = state_;
+  const double offset = params_.heading_offset_deg * kDeg;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    draw_free_around(i, x_m, y_m, params_.start_spread_m);
+    s.bias[i] = offset + params_.bias_spread_deg * kDeg * rng_.normal();
+    s.scale[i] = std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min,
+                            params_.scale_max);
+    s.phi[i] = heading_rad + s.bias[i];
+    s.w[i] = 1.0 / static_cast<double>(s.x.size());
+  }
+  s.last_psi_rad = heading_rad;
+  record_layer(true);
+  push_estimate(t_s);
+}
+
+void ParticleFilter::reset_uniform(double t_s, double heading_rad) {
+  auto& s = state_;
+  if (free_cells_.empty())
+    for (std::size_t c = 0; c < map_.blocked.size(); ++c)
+      if (!map_.blocked[c]) free_cells_.push_back(static_cast<std::uint32_t>(c));
+  const double offset = params_.heading_offset_deg * kDeg;
+  const auto w = static_cast<std::size_t>(map_.width);
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    if (free_cells_.empty()) {
+      s.x[i] = s.y[i] = 0.0;  // no free cell at all: every step is blocked, nothing is NaN
+    } else {
+      const auto c = free_cells_[static_cast<std::size_t>(rng_.uniform() *
+                                                          static_cast<double>(free_cells_.size()))];
+      s.x[i] = map_.x_min_m + (static_cast<double>(c % w) + rng_.uniform()) * map_.resolution_m;
+      s.y[i] = map_.y_min_m + (static_cast<double>(c / w) + rng_.uniform()) * map_.resolution_m;
+    }
+    s.bias[i] = offset + params_.bias_spread_deg * kDeg * rng_.normal();
+    s.scale[i] = std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min,
+                            params_.scale_max);
+    s.phi[i] = heading_rad + s.bias[i];
+    s.w[i] = 1.0 / static_cast<double>(s.x.size());
+  }
+  s.last_psi_rad = heading_rad;
+  record_layer(true);
+  push_estimate(t_s);
+}
+
+void ParticleFilter::step(const StepInput& in) {
+  auto& s = state_;
+  const std::size_t n = s.x.size();
+  const double bias_walk = params_.bias_walk_deg * kDeg, scale_walk = params_.scale_walk;
+  const double heading_sigma = params_.heading_sigma_deg * kDeg;
+  const double length_sigma = params_.length_sigma;
+  const double lo = params_.scale_min, hi = params_.scale_max;
+  const bool use_mag = in.mag_heading_rad.has_value();
+  const double mag = use_mag ? *in.mag_heading_rad + params_.heading_offset_deg * kDeg : 0.0;
+  const double mag_k = -0.5 / std::pow(params_.mag_sigma_deg * kDeg, 2);
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const double bias = s.bias[i] + bias_walk * rng_.normal();
+    const double scale = std::clamp(s.scale[i] + scale_walk * rng_.normal(), lo, hi);
+    const double dir = in.heading_rad + bias + heading_sigma * rng_.normal();
+    const double len = in.length_m * scale * (1.0 + length_sigma * rng_.normal());
+    const double nx = s.x[i] + len * std::cos(dir), ny = s.y[i] + len * std::sin(dir);
+    double lik = segment_blocked(map_, s.x[i], s.y[i], nx, ny) ? 0.0 : 1.0;
+    if (use_mag && lik > 0.0) {
+      const double e = wrap(in.heading_rad + bias - mag);
+      // Floored: the magnetometer may be wrong for a while, it never kills a particle.
+      lik = std::max(std::exp(mag_k * e * e), 1e-12);
+    }
+    s.x[i] = nx;
+    s.y[i] = ny;
+    s.phi[i] = dir;
+    s.bias[i] = bias;
+    s.scale[i] = scale;
+    s.lik[i] = lik;
+    total += s.w[i] * lik;
+  }
+  s.last_psi_rad = in.heading_rad;
+  ++s.steps_since_reseed;
+  if (!(total > 0.0) || !std::isfinite(total)) {
+    reseed(in);
+  } else {
+    const double inv = 1.0 / total;
+    for (std::size_t i = 0; i < n; ++i) s.w[i] *= s.lik[i] * inv;
+    record_layer(false);
+  }
+  push_estimate(in.t_s);
+  resample_if_needed();
+}
+
+void ParticleFilter::reseed(const StepInput& in) {
+  auto& s = state_;
+  // The ancestry breaks here: remember the best particle of the previous layer for the
+  // smoother, and centre the new cloud on the last estimate moved by this step.
+  s.best_before_reseed.push_back(s.layer_best);
+  if (s.steps_since_reseed > static_cast<std::size_t>(params_.reseed_reset_steps))
+    s.reseeds_in_row = 0;
+  ++s.reseeds_in_row;
+  s.steps_since_reseed = 0;
+  const double spread =
+      std::min(params_.reseed_spread_m * std::pow(params_.reseed_growth, s.reseeds_in_row - 1),
+               params_.reseed_max_spread_m);
+  const Estimate& last = s.estimates.back();
+  const double dir = in.heading_rad + last.bias_rad;
+  const double cx = last.x_m + in.length_m * last.scale * std::cos(dir);
+  const double cy = last.y_m + in.length_m * last.scale * std::sin(dir);
+  const std::size_t n = s.x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    draw_free_around(i, cx, cy, spread);
+    // Dying everywhere usually means a wrong heading: widen the bias hypotheses again.
+    s.bias[i] = last.bias_rad + params_.bias_spread_deg * kDeg * rng_.normal();
+    s.scale[i] = std::clamp(last.scale + params_.scale_spread * rng_.normal(), params_.scale_min,
+                            params_.scale_max);
+    s.phi[i] = in.heading_rad + s.bias[i];
+    s.w[i] = 1.0 / static_cast<double>(n);
+  }
+  s.reseeds.push_back({steps() + 1, in.t_s, spread});
+  record_layer(true);
+}
+
+std::uint32_t ParticleFilter::best_index() const {
+  const auto& w = state_.w;
+  return static_cast<std::uint32_t>(std::max_element(w.begin(), w.end()) - w.begin());
+}
+
+void ParticleFilter::record_layer(bool from_reseed) {
+  auto& s = state_;
+  const std::size_t n = s.x.size();
+  for (std::size_t i = 0; i < n; ++i) {
+    s.hx.push_back(static_cast<float>(s.x[i]));
+    s.hy.push_back(static_cast<float>(s.y[i]));
+    s.hphi.push_back(static_cast<float>(s.phi[i]));
+    s.hparent.push_back(from_reseed ? kNoParent : s.origin[i]);
+    s.origin[i] = static_cast<std::uint32_t>(i);
+  }
+  s.layer_best = best_index();
+}
+
+void ParticleFilter::push_estimate(double t_s) {
+  const auto& s = state_;
+  Estimate e;
+  e.t_s = t_s;
+  double sw = 0.0, c = 0.0, sn = 0.0, cb = 0.0, sb = 0.0, scale = 0.0;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const double w = s.w[i];
+    sw += w;
+    e.x_m += w * s.x[i];
+    e.y_m += w * s.y[i];
+    c += w * std::cos(s.phi[i]);
+    sn += w * std::sin(s.phi[i]);
+    cb += w * std::cos(s.bias[i]);
+    sb += w * std::sin(s.bias[i]);
+    scale += w * s.scale[i];
+  }
+  e.x_m /= sw;
+  e.y_m /= sw;
+  e.phi_rad = std::atan2(sn, c);
+  e.bias_rad = std::atan2(sb, cb);
+  e.scale = scale / sw;
+  double var = 0.0;
+  for (std::size_t i = 0; i < s.x.size(); ++i)
+    var += s.w[i] * (std::pow(s.x[i] - e.x_m, 2) + std::pow(s.y[i] - e.y_m, 2));
+  e.spread_m = std::sqrt(var / sw);
+  state_.estimates.push_back(e);
+}
+
+void ParticleFilter::resample_if_needed() {
+  auto& s = state_;
+  const std::size_t n = s.x.size();
+  if (effective_sample_size(s.w) >= params_.resample_ess * static_cast<double>(n)) return;
+  systematic_resample(s.w, rng_.uniform() / static_cast<double>(n), s.pick);
+  for (auto* v : {&s.x, &s.y, &s.phi, &s.bias, &s.scale}) {
+    for (std::size_t i = 0; i < n; ++i) s.scratch[i] = (*v)[s.pick[i]];
+    v->swap(s.scratch);
+  }
+  for (std::size_t i = 0; i < n; ++i) s.origin[i] = s.pick[i];  // origin was the identity
+  std::fill(s.w.begin(), s.w.end(), 1.0 / static_cast<double>(n));
+}
+
+io::Track ParticleFilter::mean_track() const {
+  io::Track t;
+  for (const auto& e : state_.estimates) t.push_back({e.t_s, {e.x_m, e.y_m, e.phi_rad}});
+  return t;
+}
+
+io::Track ParticleFilter::smoothed() const {
+  const auto& s = state_;
+  const std::size_t n = s.x.size(), layers = s.estimates.size();
+  io::Track t(layers);
+  if (layers == 0) return t;
+  std::uint32_t idx = s.layer_best;
+  std::size_t next_reseed = s.best_before_reseed.size();
+  for (std::size_t k = layers; k-- > 0;) {
+    const std::size_t at = k * n + idx;
+    t[k] = {s.estimates[k].t_s, {s.hx[at], s.hy[at], s.hphi[at]}};
+    idx = s.hparent[at];
+    if (idx == kNoParent && k > 0) idx = s.best_before_reseed[--next_reseed];
+  }
+  return t;
+}
+
+Snapshot ParticleFilter::snapshot() const {
+  const auto& s = state_;
+  Snapshot out;
+  out.step = steps();
+  out.t_s = s.estimates.empty() ? 0.0 : s.estimates.back().t_s;
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    out.x_m.push_back(static_cast<float>(s.x[i]));
+    out.y_m.push_back(static_cast<float>(s.y[i]));
+    out.phi_rad.push_back(static_cast<float>(s.phi[i]));
+    out.weight.push_back(static_cast<float>(s.w[i]));
+  }
+  return out;
+}
+
+}  // namespace spinpdr::mapmatch

@@ -1,0 +1,225 @@
+// The particle filter on small synthetic plans: walls constrain a biased PDR track, the
+// smoothed track never crosses a wall, all-dead clouds are re-seeded without NaN, uniform
+// starts localise, and everything is deterministic for a seed.
+#include "spinpdr/mapmatch/particle_filter.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numeric>
+
+namespace spinpdr::mapmatch {
+namespace {
+
+constexpr double kDeg = M_PI / 180.0;
+
+// An L-shaped corridor 1.6 m wide (0.1 m cells): east along y in [0, 1.6] for x in [0, 20],
+// then north along x in [18.4, 20] up to y = 20. Everything else is wall.
+OccupancyBitmap l_corridor() {
+  OccupancyBitmap m;
+  m.width = m.height = 240;
+  m.x_min_m = m.y_min_m = -2.0;
+  m.resolution_m = 0.1;
+  m.blocked.assign(240 * 240, 1);
+  for (int cy = 0; cy < 240; ++cy)
+    for (int cx = 0; cx < 240; ++cx) {
+      const double x = -2.0 + (cx + 0.5) * 0.1, y = -2.0 + (cy + 0.5) * 0.1;
+      const bool east = x > 0.0 && x < 20.0 && y > 0.0 && y < 1.6;
+      const bool north = x > 18.4 && x < 20.0 && y > 0.0 && y < 20.0;
+      if (east || north) m.blocked[static_cast<std::size_t>(cy * 240 + cx)] = 0;
+    }
+  return m;
+}
+
+struct Walk {
+  std::vector<StepInput> steps;  ///< what PDR reports
+  io::Track truth;               ///< where the walker was, start first
+};
+
+// The true walk along the corridor's centre line (0.7 m steps), reported by a PDR whose
+// heading is off by `bias_deg` and whose steps are `scale` times too long.
+Walk corridor_walk(double bias_deg, double scale) {
+  Walk w;
+  double x = 0.5, y = 0.8, t = 0.0;
+  w.truth.push_back({t, {x, y, 0.0}});
+  auto go = [&](double heading, int n) {
+    for (int i = 0; i < n; ++i) {
+      t += 0.6;
+      x += 0.7 * std::cos(heading);
+      y += 0.7 * std::sin(heading);
+      w.truth.push_back({t, {x, y, heading}});
+      w.steps.push_back({t, 0.7 * scale, heading + bias_deg * kDeg, std::nullopt});
+    }
+  };
+  go(0.0, 27);         // to x = 19.4
+  go(M_PI / 2.0, 25);  // to y = 18.3
+  return w;
+}
+
+FilterParams params(int particles, int seed) {
+  FilterParams p;
+  p.enabled = true;
+  p.particles = particles;
+  p.seed = seed;
+  p.bias_spread_deg = 8.0;
+  p.scale_spread = 0.12;
+  return p;
+}
+
+double distance(const Estimate& e, const io::TimedPose& p) {
+  return std::hypot(e.x_m - p.pose.x(), e.y_m - p.pose.y());
+}
+
+TEST(ParticleFilter, KeepsABiasedTrackInTheCorridorAndLearnsTheErrors) {
+  const auto map = l_corridor();
+  // 6 degrees of bias and 8 % long steps: dead reckoning alone ends about 2.8 m off.
+  const auto walk = corridor_walk(6.0, 1.08);
+  ParticleFilter pf(params(1000, 3), map);
+  pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) pf.step(s);
+  ASSERT_EQ(pf.steps(), walk.steps.size());
+  const auto& est = pf.estimates();
+  // Before the turn only the corridor's walls constrain the cloud: the cross-track error
+  // stays within the half-width (0.8 m), the along-track one is the scale's to lose (8 % of
+  // 19 m). The turn pins the along-track position and with it the scale: from there on the
+  // estimate stays within the corridor's half-width of the truth.
+  for (std::size_t k = 0; k < est.size(); ++k) {
+    if (k <= 27)
+      EXPECT_LT(std::abs(est[k].y_m - walk.truth[k].pose.y()), 0.8) << k;
+    else
+      EXPECT_LT(distance(est[k], walk.truth[k]), 0.8) << k;
+  }
+  EXPECT_LT(distance(est.back(), walk.truth.back()), 0.6);
+  // The filter learnt the errors: the bias within 3 degrees of -6, the scale within 5 % of
+  // 1/1.08 (the heading noise and a 45 m walk leave about that much).
+  EXPECT_NEAR(est.back().bias_rad / kDeg, -6.0, 3.0);
+  EXPECT_NEAR(est.back().scale, 1.0 / 1.08, 0.05);
+  EXPECT_TRUE(pf.reseeds().empty());
+}
+
+TEST(ParticleFilter, TheSmoothedTrackNeverCrossesAWall) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(6.0, 1.08);
+  ParticleFilter pf(params(500, 5), map);
+  pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) pf.step(s);
+  const auto smooth = pf.smoothed();
+  ASSERT_EQ(smooth.size(), walk.truth.size());
+  EXPECT_EQ(count_wall_crossings(map, smooth), 0u);
+  for (std::size_t k = 0; k < smooth.size(); ++k) {
+    EXPECT_NEAR(smooth[k].t_s, walk.truth[k].t_s, 1e-12);
+    EXPECT_LT(std::hypot(smooth[k].pose.x() - walk.truth[k].pose.x(),
+                         smooth[k].pose.y() - walk.truth[k].pose.y()),
+              1.0)
+        << k;
+  }
+  // The weighted mean, on the other hand, may cut the corner: the smoother is the one with
+  // the guarantee. (No assertion on the mean's crossings.)
+}
+
+TEST(ParticleFilter, IsDeterministicForASeed) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(4.0, 1.05);
+  auto run = [&](int seed) {
+    ParticleFilter pf(params(300, seed), map);
+    pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+    for (const auto& s : walk.steps) pf.step(s);
+    return pf.estimates();
+  };
+  const auto a = run(11), b = run(11), c = run(12);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].x_m, b[k].x_m);
+    EXPECT_EQ(a[k].y_m, b[k].y_m);
+  }
+  EXPECT_NE(a.back().x_m, c.back().x_m);
+}
+
+TEST(ParticleFilter, AllDeadIsReseededWithGrowingSpreadAndNeverNaN) {
+  const auto map = l_corridor();
+  // PDR claims the walker went on east through the end wall at x = 20 for 10 steps.
+  std::vector<StepInput> steps;
+  for (int i = 1; i <= 40; ++i) steps.push_back({0.6 * i, 0.7, 0.0, std::nullopt});
+  auto p = params(200, 1);
+  p.bias_spread_deg = 1.0;
+  p.scale_spread = 0.01;
+  ParticleFilter pf(p, map);
+  pf.reset_at(0.0, 0.5, 0.8, 0.0);
+  for (const auto& s : steps) pf.step(s);
+  const auto& r = pf.reseeds();
+  ASSERT_GE(r.size(), 2u);
+  // Back to back re-seeds widen the cloud.
+  EXPECT_GT(r[1].spread_m, r[0].spread_m);
+  EXPECT_LE(r.back().spread_m, p.reseed_max_spread_m);
+  EXPECT_GE(r.front().step, 28u);  // the wall is 19.5 m = about 28 steps away
+  for (const auto& e : pf.estimates())
+    ASSERT_TRUE(std::isfinite(e.x_m) && std::isfinite(e.y_m) && std::isfinite(e.phi_rad));
+  for (const auto& q : pf.smoothed()) ASSERT_TRUE(std::isfinite(q.pose.x()));
+}
+
+TEST(ParticleFilter, UniformStartFindsTheWalkerAfterTheTurn) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(0.0, 1.0);
+  auto p = params(4000, 2);
+  p.init = "uniform";
+  p.bias_spread_deg = 3.0;
+  // A known step scale: with an unknown one, a start further east with shorter steps would
+  // reach the turn just as well, and no map of this shape could tell the two apart.
+  p.scale_spread = 0.01;
+  ParticleFilter pf(p, map);
+  pf.reset_uniform(0.0, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) pf.step(s);
+  // Before the turn the east corridor is ambiguous along its length; 10 steps after the
+  // turn only one place fits (the north leg is 20 m long, the walker is 7 m up it).
+  const auto& est = pf.estimates();
+  for (std::size_t k = 40; k < est.size(); ++k)
+    EXPECT_LT(distance(est[k], walk.truth[k]), 1.0) << k;
+}
+
+TEST(ParticleFilter, MagnetometerEvidenceCorrectsTheBias) {
+  const auto map = l_corridor();
+  auto walk = corridor_walk(6.0, 1.0);
+  // A magnetometer heading that is right on average.
+  for (std::size_t k = 0; k < walk.steps.size(); ++k)
+    walk.steps[k].mag_heading_rad = walk.truth[k + 1].pose.phi();
+  auto p = params(500, 4);
+  p.mag_sigma_deg = 5.0;
+  ParticleFilter pf(p, map);
+  pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+  for (int k = 0; k < 10; ++k) pf.step(walk.steps[static_cast<std::size_t>(k)]);
+  // Ten steps are too few for the walls to tell a 6 degree bias; the compass is not.
+  EXPECT_NEAR(pf.estimates().back().bias_rad / kDeg, -6.0, 2.0);
+}
+
+TEST(SystematicResample, CopiesInProportionToTheWeights) {
+  const std::vector<double> w = {0.5, 0.0, 0.25, 0.125, 0.125};
+  std::vector<std::uint32_t> out(8);
+  systematic_resample(w, 0.5 / 8.0, out);
+  // Systematic resampling gives each particle floor or ceil of N w copies; here exactly N w.
+  std::vector<int> count(5, 0);
+  for (const auto i : out) ++count[i];
+  EXPECT_EQ(count, (std::vector<int>{4, 0, 2, 1, 1}));
+  EXPECT_TRUE(std::is_sorted(out.begin(), out.end()));
+}
+
+TEST(EffectiveSampleSize, IsNForFlatAndOneForDegenerateWeights) {
+  EXPECT_DOUBLE_EQ(effective_sample_size(std::vector<double>(10, 0.1)), 10.0);
+  EXPECT_DOUBLE_EQ(effective_sample_size({0.0, 1.0, 0.0}), 1.0);
+}
+
+TEST(Rng, NormalHasZeroMeanAndUnitVariance) {
+  ParticleFilter::Rng rng(9);
+  double sum = 0.0, sq = 0.0;
+  const int n = 200000;
+  for (int i = 0; i < n; ++i) {
+    const double v = rng.normal();
+    sum += v;
+    sq += v * v;
+  }
+  // Standard errors: 1/sqrt(n) = 0.0022 for the mean, sqrt(2/n) = 0.0032 for the variance.
+  EXPECT_NEAR(sum / n, 0.0, 0.01);
+  EXPECT_NEAR(sq / n, 1.0, 0.015);
+}
+
+}  // namespace
+}  // namespace spinpdr::mapmatch
