@@ -4,6 +4,7 @@ spinpdr_add_module(pipeline
     src/calibration.cpp
     src/calibration3d.cpp
     src/outputs.cpp
+    src/particle_stage.cpp
     src/run.cpp
     src/run_config.cpp
     src/sample_checks.cpp
@@ -11,6 +12,7 @@ spinpdr_add_module(pipeline
   PUBLIC_DEPS
     spinpdr::pdr
     spinpdr::eval
+    spinpdr::mapmatch
     spinpdr::io
     spinpdr::config
     nlohmann_json::nlohmann_json

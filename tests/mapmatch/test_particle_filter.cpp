@@ -81,11 +81,14 @@ TEST(ParticleFilter, KeepsABiasedTrackInTheCorridorAndLearnsTheErrors) {
   const auto& est = pf.estimates();
   // Before the turn only the corridor's walls constrain the cloud: the cross-track error
   // stays within the half-width (0.8 m), the along-track one is the scale's to lose (8 % of
-  // 19 m). The turn pins the along-track position and with it the scale: from there on the
-  // estimate stays within the corridor's half-width of the truth.
+  // 19 m). The turn pins the along-track position and with it the scale: in the corner
+  // square both coordinates are within the half-width (0.8 * sqrt 2 = 1.13 m), a few steps
+  // up the north leg the estimate is within the half-width of the truth.
   for (std::size_t k = 0; k < est.size(); ++k) {
     if (k <= 27)
       EXPECT_LT(std::abs(est[k].y_m - walk.truth[k].pose.y()), 0.8) << k;
+    else if (k <= 31)
+      EXPECT_LT(distance(est[k], walk.truth[k]), 1.13) << k;
     else
       EXPECT_LT(distance(est[k], walk.truth[k]), 0.8) << k;
   }
@@ -219,6 +222,29 @@ TEST(Rng, NormalHasZeroMeanAndUnitVariance) {
   // Standard errors: 1/sqrt(n) = 0.0022 for the mean, sqrt(2/n) = 0.0032 for the variance.
   EXPECT_NEAR(sum / n, 0.0, 0.01);
   EXPECT_NEAR(sq / n, 1.0, 0.015);
+}
+
+TEST(Rng, TabulatedNormalsAreNormal) {
+  ParticleFilter::Rng rng(10);
+  double sum = 0.0, sq = 0.0, z[4];
+  int beyond_2 = 0, beyond_3 = 0;
+  const int n = 100000;
+  for (int i = 0; i < n; ++i) {
+    rng.normal4(z);
+    for (const double v : z) {
+      sum += v;
+      sq += v * v;
+      beyond_2 += std::abs(v) > 2.0;
+      beyond_3 += std::abs(v) > 3.0;
+    }
+  }
+  const double m = 4.0 * n;
+  // As above for 4e5 values; the tails: P(|z| > 2) = 0.0455, P(|z| > 3) = 0.0027, each
+  // within about 4 standard errors of a binomial count.
+  EXPECT_NEAR(sum / m, 0.0, 0.006);
+  EXPECT_NEAR(sq / m, 1.0, 0.01);
+  EXPECT_NEAR(beyond_2 / m, 0.0455, 0.0015);
+  EXPECT_NEAR(beyond_3 / m, 0.0027, 0.0004);
 }
 
 }  // namespace

@@ -20,6 +20,13 @@ std::uint64_t splitmix64(std::uint64_t& x) {
   return z ^ (z >> 31);
 }
 
+// wrap() for angles known to lie within a turn or two of (-pi, pi].
+double wrap_near(double a) {
+  while (a > M_PI) a -= 2.0 * M_PI;
+  while (a <= -M_PI) a += 2.0 * M_PI;
+  return a;
+}
+
 }  // namespace
 
 ParticleFilter::Rng::Rng(std::uint64_t seed) {
@@ -58,6 +65,33 @@ double ParticleFilter::Rng::normal() {
   spare_ = v * f;
   has_spare_ = true;
   return u * f;
+}
+
+namespace {
+
+// Normal quantiles at (i + 0.5) / 65536, by Newton's method on erfc from the previous one.
+std::vector<float> make_normal_table() {
+  constexpr int n = 65536;
+  std::vector<float> t(n);
+  double z = 0.0;
+  for (int i = n / 2; i < n; ++i) {
+    const double p = (i + 0.5) / n;
+    for (int it = 0; it < 6; ++it) {
+      const double cdf = 0.5 * std::erfc(-z / std::sqrt(2.0));
+      z -= (cdf - p) / (std::exp(-0.5 * z * z) / std::sqrt(2.0 * M_PI));
+    }
+    t[static_cast<std::size_t>(i)] = static_cast<float>(z);
+    t[static_cast<std::size_t>(n - 1 - i)] = static_cast<float>(-z);
+  }
+  return t;
+}
+
+}  // namespace
+
+void ParticleFilter::Rng::normal4(double out[4]) {
+  static const std::vector<float> table = make_normal_table();
+  const std::uint64_t r = (*this)();
+  for (int k = 0; k < 4; ++k) out[k] = table[(r >> (16 * k)) & 0xffffu];
 }
 
 double effective_sample_size(const std::vector<double>& w) {
@@ -160,11 +194,15 @@ void ParticleFilter::step(const StepInput& in) {
   const double mag_k = -0.5 / std::pow(params_.mag_sigma_deg * kDeg, 2);
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
-    const double bias = s.bias[i] + bias_walk * rng_.normal();
-    const double scale = std::clamp(s.scale[i] + scale_walk * rng_.normal(), lo, hi);
-    const double dir = in.heading_rad + bias + heading_sigma * rng_.normal();
-    const double len = in.length_m * scale * (1.0 + length_sigma * rng_.normal());
-    const double nx = s.x[i] + len * std::cos(dir), ny = s.y[i] + len * std::sin(dir);
+    double z[4];
+    rng_.normal4(z);
+    const double bias = s.bias[i] + bias_walk * z[0];
+    const double scale = std::clamp(s.scale[i] + scale_walk * z[1], lo, hi);
+    const double dir = in.heading_rad + bias + heading_sigma * z[2];
+    const double len = in.length_m * scale * (1.0 + length_sigma * z[3]);
+    // Single precision is plenty for a direction (1e-7 rad) and twice as fast.
+    const auto dir_f = static_cast<float>(dir);
+    const double nx = s.x[i] + len * std::cos(dir_f), ny = s.y[i] + len * std::sin(dir_f);
     double lik = segment_blocked(map_, s.x[i], s.y[i], nx, ny) ? 0.0 : 1.0;
     if (use_mag && lik > 0.0) {
       const double e = wrap(in.heading_rad + bias - mag);
@@ -230,11 +268,12 @@ std::uint32_t ParticleFilter::best_index() const {
 void ParticleFilter::record_layer(bool from_reseed) {
   auto& s = state_;
   const std::size_t n = s.x.size();
+  // Uninitialised on purpose: every element is written just below.
+  s.layers.emplace_back(new Ancestor[n]);
+  Ancestor* layer = s.layers.back().get();
   for (std::size_t i = 0; i < n; ++i) {
-    s.hx.push_back(static_cast<float>(s.x[i]));
-    s.hy.push_back(static_cast<float>(s.y[i]));
-    s.hphi.push_back(static_cast<float>(s.phi[i]));
-    s.hparent.push_back(from_reseed ? kNoParent : s.origin[i]);
+    layer[i] = {static_cast<float>(s.x[i]), static_cast<float>(s.y[i]),
+                static_cast<float>(s.phi[i]), from_reseed ? kNoParent : s.origin[i]};
     s.origin[i] = static_cast<std::uint32_t>(i);
   }
   s.layer_best = best_index();
@@ -244,26 +283,29 @@ void ParticleFilter::push_estimate(double t_s) {
   const auto& s = state_;
   Estimate e;
   e.t_s = t_s;
-  double sw = 0.0, c = 0.0, sn = 0.0, cb = 0.0, sb = 0.0, scale = 0.0;
+  // Headings and biases are means of small offsets from the step's PDR heading (or from
+  // zero), unwrapped against it: a circular mean without a sine and cosine per particle.
+  const double ref = s.last_psi_rad;
+  double sw = 0.0, dphi = 0.0, bias = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     const double w = s.w[i];
     sw += w;
     e.x_m += w * s.x[i];
     e.y_m += w * s.y[i];
-    c += w * std::cos(s.phi[i]);
-    sn += w * std::sin(s.phi[i]);
-    cb += w * std::cos(s.bias[i]);
-    sb += w * std::sin(s.bias[i]);
+    dphi += w * wrap_near(s.phi[i] - ref);
+    bias += w * wrap_near(s.bias[i]);
     scale += w * s.scale[i];
   }
   e.x_m /= sw;
   e.y_m /= sw;
-  e.phi_rad = std::atan2(sn, c);
-  e.bias_rad = std::atan2(sb, cb);
+  e.phi_rad = wrap(ref + dphi / sw);
+  e.bias_rad = bias / sw;
   e.scale = scale / sw;
   double var = 0.0;
-  for (std::size_t i = 0; i < s.x.size(); ++i)
-    var += s.w[i] * (std::pow(s.x[i] - e.x_m, 2) + std::pow(s.y[i] - e.y_m, 2));
+  for (std::size_t i = 0; i < s.x.size(); ++i) {
+    const double dx = s.x[i] - e.x_m, dy = s.y[i] - e.y_m;
+    var += s.w[i] * (dx * dx + dy * dy);
+  }
   e.spread_m = std::sqrt(var / sw);
   state_.estimates.push_back(e);
 }
@@ -289,15 +331,15 @@ io::Track ParticleFilter::mean_track() const {
 
 io::Track ParticleFilter::smoothed() const {
   const auto& s = state_;
-  const std::size_t n = s.x.size(), layers = s.estimates.size();
+  const std::size_t layers = s.estimates.size();
   io::Track t(layers);
   if (layers == 0) return t;
   std::uint32_t idx = s.layer_best;
   std::size_t next_reseed = s.best_before_reseed.size();
   for (std::size_t k = layers; k-- > 0;) {
-    const std::size_t at = k * n + idx;
-    t[k] = {s.estimates[k].t_s, {s.hx[at], s.hy[at], s.hphi[at]}};
-    idx = s.hparent[at];
+    const Ancestor& a = s.layers[k][idx];
+    t[k] = {s.estimates[k].t_s, {a.x_m, a.y_m, a.phi_rad}};
+    idx = a.parent;
     if (idx == kNoParent && k > 0) idx = s.best_before_reseed[--next_reseed];
   }
   return t;

@@ -9,6 +9,7 @@
 #include "spinpdr/pdr/angles.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
+#include "spinpdr/pipeline/particle_stage.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -79,10 +80,11 @@ void RunWriter::add(const pdr::BodySample& s) {
     if (!psi) continue;
     a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
     if (!walking) continue;
+    const double bias = config_.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
     if (!a.dr.started()) {
-      a.dr.start(s.t_s, *psi);
+      a.dr.start(s.t_s, *psi + bias);
     } else {
-      a.dr.add_heading(*psi);
+      a.dr.add_heading(*psi + bias);
     }
   }
   if (step) on_step(*step);
@@ -133,7 +135,7 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   const double length = pdr::step_length_m(config_.step_length, e);
   steps_.push_back({e, length});
   for (auto& a : algorithms_)
-    if (a.dr.started()) a.dr.step(e.t_s, length);
+    if (a.dr.started()) a.dr.step(e.t_s, length * config_.perturb.step_scale);  // [perturb]
 }
 
 nlohmann::ordered_json RunWriter::steps_metrics() const {
@@ -256,6 +258,12 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
     if (!a.error.empty())
       warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);
   }
+  std::vector<std::pair<std::string, const io::Track*>> tracks;
+  for (const auto& a : algorithms_)
+    if (a.error.empty() && a.dr.started()) tracks.emplace_back(a.name, &a.dr.track());
+  const auto particle_metrics = run_particle_stage(
+      config_, out_dir_, tracks, {ref.truth, ref.waypoints, ref.length_m, ref.length_source}, algos,
+      warnings);
   if (acc_samples_ == 0)
     warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");
   write_steps_csv();
@@ -278,6 +286,7 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
       {"steps", steps_metrics()},
       {"algorithms", algos},
       {"warnings", warnings}};
+  for (const auto& [key, value] : particle_metrics.items()) m[key] = value;
   io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
   return m;
 }

@@ -8,6 +8,7 @@
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/spincal3d.h"
 #include "spinpdr/pdr/walk_start.h"
+#include "spinpdr/pipeline/particle_stage.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -87,8 +88,9 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
 
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
-      "input",    "sensor", "step_detection", "step_length", "heading", "spin_calibration",
-      "madgwick", "mahony", "heuristic",      "spincal3d",   "fused",   "walk_start"};
+      "input",           "sensor", "step_detection", "step_length", "heading", "spin_calibration",
+      "madgwick",        "mahony", "heuristic",      "spincal3d",   "fused",   "walk_start",
+      "particle_filter", "perturb"};
   return names;
 }
 
@@ -101,6 +103,9 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.step_detection = pdr::StepDetectionParams::load(ini);
   c.step_length = pdr::StepLengthParams::load(ini);
   c.heading = HeadingParams::load(ini);
+  c.particle_filter = mapmatch::FilterParams::load(ini);
+  c.perturb = mapmatch::PerturbParams::load(ini);
+  check_particle_filter(c);
   // Sections read only by the algorithms that run, and by the first pass, are checked here,
   // so that a typo fails at load time whatever runs.
   pdr::Spincal3dParams::load(ini);

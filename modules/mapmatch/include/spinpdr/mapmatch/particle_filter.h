@@ -1,5 +1,6 @@
 #pragma once
 #include <cstdint>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -74,6 +75,10 @@ class ParticleFilter {
     result_type operator()();
     double uniform();  ///< [0, 1)
     double normal();   ///< N(0, 1)
+    /// Four N(0, 1) values from one draw, each the normal quantile at one of 65536 evenly
+    /// spaced probabilities (tails cut at 4.2 sigma): the filter's per-step noise, about ten
+    /// times cheaper than normal().
+    void normal4(double out[4]);
 
    private:
     std::uint64_t s_[4];
@@ -83,6 +88,10 @@ class ParticleFilter {
 
  private:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
+  struct Ancestor {
+    float x_m, y_m, phi_rad;
+    std::uint32_t parent;  ///< index in the layer before, kNoParent after a (re-)seed
+  };
   /// All mutable state. Particles are stored as structure of arrays.
   struct State {
     std::vector<double> x, y, phi, bias, scale, w;
@@ -90,9 +99,8 @@ class ParticleFilter {
     std::vector<std::uint32_t> origin;  ///< index in the last history layer
     std::vector<std::uint32_t> pick;    ///< resampling scratch
     std::vector<double> scratch;        ///< resampling scratch
-    // History: layer k holds every particle after step k.
-    std::vector<float> hx, hy, hphi;
-    std::vector<std::uint32_t> hparent;
+    // History: layer k holds every particle after step k (one allocation per layer).
+    std::vector<std::unique_ptr<Ancestor[]>> layers;
     std::uint32_t layer_best = 0;  ///< the heaviest particle of the last layer, by its index there
     std::vector<std::uint32_t> best_before_reseed;  ///< per reseed: layer_best of layer k-1
     std::vector<Estimate> estimates;

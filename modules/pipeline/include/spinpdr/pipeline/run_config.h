@@ -3,6 +3,7 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/mapmatch/params.h"
 #include "spinpdr/pdr/mounting.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pdr/step_length.h"
@@ -47,7 +48,9 @@ struct RunConfig {
   pdr::StepDetectionParams step_detection;
   pdr::StepLengthParams step_length;
   HeadingParams heading;
-  config::Ini ini;  ///< kept for sections that estimators load themselves
+  mapmatch::FilterParams particle_filter;  ///< [particle_filter]
+  mapmatch::PerturbParams perturb;         ///< [perturb]
+  config::Ini ini;                         ///< kept for sections that estimators load themselves
 
   static RunConfig load(const config::Ini& ini);
 };

@@ -1,0 +1,86 @@
+// pf_bench [--particles N] [--repeat R]
+//
+// Nanoseconds per particle-step of the map-constrained particle filter on the real Malaga
+// campus map (Debian's mrpt-common): a walk of 400 steps of 0.7 m along a corridor and back
+// (its heading 5 degrees off, its steps 8 % long, as in the office_floorplan study), timed
+// over ParticleFilter::step only (propagation, exact wall test, weights, mean, ancestry,
+// resampling). Prints one Markdown table: the median of R runs and the fastest.
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include "spinpdr/mapmatch/grid.h"
+#include "spinpdr/mapmatch/map_file.h"
+#include "spinpdr/mapmatch/particle_filter.h"
+
+namespace {
+
+using spinpdr::mapmatch::StepInput;
+
+// Back and forth along the corridor the office_floorplan route starts in (x from 8 to 40 m
+// at y = 0.8 on that map), 45 steps each way.
+std::vector<StepInput> corridor_walk(std::size_t steps) {
+  std::vector<StepInput> v;
+  double t = 0.0;
+  for (std::size_t k = 0; k < steps; ++k) {
+    const bool back = (k / 45) % 2 == 1;
+    t += 0.55;
+    v.push_back({t, 0.7 * 1.08, (back ? M_PI : 0.0) + 5.0 * M_PI / 180.0, std::nullopt});
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  int particles = 5000, repeat = 5;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--particles")
+      particles = std::atoi(argv[i + 1]);
+    else if (a == "--repeat")
+      repeat = std::atoi(argv[i + 1]);
+    else {
+      std::cerr << "usage: pf_bench [--particles N] [--repeat R]\n";
+      return 2;
+    }
+  }
+  const std::string map_path = "/usr/share/mrpt/datasets/2006-MalagaCampus.gridmap.gz";
+  if (!std::filesystem::exists(map_path)) {
+    std::cerr << map_path << ": missing (Debian package mrpt-common)\n";
+    return 1;
+  }
+  spinpdr::mapmatch::FilterParams p;
+  p.particles = particles;
+  p.bias_spread_deg = 8.0;
+  p.scale_spread = 0.12;
+  const auto map = spinpdr::mapmatch::make_bitmap(spinpdr::mapmatch::load_map(map_path), 0.5);
+  const auto walk = corridor_walk(400);
+  std::vector<double> ns;
+  std::size_t reseeds = 0;
+  for (int r = 0; r < repeat; ++r) {
+    p.seed = r + 1;
+    spinpdr::mapmatch::ParticleFilter pf(p, map);
+    pf.reset_at(0.0, 8.0, 0.8, walk.front().heading_rad);
+    const auto t0 = std::chrono::steady_clock::now();
+    for (const auto& s : walk) pf.step(s);
+    const auto t1 = std::chrono::steady_clock::now();
+    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
+                 (static_cast<double>(particles) * static_cast<double>(walk.size())));
+    reseeds += pf.reseeds().size();
+  }
+  std::vector<double> sorted = ns;
+  std::sort(sorted.begin(), sorted.end());
+  std::cout << "| particles | steps | runs | ns per particle-step (median) | fastest | re-seeds |\n"
+            << "|---|---|---|---|---|---|\n"
+            << "| " << particles << " | " << walk.size() << " | " << repeat << " | " << std::fixed
+            << std::setprecision(1) << sorted[sorted.size() / 2] << " | " << sorted.front() << " | "
+            << reseeds << " |\n";
+  return 0;
+}

@@ -1,0 +1,42 @@
+// pf_study [--seeds N] [--particles N] [--uniform-particles N]
+//
+// The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
+// simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
+// heading bias and 8 % long steps injected ([perturb]), the filter started at the route's
+// first stop and, separately, uniformly over the whole map. Prints the per-seed table and the
+// goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <numeric>
+#include <string>
+
+#include "office_study.h"
+
+int main(int argc, char** argv) {
+  spinpdr::mapmatch::OfficeStudyOptions o;
+  int seeds = 10;
+  for (int i = 1; i + 1 < argc; i += 2) {
+    const std::string a = argv[i];
+    if (a == "--seeds")
+      seeds = std::atoi(argv[i + 1]);
+    else if (a == "--particles")
+      o.particles_pose = std::atoi(argv[i + 1]);
+    else if (a == "--uniform-particles")
+      o.particles_uniform = std::atoi(argv[i + 1]);
+    else {
+      std::cerr << "usage: pf_study [--seeds N] [--particles N] [--uniform-particles N]\n";
+      return 2;
+    }
+  }
+  o.seeds.resize(static_cast<std::size_t>(seeds));
+  std::iota(o.seeds.begin(), o.seeds.end(), 1);
+  const auto dir = std::filesystem::temp_directory_path() / "spinpdr_pf_study";
+  std::filesystem::remove_all(dir);
+  const auto runs = spinpdr::mapmatch::run_office_study(o, dir.string());
+  std::cout << "particles: " << o.particles_pose << " (known start), " << o.particles_uniform
+            << " (uniform start)\n\n"
+            << spinpdr::mapmatch::office_table(runs);
+  std::filesystem::remove_all(dir);
+  return 0;
+}

@@ -1,0 +1,198 @@
+#include "spinpdr/pipeline/particle_stage.h"
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/mapmatch/grid.h"
+#include "spinpdr/mapmatch/map_file.h"
+#include "spinpdr/mapmatch/particle_filter.h"
+#include "spinpdr/pdr/angles.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+nlohmann::ordered_json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+bool runs(const RunConfig& c, const std::string& name) {
+  const auto& a = c.heading.algorithms;
+  return std::find(a.begin(), a.end(), name) != a.end();
+}
+
+// The heading of `track` at time t_s when it has a pose then (the tracks of one run share
+// their step times).
+std::optional<double> heading_at(const io::Track& track, double t_s) {
+  const auto it = std::lower_bound(track.begin(), track.end(), t_s,
+                                   [](const io::TimedPose& p, double t) { return p.t_s < t; });
+  if (it == track.end() || std::abs(it->t_s - t_s) > 1e-6) return std::nullopt;
+  return it->pose.phi();
+}
+
+// The unconstrained track placed in the map: its start on (x0, y0), turned by offset_rad.
+io::Track placed(const io::Track& track, double x0_m, double y0_m, double offset_rad) {
+  io::Track out;
+  if (track.empty()) return out;
+  const mrpt::poses::CPose2D start = track.front().pose;
+  const double c = std::cos(offset_rad), s = std::sin(offset_rad);
+  for (const auto& p : track) {
+    const double dx = p.pose.x() - start.x(), dy = p.pose.y() - start.y();
+    out.push_back(
+        {p.t_s, {x0_m + c * dx - s * dy, y0_m + s * dx + c * dy, p.pose.phi() + offset_rad}});
+  }
+  return out;
+}
+
+std::vector<std::size_t> snapshot_steps(std::size_t steps, int count) {
+  std::vector<std::size_t> at;
+  for (int i = 0; i < count; ++i)
+    at.push_back(count == 1 ? steps
+                            : static_cast<std::size_t>(
+                                  std::llround(static_cast<double>(i) * static_cast<double>(steps) /
+                                               static_cast<double>(count - 1))));
+  return at;
+}
+
+void append_snapshot(std::ostringstream& o, int index, const mapmatch::Snapshot& s) {
+  for (std::size_t i = 0; i < s.x_m.size(); ++i)
+    o << index << ' ' << s.t_s << ' ' << s.x_m[i] << ' ' << s.y_m[i] << ' ' << s.phi_rad[i] << ' '
+      << s.weight[i] << '\n';
+}
+
+struct FilterResult {
+  io::Track mean, smooth;
+  std::size_t reseeds = 0;
+};
+
+// Runs the filter on one algorithm's steps and writes its particle snapshots.
+FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitmap& map,
+                          const io::Track& track, const io::Track* mag_track,
+                          const std::string& snapshot_path) {
+  const auto& p = config.particle_filter;
+  mapmatch::ParticleFilter pf(p, map);
+  const double psi0 = track.front().pose.phi();
+  if (p.init == "uniform")
+    pf.reset_uniform(track.front().t_s, psi0);
+  else
+    pf.reset_at(track.front().t_s, p.start_x_m, p.start_y_m, psi0);
+  const auto snaps = snapshot_steps(track.size() - 1, p.snapshots);
+  std::ostringstream o;
+  o << "# snapshot t_s x_m y_m phi_rad weight\n" << std::setprecision(9);
+  int next = 0;
+  for (std::size_t k = 0; k < track.size(); ++k) {
+    if (k > 0) {
+      mapmatch::StepInput in;
+      in.t_s = track[k].t_s;
+      in.length_m = std::hypot(track[k].pose.x() - track[k - 1].pose.x(),
+                               track[k].pose.y() - track[k - 1].pose.y());
+      in.heading_rad = track[k].pose.phi();
+      if (mag_track) in.mag_heading_rad = heading_at(*mag_track, in.t_s);
+      pf.step(in);
+    }
+    while (next < static_cast<int>(snaps.size()) && snaps[static_cast<std::size_t>(next)] == k)
+      append_snapshot(o, next++, pf.snapshot());
+  }
+  io::write_file_atomically(snapshot_path, o.str());
+  return {pf.mean_track(), pf.smoothed(), pf.reseeds().size()};
+}
+
+}  // namespace
+
+void check_particle_filter(const RunConfig& c) {
+  const auto& p = c.particle_filter;
+  const auto fail = [&](const std::string& key, const std::string& name) {
+    const auto* v = c.ini.find("particle_filter", key);
+    throw config::ConfigError((v ? v->origin : c.ini.section_origin("particle_filter")) +
+                              ": [particle_filter] " + key + ": '" + name +
+                              "' is not in [heading] algorithms");
+  };
+  for (const auto& a : p.algorithms)
+    if (!runs(c, a)) fail("algorithms", a);
+  if (!p.mag_algorithm.empty() && !runs(c, p.mag_algorithm)) fail("mag_algorithm", p.mag_algorithm);
+}
+
+nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReference& ref) {
+  nlohmann::ordered_json m = {{"status", "ok"},
+                              {"steps", track.empty() ? 0 : track.size() - 1},
+                              {"distance_m", eval::path_length_m(track)},
+                              {"closure_error_m", eval::closure_error_m(track)},
+                              {"closure_pct", nullptr},
+                              {"distance_source", "estimated"},
+                              {"ate_rmse_m", nullptr},
+                              {"final_error_m", nullptr},
+                              {"heading_vs_reference_rad", nullptr},
+                              {"heading_rmse_rad", nullptr}};
+  const bool known = ref.length_m > 0.0;
+  const double distance = known ? ref.length_m : eval::path_length_m(track);
+  if (known) m["distance_source"] = ref.length_source;
+  if (distance > 0.0) m["closure_pct"] = 100.0 * eval::closure_error_m(track) / distance;
+  if (ref.truth) {
+    const auto e = eval::compare_to_ground_truth(track, *ref.truth);
+    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
+    m["final_error_m"] = or_null(e.final_error_m);
+  }
+  const auto w =
+      ref.waypoints ? eval::waypoint_errors(track, *ref.waypoints) : eval::WaypointErrors{};
+  m["waypoint_mean_m"] = or_null(w.mean_m);
+  m["waypoint_p75_m"] = or_null(w.p75_m);
+  m["waypoint_max_m"] = or_null(w.max_m);
+  m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
+  m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
+  m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
+  return m;
+}
+
+nlohmann::ordered_json run_particle_stage(
+    const RunConfig& config, const std::string& out_dir,
+    const std::vector<std::pair<std::string, const io::Track*>>& tracks, const TrackReference& ref,
+    nlohmann::ordered_json& algorithms, std::vector<std::string>& warnings) {
+  nlohmann::ordered_json top = nlohmann::ordered_json::object();
+  if (config.perturb.active())
+    top["perturb"] = {{"heading_bias_deg", config.perturb.heading_bias_deg},
+                      {"step_scale", config.perturb.step_scale}};
+  const auto& p = config.particle_filter;
+  if (!p.enabled) return top;
+  const auto map = mapmatch::make_bitmap(mapmatch::load_map(p.map), p.free_threshold);
+  top["map"] = p.map;
+  const auto find = [&](const std::string& name) -> const io::Track* {
+    for (const auto& [n, t] : tracks)
+      if (n == name && t && t->size() >= 2) return t;
+    return nullptr;
+  };
+  const io::Track* mag = p.mag_algorithm.empty() ? nullptr : find(p.mag_algorithm);
+  const auto names =
+      p.algorithms.empty() ? std::vector<std::string>{config.heading.reference} : p.algorithms;
+  std::optional<mrpt::poses::CPose2D> start;
+  if (p.has_start) start = mrpt::poses::CPose2D(p.start_x_m, p.start_y_m, 0.0);
+  for (const auto& name : names) {
+    const io::Track* track = find(name);
+    if (!track) {
+      warnings.push_back(config.name + ": particle filter: no " + name + " track to constrain");
+      continue;
+    }
+    const auto r = filter_track(config, map, *track, mag, out_dir + "/particles_" + name + ".txt");
+    const std::string header =
+        "spinpdr " + name + " particle filter on " + p.map + ", run " + config.name;
+    io::write_track(out_dir + "/track_" + name + "_pf.txt", r.mean, header + " (weighted mean)");
+    io::write_track(out_dir + "/track_" + name + "_pf_smooth.txt", r.smooth,
+                    header + " (ancestry smoother)");
+    for (const auto& [suffix, t] :
+         {std::pair{"_pf", &r.mean}, std::pair{"_pf_smooth", &r.smooth}}) {
+      auto m = track_metrics(*t, ref);
+      m["wall_crossings"] = mapmatch::count_wall_crossings(map, *t);
+      m["reseeds"] = r.reseeds;
+      algorithms[name + suffix] = m;
+    }
+    if (!start && !r.smooth.empty()) start = r.smooth.front().pose;
+  }
+  for (const auto& [name, track] : tracks)
+    if (start && track && algorithms.contains(name))
+      algorithms[name]["wall_crossings"] = mapmatch::count_wall_crossings(
+          map, placed(*track, start->x(), start->y(), p.heading_offset_deg * pdr::kDegToRad));
+  return top;
+}
+
+}  // namespace spinpdr::pipeline

@@ -1,0 +1,137 @@
+#include "office_study.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/eval/metrics.h"
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/pipeline/run.h"
+#include "spinpdr/sim/scenario.h"
+#include "spinpdr/sim/simulate.h"
+
+namespace spinpdr::mapmatch {
+namespace {
+
+namespace fs = std::filesystem;
+
+const std::string kSource = SPINPDR_SOURCE_DIR;
+
+// The run configuration: demo.ini (the chest mount the scenario simulates) with the paper's
+// heading only, the known errors injected, and the filter on the scenario's map.
+pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& sc,
+                               const OfficeStudyOptions& o, bool uniform) {
+  auto ini = config::Ini::load(kSource + "/config_ini/demo.ini");
+  const auto set = [&](const char* section, const char* key, const std::string& v) {
+    ini.set(section, key, v, "office_study");
+  };
+  set("input", "rawlog", sim.files.rawlog);
+  set("input", "ground_truth", sim.files.ground_truth);
+  set("input", "true_steps", sim.files.steps);
+  set("heading", "algorithms", "spincal");
+  set("perturb", "heading_bias_deg", std::to_string(o.heading_bias_deg));
+  set("perturb", "step_scale", std::to_string(o.step_scale));
+  set("particle_filter", "enabled", "true");
+  set("particle_filter", "map", sc.route.map_path);
+  set("particle_filter", "particles",
+      std::to_string(uniform ? o.particles_uniform : o.particles_pose));
+  set("particle_filter", "seed", std::to_string(sc.seed));
+  // The walk starts where the route does: the scenario's first stop (the person knows where
+  // they started, not the exact spot the step detector first fires).
+  set("particle_filter", "start_x_m", std::to_string(sc.route.stops_m.front().x()));
+  set("particle_filter", "start_y_m", std::to_string(sc.route.stops_m.front().y()));
+  set("particle_filter", "start_spread_m", "1.0");
+  set("particle_filter", "bias_spread_deg", "8");
+  set("particle_filter", "scale_spread", "0.12");
+  if (uniform) set("particle_filter", "init", "uniform");
+  return pipeline::RunConfig::load(ini);
+}
+
+long convergence_step(const io::Track& estimate, const io::Track& truth, double within_m) {
+  long last_bad = -1;
+  for (std::size_t k = 0; k < estimate.size(); ++k) {
+    const auto t = eval::interpolate(truth, estimate[k].t_s);
+    if (!t || std::hypot(estimate[k].pose.x() - t->x(), estimate[k].pose.y() - t->y()) > within_m)
+      last_bad = static_cast<long>(k);
+  }
+  return last_bad + 1 < static_cast<long>(estimate.size()) ? last_bad + 1 : -1;
+}
+
+std::string fixed(double v, int digits) {
+  if (std::isnan(v)) return "-";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(digits) << v;
+  return o.str();
+}
+
+}  // namespace
+
+double OfficeSeed::ate(const std::string& a) const {
+  const auto& m = pose_run["algorithms"];
+  return m.contains(a) && m[a]["ate_rmse_m"].is_number() ? m[a]["ate_rmse_m"].get<double>()
+                                                         : std::numeric_limits<double>::quiet_NaN();
+}
+
+long OfficeSeed::wall_crossings(const std::string& a) const {
+  const auto& m = pose_run["algorithms"];
+  return m.contains(a) && m[a].contains("wall_crossings") ? m[a]["wall_crossings"].get<long>() : -1;
+}
+
+std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std::string& work_dir) {
+  fs::create_directories(work_dir);
+  std::vector<OfficeSeed> out;
+  for (const auto seed : o.seeds) {
+    auto sc = sim::load_scenario_file(kSource + "/config_ini/scenarios/office_floorplan.ini");
+    sc.seed = seed;
+    const std::string prefix = (fs::path(work_dir) / ("office" + std::to_string(seed))).string();
+    const auto sim = sim::simulate(sc, prefix, {1, "IMU"});
+    OfficeSeed r;
+    r.seed = seed;
+    const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");
+    r.pose_run = pose.metrics;
+    r.pose_smooth = io::read_track(pose.out_dir + "/track_spincal_pf_smooth.txt");
+    const auto uniform = pipeline::run(run_config(sim, sc, o, true), work_dir + "/uniform");
+    r.uniform_run = uniform.metrics;
+    const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
+    r.steps = mean.size() - 1;
+    r.converged_step =
+        convergence_step(mean, io::read_track(sim.files.ground_truth), o.converged_m);
+    out.push_back(std::move(r));
+  }
+  return out;
+}
+
+std::string office_table(const std::vector<OfficeSeed>& seeds) {
+  std::ostringstream o;
+  o << "| seed | steps | ATE PDR [m] | ATE pf [m] | ATE smooth [m] | smooth/PDR | walls PDR | "
+       "walls "
+       "pf | walls smooth | reseeds | uniform: converged at step |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+  int converged = 0, ratio_ok = 0, ate_ok = 0;
+  long smooth_walls = 0;
+  for (const auto& s : seeds) {
+    const double pdr = s.ate("spincal"), smooth = s.ate("spincal_pf_smooth");
+    const long conv = s.converged_step;
+    converged += conv >= 0 && conv <= 60;
+    ratio_ok += smooth <= 0.25 * pdr;
+    ate_ok += smooth <= 0.5;
+    smooth_walls += s.wall_crossings("spincal_pf_smooth");
+    o << "| " << s.seed << " | " << s.steps << " | " << fixed(pdr, 2) << " | "
+      << fixed(s.ate("spincal_pf"), 2) << " | " << fixed(smooth, 2) << " | "
+      << fixed(smooth / pdr, 3) << " | " << s.wall_crossings("spincal") << " | "
+      << s.wall_crossings("spincal_pf") << " | " << s.wall_crossings("spincal_pf_smooth") << " | "
+      << s.pose_run["algorithms"]["spincal_pf"]["reseeds"].get<long>() << " | "
+      << (conv < 0 ? std::string("never") : std::to_string(conv)) << " |\n";
+  }
+  const auto n = seeds.size();
+  o << "\nsmoothed ATE <= 0.5 m: " << ate_ok << "/" << n << "; <= PDR/4: " << ratio_ok << "/" << n
+    << "; smoothed wall crossings: " << smooth_walls
+    << "; uniform start converged within 60 steps: " << converged << "/" << n << "\n";
+  return o.str();
+}
+
+}  // namespace spinpdr::mapmatch

@@ -1,0 +1,44 @@
+#pragma once
+// The issue-8 study on config_ini/scenarios/office_floorplan.ini (a walk through the real
+// Malaga campus map), shared by tests/mapmatch/test_office_floorplan.cpp and bench/pf_study.
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "spinpdr/io/text_files.h"
+
+namespace spinpdr::mapmatch {
+
+struct OfficeStudyOptions {
+  std::vector<std::uint64_t> seeds;
+  int particles_pose = 2000;      ///< known start
+  int particles_uniform = 20000;  ///< global localisation
+  double heading_bias_deg = 5.0;  ///< [perturb]
+  double step_scale = 1.08;
+  double converged_m = 2.0;  ///< the uniform-start estimate is converged once it stays this close
+};
+
+struct OfficeSeed {
+  std::uint64_t seed = 0;
+  nlohmann::ordered_json pose_run;     ///< metrics.json with the known start
+  nlohmann::ordered_json uniform_run;  ///< metrics.json with the uniform start
+  io::Track pose_smooth;               ///< the smoothed track of the known-start run
+  std::size_t steps = 0;
+  /// First step after which the uniform-start weighted mean stays within converged_m of the
+  /// truth for the rest of the walk; -1 if it never does.
+  long converged_step = -1;
+  double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
+  long wall_crossings(const std::string& algorithm) const;
+};
+
+/// Simulates every seed into work_dir and runs it twice through the pipeline (spincal
+/// heading, [perturb] as given, the filter with a known start and with a uniform one).
+std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& options,
+                                         const std::string& work_dir);
+
+/// The per-seed Markdown table and a summary line per goal.
+std::string office_table(const std::vector<OfficeSeed>& seeds);
+
+}  // namespace spinpdr::mapmatch

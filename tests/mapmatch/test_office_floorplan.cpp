@@ -1,0 +1,49 @@
+// The issue-8 goals on the real Malaga campus map (config_ini/scenarios/office_floorplan.ini),
+// with 5 degrees of heading bias and 8 % long steps injected. A smaller version of
+// bench/pf_study (which prints the 10-seed table for the README): fewer seeds and particles,
+// the same goals.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "office_study.h"
+#include "spinpdr/io/text_files.h"
+#include "spinpdr/mapmatch/grid.h"
+#include "spinpdr/mapmatch/map_file.h"
+#include "test_support.h"
+
+namespace spinpdr::mapmatch {
+namespace {
+
+const std::string kMap = "/usr/share/mrpt/datasets/2006-MalagaCampus.gridmap.gz";
+
+TEST(OfficeFloorplan, TheFilterMeetsTheGoalsOnTheRealMap) {
+  if (!std::filesystem::exists(kMap)) GTEST_SKIP() << kMap << " missing (Debian mrpt-common)";
+  test::TempDir dir;
+  OfficeStudyOptions o;
+  o.seeds = {1, 2, 3};
+  o.particles_pose = 1000;
+  o.particles_uniform = 20000;
+  const auto runs = run_office_study(o, dir.path().string());
+  ASSERT_EQ(runs.size(), o.seeds.size());
+  std::cout << office_table(runs);
+  const auto map = make_bitmap(load_map(kMap), 0.5);
+  int converged = 0;
+  for (const auto& r : runs) {
+    const double pdr = r.ate("spincal"), smooth = r.ate("spincal_pf_smooth");
+    EXPECT_LE(smooth, 0.5) << "seed " << r.seed;
+    EXPECT_LE(smooth, 0.25 * pdr) << "seed " << r.seed;
+    // Checked here against the map, independently of the metric the pipeline reports.
+    ASSERT_GT(r.pose_smooth.size(), 100u);
+    EXPECT_EQ(count_wall_crossings(map, r.pose_smooth), 0u) << "seed " << r.seed;
+    EXPECT_EQ(r.wall_crossings("spincal_pf_smooth"), 0) << "seed " << r.seed;
+    // The unconstrained track does walk through walls: the goal is not trivially met.
+    EXPECT_GT(r.wall_crossings("spincal"), 0) << "seed " << r.seed;
+    converged += r.converged_step >= 0 && r.converged_step <= 60;
+  }
+  // The issue asks 8 of 10 seeds; here all but at most one of three.
+  EXPECT_GE(converged, 2);
+}
+
+}  // namespace
+}  // namespace spinpdr::mapmatch

@@ -1,0 +1,131 @@
+// The filter as a stage of `spinpdr run`: its files, its metrics, [perturb], and config checks,
+// on the committed demo walk inside a plain 100 m square room.
+#include "spinpdr/pipeline/particle_stage.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pipeline/run.h"
+#include "test_support.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+const std::string kSource = SPINPDR_SOURCE_DIR;
+
+// 200 x 200 m of free floor (0.2 m pixels) centred on the origin, walled by the map's edge
+// (the demo loop spans 49 x 35 m from the origin).
+std::string write_room(const test::TempDir& dir) {
+  std::string pgm = "P5\n1000 1000\n255\n";
+  pgm.append(1000 * 1000, static_cast<char>(255));
+  test::write_bytes(dir.file("room.pgm"), pgm);
+  test::write_bytes(dir.file("room.ini"),
+                    "[map]\nimage = room.pgm\nresolution_m = 0.2\norigin_x_m = -100\norigin_y_m = "
+                    "-100\n");
+  return dir.file("room.ini");
+}
+
+config::Ini demo_ini(const std::string& extra) {
+  auto ini = config::Ini::parse(test::read_bytes(kSource + "/config_ini/demo.ini") + "\n" + extra,
+                                "demo.ini", kSource + "/config_ini");
+  ini.set("heading", "algorithms", "spincal, magnetic", "test");
+  return ini;
+}
+
+TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
+  test::TempDir dir;
+  const auto map = write_room(dir);
+  const auto cfg =
+      RunConfig::load(demo_ini("[particle_filter]\nenabled = true\nmap = " + map +
+                               "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\nsnapshots = 3\n"
+                               "[perturb]\nheading_bias_deg = 5\nstep_scale = 1.08\n"));
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["map"], map);
+  EXPECT_EQ(m["perturb"]["heading_bias_deg"], 5.0);
+  EXPECT_EQ(m["perturb"]["step_scale"], 1.08);
+  const auto& a = m["algorithms"];
+  // The default algorithm is the heading reference (spincal); magnetic runs unconstrained.
+  ASSERT_TRUE(a.contains("spincal_pf"));
+  ASSERT_TRUE(a.contains("spincal_pf_smooth"));
+  EXPECT_FALSE(a.contains("magnetic_pf"));
+  for (const char* name : {"spincal", "magnetic", "spincal_pf", "spincal_pf_smooth"}) {
+    // An open room: nothing to cross, and every track's ATE is a number.
+    EXPECT_EQ(a[name]["wall_crossings"], 0) << name;
+    EXPECT_TRUE(a[name]["ate_rmse_m"].is_number()) << name;
+  }
+  // The same metric keys as the unconstrained tracks (plus the filter's own).
+  for (const auto& [key, value] : a["spincal"].items())
+    if (key != "aligned_to") {
+      EXPECT_TRUE(a["spincal_pf"].contains(key)) << key;
+    }
+  EXPECT_EQ(a["spincal_pf"]["reseeds"], 0);
+  EXPECT_EQ(a["spincal_pf"]["steps"], a["spincal"]["steps"]);
+  for (const char* f : {"track_spincal_pf.txt", "track_spincal_pf_smooth.txt"})
+    EXPECT_EQ(io::read_track(out.out_dir + "/" + f).size(),
+              a["spincal"]["steps"].get<std::size_t>() + 1);
+  // Three snapshots of 300 particles, numbered 0..2, weights summing to 1 in each.
+  std::ifstream in(out.out_dir + "/particles_spincal.txt");
+  std::string header;
+  std::getline(in, header);
+  EXPECT_EQ(header, "# snapshot t_s x_m y_m phi_rad weight");
+  int snapshot = 0, lines = 0;
+  double t = 0, x = 0, y = 0, phi = 0, w = 0, wsum[3] = {0, 0, 0};
+  while (in >> snapshot >> t >> x >> y >> phi >> w) {
+    ASSERT_GE(snapshot, 0);
+    ASSERT_LT(snapshot, 3);
+    wsum[snapshot] += w;
+    ++lines;
+  }
+  EXPECT_EQ(lines, 900);
+  for (const double s : wsum) EXPECT_NEAR(s, 1.0, 1e-4);
+}
+
+TEST(ParticleStage, PerturbScalesAndTurnsTheUnconstrainedTrack) {
+  test::TempDir dir;
+  const auto plain = run(RunConfig::load(demo_ini("")), dir.file("a")).metrics;
+  const auto perturbed = run(RunConfig::load(demo_ini("[perturb]\nstep_scale = 1.1\n"
+                                                      "heading_bias_deg = 10\n")),
+                             dir.file("b"))
+                             .metrics;
+  EXPECT_FALSE(plain.contains("perturb"));
+  EXPECT_FALSE(plain.contains("map"));
+  const double d0 = plain["algorithms"]["spincal"]["distance_m"];
+  const double d1 = perturbed["algorithms"]["spincal"]["distance_m"];
+  EXPECT_NEAR(d1 / d0, 1.1, 1e-9);
+  // A constant heading bias turns the whole track rigidly, which keeps its closure error; the
+  // scale stretches it by 1.1. The heading estimates themselves are not perturbed.
+  EXPECT_NEAR(perturbed["algorithms"]["spincal"]["closure_error_m"].get<double>(),
+              1.1 * plain["algorithms"]["spincal"]["closure_error_m"].get<double>(), 1e-6);
+  EXPECT_EQ(perturbed["algorithms"]["spincal"]["heading_rmse_rad"],
+            plain["algorithms"]["spincal"]["heading_rmse_rad"]);
+}
+
+TEST(ParticleStage, RejectsAlgorithmsThatDoNotRun) {
+  test::TempDir dir;
+  const auto map = write_room(dir);
+  for (const std::string bad : {"algorithms = madgwick", "mag_algorithm = mahony"}) {
+    try {
+      RunConfig::load(demo_ini("[particle_filter]\nenabled = true\nmap = " + map +
+                               "\nstart_x_m = 0\nstart_y_m = 0\n" + bad + "\n"));
+      ADD_FAILURE() << bad;
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(std::string(e.what()).find("is not in [heading] algorithms"), std::string::npos)
+          << e.what();
+    }
+  }
+  try {
+    RunConfig::load(demo_ini("[particle_filter]\nenabled = true\nmap = " + map + "\n"));
+    ADD_FAILURE() << "init = pose without a start";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("start_x_m"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW(RunConfig::load(demo_ini("[particle_filter]\nparticels = 5\n")),
+               config::ConfigError);
+}
+
+}  // namespace
+}  // namespace spinpdr::pipeline
