@@ -4,7 +4,10 @@
 // campus map (Debian's mrpt-common): a walk of 400 steps of 0.7 m along a corridor and back
 // (its heading 5 degrees off, its steps 8 % long, as in the office_floorplan study), timed
 // over ParticleFilter::step only (propagation, exact wall test, weights, mean, ancestry,
-// resampling). Prints one Markdown table: the median of R runs and the fastest.
+// resampling), on one thread. Prints one Markdown table: the median and fastest of R runs in
+// thread CPU time, and the median wall-clock time.
+#include <time.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -20,6 +23,13 @@
 #include "spinpdr/mapmatch/particle_filter.h"
 
 namespace {
+
+// CPU time of this thread: other processes on a shared machine do not count against it.
+double thread_cpu_ns() {
+  timespec ts{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+  return 1e9 * static_cast<double>(ts.tv_sec) + static_cast<double>(ts.tv_nsec);
+}
 
 using spinpdr::mapmatch::StepInput;
 
@@ -62,25 +72,29 @@ int main(int argc, char** argv) {
   p.scale_spread = 0.12;
   const auto map = spinpdr::mapmatch::make_bitmap(spinpdr::mapmatch::load_map(map_path), 0.5);
   const auto walk = corridor_walk(400);
-  std::vector<double> ns;
+  std::vector<double> ns, wall_ns;
   std::size_t reseeds = 0;
   for (int r = 0; r < repeat; ++r) {
     p.seed = r + 1;
     spinpdr::mapmatch::ParticleFilter pf(p, map);
     pf.reset_at(0.0, 8.0, 0.8, walk.front().heading_rad);
+    const double c0 = thread_cpu_ns();
     const auto t0 = std::chrono::steady_clock::now();
     for (const auto& s : walk) pf.step(s);
     const auto t1 = std::chrono::steady_clock::now();
-    ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() /
-                 (static_cast<double>(particles) * static_cast<double>(walk.size())));
+    const double c1 = thread_cpu_ns();
+    const double particle_steps = static_cast<double>(particles) * static_cast<double>(walk.size());
+    ns.push_back((c1 - c0) / particle_steps);
+    wall_ns.push_back(std::chrono::duration<double, std::nano>(t1 - t0).count() / particle_steps);
     reseeds += pf.reseeds().size();
   }
-  std::vector<double> sorted = ns;
-  std::sort(sorted.begin(), sorted.end());
-  std::cout << "| particles | steps | runs | ns per particle-step (median) | fastest | re-seeds |\n"
-            << "|---|---|---|---|---|---|\n"
+  std::sort(ns.begin(), ns.end());
+  std::sort(wall_ns.begin(), wall_ns.end());
+  std::cout << "| particles | steps | runs | CPU ns per particle-step (median) | fastest | wall "
+               "clock (median) | re-seeds |\n"
+            << "|---|---|---|---|---|---|---|\n"
             << "| " << particles << " | " << walk.size() << " | " << repeat << " | " << std::fixed
-            << std::setprecision(1) << sorted[sorted.size() / 2] << " | " << sorted.front() << " | "
-            << reseeds << " |\n";
+            << std::setprecision(1) << ns[ns.size() / 2] << " | " << ns.front() << " | "
+            << wall_ns[wall_ns.size() / 2] << " | " << reseeds << " |\n";
   return 0;
 }

@@ -1,4 +1,4 @@
-// pf_study [--seeds N] [--particles N] [--uniform-particles N]
+// pf_study [--seeds N] [--particles N] [--uniform-particles N] [--set key=value]...
 //
 // The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
 // simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
@@ -24,8 +24,12 @@ int main(int argc, char** argv) {
       o.particles_pose = std::atoi(argv[i + 1]);
     else if (a == "--uniform-particles")
       o.particles_uniform = std::atoi(argv[i + 1]);
-    else {
-      std::cerr << "usage: pf_study [--seeds N] [--particles N] [--uniform-particles N]\n";
+    else if (a == "--set" && std::string(argv[i + 1]).find('=') != std::string::npos) {
+      const std::string kv = argv[i + 1];
+      o.filter_keys.emplace_back(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
+    } else {
+      std::cerr << "usage: pf_study [--seeds N] [--particles N] [--uniform-particles N] "
+                   "[--set particle_filter_key=value]...\n";
       return 2;
     }
   }
@@ -35,8 +39,9 @@ int main(int argc, char** argv) {
   std::filesystem::remove_all(dir);
   const auto runs = spinpdr::mapmatch::run_office_study(o, dir.string());
   std::cout << "particles: " << o.particles_pose << " (known start), " << o.particles_uniform
-            << " (uniform start)\n\n"
-            << spinpdr::mapmatch::office_table(runs);
+            << " (uniform start)";
+  for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
+  std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
   std::filesystem::remove_all(dir);
   return 0;
 }

@@ -48,6 +48,7 @@ pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& s
   set("particle_filter", "bias_spread_deg", "8");
   set("particle_filter", "scale_spread", "0.12");
   if (uniform) set("particle_filter", "init", "uniform");
+  for (const auto& [key, value] : o.filter_keys) set("particle_filter", key.c_str(), value);
   return pipeline::RunConfig::load(ini);
 }
 

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spinpdr/io/text_files.h"
@@ -17,6 +18,8 @@ struct OfficeStudyOptions {
   int particles_uniform = 20000;  ///< global localisation
   double heading_bias_deg = 5.0;  ///< [perturb]
   double step_scale = 1.08;
+  /// [particle_filter] keys set after the study's own (e.g. {"heading_sigma_deg", "1"}).
+  std::vector<std::pair<std::string, std::string>> filter_keys;
   double converged_m = 2.0;  ///< the uniform-start estimate is converged once it stays this close
 };
 

@@ -1,7 +1,11 @@
 #include "spinpdr/mapmatch/particle_filter.h"
 
+#include <sys/mman.h>
 #include <algorithm>
+
 #include <cmath>
+#include <cstdlib>
+#include <new>
 
 namespace spinpdr::mapmatch {
 namespace {
@@ -87,6 +91,10 @@ std::vector<float> make_normal_table() {
 }
 
 }  // namespace
+
+void ParticleFilter::FreeBlock::operator()(Ancestor* p) const {
+  std::free(p);
+}
 
 void ParticleFilter::Rng::normal4(double out[4]) {
   static const std::vector<float> table = make_normal_table();
@@ -268,12 +276,21 @@ std::uint32_t ParticleFilter::best_index() const {
 void ParticleFilter::record_layer(bool from_reseed) {
   auto& s = state_;
   const std::size_t n = s.x.size();
-  // Uninitialised on purpose: every element is written just below.
-  s.layers.emplace_back(new Ancestor[n]);
-  Ancestor* layer = s.layers.back().get();
+  if (s.layer_count == s.blocks.size() * s.layers_per_block) {
+    // 32 MiB blocks, 2 MiB aligned; uninitialised on purpose (every element is written once).
+    constexpr std::size_t kHuge = std::size_t(2) << 20, kBlock = std::size_t(32) << 20;
+    s.layers_per_block = std::max<std::size_t>(1, kBlock / (n * sizeof(Ancestor)));
+    const std::size_t bytes =
+        (s.layers_per_block * n * sizeof(Ancestor) + kHuge - 1) / kHuge * kHuge;
+    void* p = std::aligned_alloc(kHuge, bytes);
+    if (!p) throw std::bad_alloc();
+    madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it the layers work the same
+    s.blocks.emplace_back(static_cast<Ancestor*>(p));
+  }
+  Ancestor* out = layer(s.layer_count++);
   for (std::size_t i = 0; i < n; ++i) {
-    layer[i] = {static_cast<float>(s.x[i]), static_cast<float>(s.y[i]),
-                static_cast<float>(s.phi[i]), from_reseed ? kNoParent : s.origin[i]};
+    out[i] = {static_cast<float>(s.x[i]), static_cast<float>(s.y[i]),
+              from_reseed ? kNoParent : s.origin[i]};
     s.origin[i] = static_cast<std::uint32_t>(i);
   }
   s.layer_best = best_index();
@@ -337,10 +354,17 @@ io::Track ParticleFilter::smoothed() const {
   std::uint32_t idx = s.layer_best;
   std::size_t next_reseed = s.best_before_reseed.size();
   for (std::size_t k = layers; k-- > 0;) {
-    const Ancestor& a = s.layers[k][idx];
-    t[k] = {s.estimates[k].t_s, {a.x_m, a.y_m, a.phi_rad}};
+    const Ancestor& a = layer(k)[idx];
+    t[k] = {s.estimates[k].t_s, {a.x_m, a.y_m, 0.0}};
     idx = a.parent;
     if (idx == kNoParent && k > 0) idx = s.best_before_reseed[--next_reseed];
+  }
+  // A particle's heading is the direction of its step; the start faces the mean heading.
+  for (std::size_t k = 0; k < layers; ++k) {
+    const double phi =
+        k == 0 ? s.estimates[0].phi_rad
+               : std::atan2(t[k].pose.y() - t[k - 1].pose.y(), t[k].pose.x() - t[k - 1].pose.x());
+    t[k].pose.phi(phi);
   }
   return t;
 }

@@ -40,7 +40,7 @@ struct Snapshot {
 };
 
 /// The map-constrained particle filter (model in params.h). Deterministic for
-/// FilterParams::seed. The map must outlive the filter. Memory: 16 bytes per particle and
+/// FilterParams::seed. The map must outlive the filter. Memory: 12 bytes per particle and
 /// step for the ancestry behind smoothed().
 class ParticleFilter {
  public:
@@ -89,9 +89,15 @@ class ParticleFilter {
  private:
   static constexpr std::uint32_t kNoParent = 0xffffffffu;
   struct Ancestor {
-    float x_m, y_m, phi_rad;
+    float x_m, y_m;
     std::uint32_t parent;  ///< index in the layer before, kNoParent after a (re-)seed
   };
+  /// Layers in big blocks (huge pages where the kernel offers them): first touches of fresh
+  /// memory, not the copying, are what the history costs.
+  struct FreeBlock {
+    void operator()(Ancestor* p) const;
+  };
+  using Block = std::unique_ptr<Ancestor[], FreeBlock>;
   /// All mutable state. Particles are stored as structure of arrays.
   struct State {
     std::vector<double> x, y, phi, bias, scale, w;
@@ -100,7 +106,8 @@ class ParticleFilter {
     std::vector<std::uint32_t> pick;    ///< resampling scratch
     std::vector<double> scratch;        ///< resampling scratch
     // History: layer k holds every particle after step k (one allocation per layer).
-    std::vector<std::unique_ptr<Ancestor[]>> layers;
+    std::vector<Block> blocks;
+    std::size_t layers_per_block = 1, layer_count = 0;
     std::uint32_t layer_best = 0;  ///< the heaviest particle of the last layer, by its index there
     std::vector<std::uint32_t> best_before_reseed;  ///< per reseed: layer_best of layer k-1
     std::vector<Estimate> estimates;
@@ -110,6 +117,10 @@ class ParticleFilter {
     double last_psi_rad = 0.0;
   };
   void record_layer(bool from_reseed);
+  Ancestor* layer(std::size_t k) const {
+    return state_.blocks[k / state_.layers_per_block].get() +
+           (k % state_.layers_per_block) * state_.x.size();
+  }
   void push_estimate(double t_s);
   void resample_if_needed();
   void reseed(const StepInput& in);
