@@ -47,6 +47,12 @@ pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& s
   set("particle_filter", "start_spread_m", "1.0");
   set("particle_filter", "bias_spread_deg", "8");
   set("particle_filter", "scale_spread", "0.12");
+  // Less process noise than the defaults: the simulated PDR's own step errors are small,
+  // and a quieter cloud gives a smoother ancestry (chosen on seeds 1-3 of this study).
+  set("particle_filter", "heading_sigma_deg", "1");
+  set("particle_filter", "length_sigma", "0.03");
+  set("particle_filter", "bias_walk_deg", "0.05");
+  set("particle_filter", "scale_walk", "0.001");
   if (uniform) set("particle_filter", "init", "uniform");
   for (const auto& [key, value] : o.filter_keys) set("particle_filter", key.c_str(), value);
   return pipeline::RunConfig::load(ini);
