@@ -65,7 +65,8 @@ long convergence_step(const io::Track& estimate, const io::Track& truth, double 
     if (!t || std::hypot(estimate[k].pose.x() - t->x(), estimate[k].pose.y() - t->y()) > within_m)
       last_bad = static_cast<long>(k);
   }
-  return last_bad + 1 < static_cast<long>(estimate.size()) ? last_bad + 1 : -1;
+  // Only when it then stays for 20 steps or more: a last-moment hit is not localisation.
+  return last_bad + 1 + 20 < static_cast<long>(estimate.size()) ? last_bad + 1 : -1;
 }
 
 std::string fixed(double v, int digits) {

@@ -30,7 +30,7 @@ struct OfficeSeed {
   io::Track pose_smooth;               ///< the smoothed track of the known-start run
   std::size_t steps = 0;
   /// First step after which the uniform-start weighted mean stays within converged_m of the
-  /// truth for the rest of the walk; -1 if it never does.
+  /// truth for the rest of the walk (20 steps at least); -1 if it never does.
   long converged_step = -1;
   double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
   long wall_crossings(const std::string& algorithm) const;

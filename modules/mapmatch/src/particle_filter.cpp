@@ -73,9 +73,9 @@ double ParticleFilter::Rng::normal() {
 
 namespace {
 
-// Normal quantiles at (i + 0.5) / 65536, by Newton's method on erfc from the previous one.
+// Normal quantiles at (i + 0.5) / 4096, by Newton's method on erfc from the previous one.
 std::vector<float> make_normal_table() {
-  constexpr int n = 65536;
+  constexpr int n = 4096;
   std::vector<float> t(n);
   double z = 0.0;
   for (int i = n / 2; i < n; ++i) {
@@ -99,7 +99,8 @@ void ParticleFilter::FreeBlock::operator()(Ancestor* p) const {
 void ParticleFilter::Rng::normal4(double out[4]) {
   static const std::vector<float> table = make_normal_table();
   const std::uint64_t r = (*this)();
-  for (int k = 0; k < 4; ++k) out[k] = table[(r >> (16 * k)) & 0xffffu];
+  // The high 48 bits: the lowest bits of xoshiro256+ are its weakest.
+  for (int k = 0; k < 4; ++k) out[k] = table[(r >> (16 + 12 * k)) & 0xfffu];
 }
 
 double effective_sample_size(const std::vector<double>& w) {

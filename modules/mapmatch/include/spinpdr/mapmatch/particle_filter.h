@@ -75,9 +75,9 @@ class ParticleFilter {
     result_type operator()();
     double uniform();  ///< [0, 1)
     double normal();   ///< N(0, 1)
-    /// Four N(0, 1) values from one draw, each the normal quantile at one of 65536 evenly
-    /// spaced probabilities (tails cut at 4.2 sigma): the filter's per-step noise, about ten
-    /// times cheaper than normal().
+    /// Four N(0, 1) values from one draw, each the normal quantile at one of 4096 evenly
+    /// spaced probabilities (tails cut at 3.5 sigma; 16 KiB, in L1 cache): the filter's per-step
+    /// noise, about ten times cheaper than normal().
     void normal4(double out[4]);
 
    private:
