@@ -12,6 +12,10 @@ endif()
 option(SPINPDR_WERROR "Treat warnings in spinpdr's own code as errors" OFF)
 option(SPINPDR_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(SPINPDR_BUILD_BENCH "Build the benchmarks under bench/" ON)
+# Sanitizer builds live in their own build directories (./spinpdr.sh test --full, fuzz): the
+# normal Release build in build/ never sees these flags.
+set(SPINPDR_SANITIZE "" CACHE STRING "Sanitizers for every spinpdr target, e.g. address,undefined")
+option(SPINPDR_FUZZ "Build the libFuzzer targets under tests/fuzz (clang only)" OFF)
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin)
 set(CMAKE_LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
@@ -39,6 +43,7 @@ endif()
 include(cmake/SpinpdrOpenCV.cmake)
 
 include(cmake/SpinpdrModule.cmake)
+include(cmake/SpinpdrSanitize.cmake)
 
 add_subdirectory(modules)
 add_subdirectory(app/spinpdr)
@@ -50,4 +55,7 @@ if(SPINPDR_BUILD_TESTS)
 endif()
 if(SPINPDR_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(SPINPDR_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -14,7 +14,8 @@ add_executable(test_io
   io/test_rawlog_info.cpp
   io/test_rawlog_edit_interop.cpp
   io/test_demo_rawlog.cpp
-  io/test_text_files.cpp)
+  io/test_text_files.cpp
+  io/test_length_guard.cpp)
 target_link_libraries(test_io PRIVATE spinpdr_test_support GTest::gtest_main)
 target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(test_io)
@@ -46,7 +47,7 @@ gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
 
 add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp
                              pipeline/test_sim_study.cpp pipeline/test_step_fit.cpp
-  pipeline/test_real_ipin.cpp)
+  pipeline/test_real_ipin.cpp pipeline/test_sample_checks.cpp)
 target_link_libraries(test_pipeline PRIVATE spinpdr::pipeline spinpdr::study spinpdr_test_support
                                             GTest::gtest_main)
 target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -94,3 +95,4 @@ spinpdr_warnings(test_sim)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
 add_subdirectory(cli)
+add_subdirectory(badinput)

@@ -2,6 +2,7 @@ spinpdr_add_module(io
   SOURCES
     src/errors.cpp
     src/rawlog_reader.cpp
+    src/length_guard.cpp
     src/imu_reader.cpp
     src/rawlog_writer.cpp
     src/rawlog_info.cpp

@@ -66,6 +66,10 @@ bool ImuReader::next(ImuSample& out) {
 }
 
 std::string ImuReader::no_imu_message() const {
+  return reader_.path() + ": " + no_imu_problem();
+}
+
+std::string ImuReader::no_imu_problem() const {
   std::string what;
   for (const auto& [key, count] : skipped_) {
     if (!what.empty()) what += ", ";
@@ -73,7 +77,7 @@ std::string ImuReader::no_imu_message() const {
     if (!key.second.empty()) what += " '" + key.second + "'";
   }
   if (what.empty()) what = "nothing readable";
-  return reader_.path() + ": no IMU observations" +
+  return "no IMU observations" +
          (label_fixed_ && !label_.empty() ? " labelled '" + label_ + "'" : std::string()) +
          " (the file has " + what + ")";
 }

@@ -10,7 +10,9 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <string_view>
 
+#include "length_guard.h"
 #include "spinpdr/io/errors.h"
 
 namespace spinpdr::io {
@@ -30,9 +32,34 @@ class GzArchive : public mrpt::serialization::CArchive {
     throw std::logic_error("spinpdr::io::GzArchive is read-only");
   }
   size_t read(void* buf, size_t len) override {
+    auto* out = static_cast<unsigned char*>(buf);
+    const size_t from_ahead = std::min(len, ahead_.size() - ahead_pos_);
+    if (from_ahead > 0) {
+      std::memcpy(out, ahead_.data() + ahead_pos_, from_ahead);
+      ahead_pos_ += from_ahead;
+    }
+    const size_t done = from_ahead + read_file(out + from_ahead, len - from_ahead);
+    consumed_ += done;
+    return done;
+  }
+
+ public:
+  /// The next `n` bytes (fewer at the end of the data) without consuming them.
+  std::string_view peek(size_t n) {
+    ahead_.erase(0, ahead_pos_);
+    ahead_pos_ = 0;
+    if (ahead_.size() < n) {
+      const size_t have = ahead_.size();
+      ahead_.resize(n);
+      ahead_.resize(have + read_file(reinterpret_cast<unsigned char*>(&ahead_[have]), n - have));
+    }
+    return std::string_view(ahead_).substr(0, n);
+  }
+
+ private:
+  size_t read_file(unsigned char* out, size_t len) {
     if (!zlib_error_.empty()) return 0;
     size_t done = 0;
-    auto* out = static_cast<unsigned char*>(buf);
     while (done < len) {
       // gzread takes an unsigned count: read huge requests in pieces.
       const size_t chunk = std::min<size_t>(len - done, 1u << 30);
@@ -45,7 +72,6 @@ class GzArchive : public mrpt::serialization::CArchive {
         break;
       }
     }
-    consumed_ += done;
     return done;
   }
 
@@ -53,6 +79,8 @@ class GzArchive : public mrpt::serialization::CArchive {
   gzFile f_;
   std::uint64_t consumed_ = 0;
   std::string zlib_error_;
+  std::string ahead_;  // bytes peek() has read from the file; read() delivers them first
+  size_t ahead_pos_ = 0;
 };
 
 void check_readable(const std::string& path) {
@@ -143,6 +171,12 @@ struct RawlogReader::State {
   mrpt::serialization::CSerializable::Ptr read_top_level() {
     while (!finished) {
       try {
+        const std::string bad =
+            detail::check_length_fields(archive->peek(detail::length_guard_peek_bytes()));
+        if (!bad.empty()) {
+          finish(false, bad);
+          break;
+        }
         auto obj = archive->ReadObject();
         ++objects;
         last_good_end = archive->consumed();

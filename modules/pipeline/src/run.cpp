@@ -65,7 +65,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
     motion.acc_mps2.push_back(b.acc_mps2);
     motion.mag_uT.push_back(b.mag_uT);
   }
-  if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_message());
+  if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_problem());
   if (dts.empty()) throw io::IoError(cfg.input.rawlog, "only one usable IMU sample");
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   fp.rate_hz = 1.0 / dts[dts.size() / 2];

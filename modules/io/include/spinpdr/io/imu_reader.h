@@ -35,6 +35,8 @@ class ImuReader {
   const std::map<ClassAndLabel, std::uint64_t>& skipped() const { return skipped_; }
   /// One line naming the file and what it holds, for a file that has no IMU samples.
   std::string no_imu_message() const;
+  /// The same without the path, for IoError(path, problem).
+  std::string no_imu_problem() const;
   const RawlogReader& rawlog() const { return reader_; }
   const std::optional<std::string>& damage() const { return reader_.damage(); }
 

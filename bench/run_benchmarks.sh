@@ -1,0 +1,96 @@
+#!/usr/bin/env bash
+# bench/run_benchmarks.sh [--rounds N] [--no-10h]
+#
+# Prints one Markdown table of spinpdr's performance figures (README "Performance"):
+#   - IMU samples/s of each heading algorithm's update() (bench_heading, Google Benchmark);
+#   - `spinpdr run` with all eight algorithms on the simulated 1-hour rawlog
+#     (config_ini/scenarios/long_1h.ini) against a bare MRPT deserialisation loop over the same
+#     file (bare_read_loop), median of N rounds taken in turns (default 3);
+#   - peak RSS of `spinpdr run` on the 1-hour and on a 10-hour rawlog (the same scenario with
+#     160 laps, generated into a temporary folder and deleted afterwards).
+# Needs a Release build in build/ (or SPINPDR_BUILD_DIR) with bench_heading (libbenchmark-dev).
+set -euo pipefail
+
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+BUILD="${SPINPDR_BUILD_DIR:-$ROOT/build}"
+BIN="$BUILD/bin"
+ROUNDS=3
+TEN_HOURS=1
+while (($#)); do
+  case "$1" in
+    --rounds) ROUNDS="$2"; shift 2 ;;
+    --no-10h) TEN_HOURS=0; shift ;;
+    *) echo "usage: bench/run_benchmarks.sh [--rounds N] [--no-10h]" >&2; exit 2 ;;
+  esac
+done
+for exe in spinpdr bare_read_loop bench_heading; do
+  [[ -x "$BIN/$exe" ]] || { echo "run_benchmarks.sh: $BIN/$exe missing: build first" >&2; exit 1; }
+done
+log() { printf 'run_benchmarks.sh: %s\n' "$*" >&2; }
+
+TMP="$(mktemp -d "${TMPDIR:-/tmp}/spinpdr-bench.XXXXXX")"
+trap 'rm -rf "$TMP"' EXIT
+SCENARIO="$ROOT/config_ini/scenarios/long_1h.ini"
+ALGOS="spincal, magnetic, rotvec, heuristic, madgwick, mahony, spincal3d, fused"
+
+run_ini() {  # name rawlog
+  printf '[input]\nrawlog = %s\n[heading]\nalgorithms = %s\n' "$2" "$ALGOS" >"$TMP/$1.ini"
+}
+median() { sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
+# Runs spinpdr run on an INI; prints "elapsed_s peak_rss_kB".
+timed_run() {
+  /usr/bin/time -f '%e %M' -o "$TMP/time.txt" "$BIN/spinpdr" run "$TMP/$1.ini" --out "$TMP/out" --quiet \
+    >/dev/null 2>"$TMP/run_stderr.txt" || { cat "$TMP/run_stderr.txt" >&2; exit 1; }
+  cat "$TMP/time.txt"
+}
+
+log "simulating the 1-hour walk"
+"$BIN/spinpdr" sim "$SCENARIO" --out "$TMP/long_1h" >/dev/null
+run_ini long_1h "$TMP/long_1h.rawlog"
+samples_1h=""
+: >"$TMP/bare.txt"
+: >"$TMP/run.txt"
+for ((r = 1; r <= ROUNDS; ++r)); do
+  log "round $r of $ROUNDS: bare MRPT loop, spinpdr run"
+  read -r n s < <("$BIN/bare_read_loop" "$TMP/long_1h.rawlog")
+  samples_1h="$n"
+  echo "$s" >>"$TMP/bare.txt"
+  timed_run long_1h >>"$TMP/run.txt"
+done
+bare_s="$(median <"$TMP/bare.txt")"
+run_s="$(awk '{print $1}' "$TMP/run.txt" | median)"
+rss_1h_kB="$(awk '{print $2}' "$TMP/run.txt" | sort -g | tail -1)"
+mb_1h="$(du -m "$TMP/long_1h.rawlog" | cut -f1)"
+rm -rf "$TMP/out"
+
+if ((TEN_HOURS)); then
+  log "simulating the 10-hour walk (160 laps)"
+  "$BIN/spinpdr" sim "$SCENARIO" --out "$TMP/long_10h" --set route.laps=160 \
+    --set route.length_m=43200 >/dev/null
+  rm -f "$TMP"/long_1h*.rawlog
+  run_ini long_10h "$TMP/long_10h.rawlog"
+  log "spinpdr run on the 10-hour rawlog"
+  read -r run10_s rss_10h_kB < <(timed_run long_10h)
+  mb_10h="$(du -m "$TMP/long_10h.rawlog" | cut -f1)"
+  rm -rf "$TMP/out"
+fi
+
+log "bench_heading (Google Benchmark)"
+"$BIN/bench_heading" --benchmark_format=csv --benchmark_min_time=0.5 2>/dev/null \
+  | grep '^"heading/' >"$TMP/heading.csv"
+
+echo "| figure | value | goal |"
+echo "|---|---:|---|"
+awk -F, '{gsub(/"/, "", $1); sub(/^heading\//, "", $1);
+  printf "| %s heading update() | %.0f samples/s (%.0f ns/sample) | |\n", $1, $7, $4}' \
+  "$TMP/heading.csv"
+awk -v b="$bare_s" -v r="$run_s" -v n="$samples_1h" -v mb="$mb_1h" -v k="$ROUNDS" 'BEGIN {
+  printf "| bare MRPT read loop, 1-hour rawlog (%d IMU objects, %d MB) | %.2f s | |\n", n, mb, b
+  printf "| `spinpdr run`, all 8 algorithms, same file | %.2f s | |\n", r
+  printf "| run / bare loop (median of %d rounds) | %.2f | <= 1.5 |\n", k, r / b }'
+awk -v a="$rss_1h_kB" 'BEGIN { printf "| peak RSS, 1-hour rawlog | %.1f MB | <= 150 MB |\n", a / 1024 }'
+if ((TEN_HOURS)); then
+  awk -v a="$rss_1h_kB" -v b="$rss_10h_kB" -v s="$run10_s" -v mb="$mb_10h" 'BEGIN {
+    printf "| peak RSS, 10-hour rawlog (%d MB; run %.1f s) | %.1f MB | <= 150 MB |\n", mb, s, b / 1024
+    printf "| peak RSS 10 h / 1 h | %.2f | within 20 %% |\n", b / a }'
+fi

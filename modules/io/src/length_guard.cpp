@@ -1,0 +1,137 @@
+#include "length_guard.h"
+
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservationIMU.h>
+#include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/serialization/CArchive.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <optional>
+
+namespace spinpdr::io::detail {
+namespace {
+
+constexpr std::uint32_t kMaxLabelBytes = 4096;
+constexpr std::uint32_t kMaxImuFields = 64;  // MRPT 2.5 has 21 (COUNT_IMU_DATA_FIELDS)
+constexpr std::uint32_t kMaxFrameEntries = 65536;
+constexpr std::uint8_t kEndFlag = 0x88;  // MRPT's end-of-object byte
+
+std::string serialise(const mrpt::serialization::CSerializable& obj) {
+  mrpt::io::CMemoryStream mem;
+  auto ar = mrpt::serialization::archiveFrom(mem);
+  ar.WriteObject(&obj);
+  return std::string(static_cast<const char*>(mem.getRawBufferData()), mem.getTotalBytesCount());
+}
+
+// Where the length fields sit, learnt from MRPT's own serialisation of empty objects, so that
+// the offsets follow whatever MRPT writes rather than a copy of its format.
+struct Layout {
+  std::string imu_header;         // class name and version byte of CObservationIMU
+  std::string pose_header;        // the nested CPose3D's class name and version byte
+  std::size_t label_at = 0;       // offset of the v4 sensor label's length
+  std::size_t old_fields_at = 0;  // offset of the v1-v3 dataIsPresent length (after the pose)
+  std::string frame_header, actions_header;  // with their entry counts right after
+  bool valid = false;
+};
+
+// [length byte | 0x80][class name][version byte]
+std::size_t header_size(const std::string& bytes) {
+  return bytes.empty() ? 0 : 1 + (static_cast<std::uint8_t>(bytes[0]) & 0x7F) + 1;
+}
+
+bool ends_with_empty_count(const std::string& bytes) {
+  return bytes.size() >= 5 && static_cast<std::uint8_t>(bytes.back()) == kEndFlag &&
+         bytes.compare(bytes.size() - 5, 4, std::string(4, '\0')) == 0;
+}
+
+Layout learn_layout() {
+  Layout l;
+  mrpt::obs::CObservationIMU imu;
+  imu.sensorLabel.clear();
+  const std::string bytes = serialise(imu);
+  const std::string frame = serialise(mrpt::obs::CSensoryFrame());
+  const std::string actions = serialise(mrpt::obs::CActionCollection());
+  if (!ends_with_empty_count(bytes) || !ends_with_empty_count(frame) ||
+      !ends_with_empty_count(actions))
+    return l;
+  const std::size_t h = header_size(bytes);
+  l.imu_header = bytes.substr(0, h);
+  l.pose_header = bytes.substr(h, header_size(bytes.substr(h)));
+  l.label_at = bytes.size() - 5;
+  const std::size_t fields = mrpt::obs::COUNT_IMU_DATA_FIELDS;
+  if (l.label_at < h + l.pose_header.size() + fields * 9 + 8) return l;
+  l.old_fields_at = l.label_at - fields * 9 - 8;  // bools, timestamp, doubles before the label
+  l.frame_header = frame.substr(0, frame.size() - 5);
+  l.actions_header = actions.substr(0, actions.size() - 5);
+  l.valid = true;
+  return l;
+}
+
+const Layout& layout() {
+  static const Layout l = learn_layout();
+  return l;
+}
+
+std::optional<std::uint32_t> u32_at(std::string_view bytes, std::size_t at) {
+  if (bytes.size() < at + 4) return std::nullopt;
+  std::uint32_t v = 0;
+  for (int i = 3; i >= 0; --i) v = (v << 8) | static_cast<std::uint8_t>(bytes[at + i]);
+  return v;  // MRPT archives are little-endian
+}
+
+bool starts_with(std::string_view bytes, std::string_view prefix) {
+  return bytes.substr(0, prefix.size()) == prefix;
+}
+
+std::string check_imu(std::string_view ahead, const Layout& l) {
+  const std::size_t name_size = l.imu_header.size() - 1;
+  if (!starts_with(ahead, std::string_view(l.imu_header).substr(0, name_size))) return {};
+  if (ahead.size() <= name_size) return {};
+  const auto version = static_cast<std::uint8_t>(ahead[name_size]);
+  if (!starts_with(ahead.substr(name_size + 1), l.pose_header)) return {};
+  if (version == static_cast<std::uint8_t>(l.imu_header.back())) {
+    const auto n = u32_at(ahead, l.label_at);
+    if (n && *n > kMaxLabelBytes)
+      return "CObservationIMU declares a sensor label of " + std::to_string(*n) +
+             " bytes (a damaged length field)";
+  } else if (version >= 1 && version <= 3) {
+    const auto bools = u32_at(ahead, l.old_fields_at);
+    if (bools && *bools > kMaxImuFields)
+      return "CObservationIMU declares " + std::to_string(*bools) +
+             " data-present flags (a damaged length field)";
+    if (!bools) return {};
+    const auto doubles = u32_at(ahead, l.old_fields_at + 4 + *bools + 8);
+    if (doubles && *doubles > kMaxImuFields)
+      return "CObservationIMU declares " + std::to_string(*doubles) +
+             " measurements (a damaged length field)";
+  }
+  return {};
+}
+
+std::string check_container(std::string_view ahead, const std::string& header, const char* what) {
+  if (!starts_with(ahead, header)) return {};
+  const auto n = u32_at(ahead, header.size());
+  if (n && *n > kMaxFrameEntries)
+    return std::string(what) + " declares " + std::to_string(*n) +
+           " entries (a damaged length field)";
+  return {};
+}
+
+}  // namespace
+
+std::size_t length_guard_peek_bytes() {
+  const Layout& l = layout();
+  return std::max(l.label_at + 4, l.old_fields_at + 4 + kMaxImuFields + 8 + 4);
+}
+
+std::string check_length_fields(std::string_view ahead) {
+  const Layout& l = layout();
+  if (!l.valid) return {};
+  if (auto r = check_imu(ahead, l); !r.empty()) return r;
+  if (auto r = check_container(ahead, l.frame_header, "CSensoryFrame"); !r.empty()) return r;
+  return check_container(ahead, l.actions_header, "CActionCollection");
+}
+
+}  // namespace spinpdr::io::detail

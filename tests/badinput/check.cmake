@@ -1,0 +1,26 @@
+# One bad-input case: runs EXE with ARGS (words separated by |), checks the exit code, that
+# stdout+stderr (newlines folded to spaces) match PATTERN, that no line of the output is a bare
+# exception or sanitizer report, and that no partial output (*.tmp-*) is left in DIRS.
+string(REPLACE "|" ";" _args "${ARGS}")
+file(REMOVE_RECURSE "${OUT}")
+file(MAKE_DIRECTORY "${OUT}")
+execute_process(COMMAND ${EXE} ${_args} RESULT_VARIABLE _rc OUTPUT_VARIABLE _out
+                ERROR_VARIABLE _out TIMEOUT 120)
+string(REPLACE "\n" " " _flat "${_out}")
+if(NOT _rc STREQUAL "${EXIT}")
+  message(FATAL_ERROR "exit code ${_rc}, expected ${EXIT}; output:\n${_out}")
+endif()
+if(NOT _flat MATCHES "${PATTERN}")
+  message(FATAL_ERROR "output does not match '${PATTERN}':\n${_out}")
+endif()
+if(_flat MATCHES "(std::|terminate called|Sanitizer|runtime error:)")
+  message(FATAL_ERROR "output has a bare exception or sanitizer report:\n${_out}")
+endif()
+string(REPLACE "|" ";" _dirs "${DIRS}")
+foreach(_d IN LISTS _dirs)
+  file(GLOB_RECURSE _partial "${_d}/*.tmp-*")
+  if(_partial)
+    message(FATAL_ERROR "partial output left behind: ${_partial}")
+  endif()
+endforeach()
+message(STATUS "exit ${_rc}, output matches '${PATTERN}'")

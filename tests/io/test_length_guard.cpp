@@ -1,0 +1,111 @@
+// Damaged length fields: MRPT would allocate (and zero) what a 32-bit length claims before
+// reading a byte of it; RawlogReader must stop at such an object with a one-line message
+// instead, and keep everything before it.
+#include <gtest/gtest.h>
+#include <mrpt/obs/CSensoryFrame.h>
+
+#include <cstdint>
+#include <string>
+
+#include "spinpdr/io/errors.h"
+#include "spinpdr/io/imu_reader.h"
+#include "spinpdr/io/rawlog_reader.h"
+#include "spinpdr/io/rawlog_writer.h"
+#include "test_support.h"
+
+namespace spinpdr::io {
+namespace {
+
+// A plain rawlog of n IMU samples labelled "IMU", and its bytes.
+std::string plain_walk(const test::TempDir& dir, std::size_t n) {
+  const auto path = dir.file("walk.rawlog");
+  RawlogWriter w(path, {false, 1, "IMU"});
+  for (const auto& s : test::make_samples(n, 5)) w.write(s);
+  w.commit();
+  return test::read_bytes(path);
+}
+
+// Sets the 32-bit little-endian length in front of the k-th (0-based) "IMU" label.
+std::string with_label_length(std::string bytes, std::size_t k, std::uint32_t length) {
+  std::size_t at = 0;
+  for (std::size_t i = 0; i <= k; ++i) {
+    at = bytes.find(std::string("\x03\x00\x00\x00IMU\x88", 8), i == 0 ? 0 : at + 1);
+    if (at == std::string::npos) throw std::runtime_error("label not found");
+  }
+  for (int b = 0; b < 4; ++b) bytes[at + b] = static_cast<char>((length >> (8 * b)) & 0xFF);
+  return bytes;
+}
+
+TEST(LengthGuard, StopsAtAHugeSensorLabelAndKeepsWhatCameBefore) {
+  test::TempDir dir;
+  const auto path = dir.file("damaged.rawlog");
+  test::write_bytes(path, with_label_length(plain_walk(dir, 50), 20, 0x80000000u));
+  ImuReader r(path);
+  ImuSample s;
+  while (r.next(s)) {
+  }
+  EXPECT_EQ(r.samples_read(), 20u);
+  ASSERT_TRUE(r.damage().has_value());
+  EXPECT_EQ(*r.damage(),
+            path +
+                ": damaged after object 20 (the last good one): CObservationIMU "
+                "declares a sensor label of 2147483648 bytes (a damaged length field)");
+}
+
+TEST(LengthGuard, AHugeLabelInTheFirstObjectIsNotARawlog) {
+  test::TempDir dir;
+  const auto path = dir.file("damaged.rawlog");
+  test::write_bytes(path, with_label_length(plain_walk(dir, 3), 0, 0xFFFFFFFFu));
+  try {
+    RawlogReader r(path);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("not an MRPT rawlog (its first object cannot be read: "
+                                         "CObservationIMU declares a sensor label of 4294967295"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(LengthGuard, ALongButPlausibleLabelIsRead) {
+  // 4096 bytes is the limit: a label that long is odd but not damage.
+  test::TempDir dir;
+  const auto path = dir.file("long_label.rawlog");
+  {
+    RawlogWriter w(path, {false, 1, std::string(4096, 'L')});
+    for (const auto& s : test::make_samples(3, 5)) w.write(s);
+    w.commit();
+  }
+  ImuReader r(path);
+  ImuSample s;
+  while (r.next(s)) {
+  }
+  EXPECT_EQ(r.samples_read(), 3u);
+  EXPECT_FALSE(r.damage().has_value());
+}
+
+TEST(LengthGuard, StopsAtASensoryFrameClaimingBillionsOfEntries) {
+  test::TempDir dir;
+  const auto path = dir.file("frame.rawlog");
+  {
+    RawlogWriter w(path, {false, 1, "IMU"});
+    w.write(mrpt::obs::CSensoryFrame());
+    w.commit();
+  }
+  std::string bytes = test::read_bytes(path);
+  // An empty frame ends with its entry count (0) and the end-of-object flag.
+  ASSERT_GE(bytes.size(), 5u);
+  bytes.replace(bytes.size() - 5, 4, std::string("\x00\x00\x00\x40", 4));
+  test::write_bytes(path, bytes);
+  try {
+    RawlogReader r(path);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("CSensoryFrame declares 1073741824 entries"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace spinpdr::io
