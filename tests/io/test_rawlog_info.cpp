@@ -109,3 +109,24 @@ TEST(RawlogInfo, SaysWhenThereIsNoImu) {
 
 }  // namespace
 }  // namespace spinpdr::io
+
+namespace spinpdr::io {
+namespace {
+
+// Found by fuzz_rawlog: a sensor label that is not UTF-8 made summary_to_json(...).dump()
+// (spinpdr info --json) throw nlohmann's type_error 316.
+TEST(RawlogInfo, JsonOfALabelThatIsNotUtf8) {
+  test::TempDir dir;
+  const auto path = dir.file("latin1.rawlog");
+  RawlogWriter w(path, {true, 1, "Sensor\xe9\x9a"});
+  for (const auto& s : test::make_samples(3, 4)) w.write(s);
+  w.commit();
+  const auto j = summary_to_json(summarize_rawlog(path));
+  std::string dumped;
+  ASSERT_NO_THROW(dumped = j.dump());
+  const std::string label = j["streams"][0]["label"];
+  EXPECT_EQ(label.rfind("Sensor\xef\xbf\xbd", 0), 0u) << label;  // U+FFFD for the bad bytes
+}
+
+}  // namespace
+}  // namespace spinpdr::io

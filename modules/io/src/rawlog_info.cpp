@@ -182,6 +182,18 @@ std::string format_summary(const RawlogSummary& r, const InfoOptions& options) {
   return o.str();
 }
 
+namespace {
+
+// A damaged file's labels and MRPT's messages about it can hold any bytes; JSON strings must be
+// UTF-8 (nlohmann's dump() throws on anything else), so invalid bytes become U+FFFD.
+nlohmann::json text(const std::string& s) {
+  const auto quoted =
+      nlohmann::json(s).dump(-1, ' ', false, nlohmann::json::error_handler_t::replace);
+  return nlohmann::json::parse(quoted);
+}
+
+}  // namespace
+
 nlohmann::json summary_to_json(const RawlogSummary& r) {
   nlohmann::json streams = nlohmann::json::array();
   auto gaps_json = [](const std::vector<TimeGap>& gaps) {
@@ -193,8 +205,8 @@ nlohmann::json summary_to_json(const RawlogSummary& r) {
     nlohmann::json fields = nlohmann::json::object();
     for (const auto& [name, n] : s.imu_fields) fields[name] = n;
     const auto rate = s.mean_rate_hz();
-    streams.push_back({{"class", s.class_name},
-                       {"label", s.label},
+    streams.push_back({{"class", text(s.class_name)},
+                       {"label", text(s.label)},
                        {"count", s.count},
                        {"untimed", s.untimed},
                        {"t_first_s", s.t_first_s ? nlohmann::json(*s.t_first_s) : nullptr},
@@ -209,13 +221,13 @@ nlohmann::json summary_to_json(const RawlogSummary& r) {
                        {"imu_fields", fields},
                        {"non_finite", s.non_finite}});
   }
-  return {{"file", r.path},
+  return {{"file", text(r.path)},
           {"compressed", r.compressed},
           {"layout", to_string(r.layout)},
           {"objects", r.objects},
           {"imu_observations", r.imu_observations()},
           {"streams", streams},
-          {"damage", r.damage ? nlohmann::json(*r.damage) : nullptr}};
+          {"damage", r.damage ? text(*r.damage) : nullptr}};
 }
 
 }  // namespace spinpdr::io
