@@ -1,5 +1,6 @@
 #include "spinpdr/pipeline/outputs.h"
 
+#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -15,6 +16,21 @@ namespace {
 
 nlohmann::ordered_json or_null(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+// Writes one line of numbers as `<< std::setprecision(precision)` would ("%.<precision>g"),
+// through std::to_chars: the ostream path goes through the locale and vsnprintf, and with one
+// heading line per IMU sample per algorithm it was over half of the run's time (callgrind).
+void write_line(std::ostream& out, std::initializer_list<double> values, int precision) {
+  char line[256];
+  char* p = line;
+  char* const end = line + sizeof line;
+  for (const double v : values) {
+    if (p != line) *p++ = ' ';
+    p = std::to_chars(p, end - 1, v, std::chars_format::general, precision).ptr;
+  }
+  *p++ = '\n';
+  out.write(line, p - line);
 }
 
 // The part of a ground-truth track from t_s on.
@@ -72,12 +88,11 @@ void RunWriter::add(const pdr::BodySample& s) {
     if (!a.estimator) continue;
     if (a.attitude_file) {
       if (const auto q = a.estimator->attitude())
-        a.attitude_file->stream() << s.t_s << ' ' << q->w() << ' ' << q->x() << ' ' << q->y() << ' '
-                                  << q->z() << '\n';
+        write_line(a.attitude_file->stream(), {s.t_s, q->w(), q->x(), q->y(), q->z()}, 17);
     }
     const auto& psi = a.psi_rad;
     if (!psi) continue;
-    a.heading_file->stream() << s.t_s << ' ' << *psi << '\n';
+    write_line(a.heading_file->stream(), {s.t_s, *psi}, 15);
     if (!walking) continue;
     if (!a.dr.started()) {
       a.dr.start(s.t_s, *psi);
