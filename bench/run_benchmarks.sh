@@ -7,7 +7,9 @@
 #     (config_ini/scenarios/long_1h.ini) against a bare MRPT deserialisation loop over the same
 #     file (bare_read_loop), median of N rounds taken in turns (default 3);
 #   - peak RSS of `spinpdr run` on the 1-hour and on a 10-hour rawlog (the same scenario with
-#     160 laps, generated into a temporary folder and deleted afterwards).
+#     160 laps, generated into a temporary folder and deleted afterwards), each without the
+#     simulator's ground-truth track beside it (the rawlog streamed alone), and the 1-hour one
+#     with it (the run loads the whole track for its ATE).
 # Needs a Release build in build/ (or SPINPDR_BUILD_DIR) with bench_heading (libbenchmark-dev).
 set -euo pipefail
 
@@ -59,15 +61,19 @@ for ((r = 1; r <= ROUNDS; ++r)); do
 done
 bare_s="$(median <"$TMP/bare.txt")"
 run_s="$(awk '{print $1}' "$TMP/run.txt" | median)"
-rss_1h_kB="$(awk '{print $2}' "$TMP/run.txt" | sort -g | tail -1)"
+rss_1h_gt_kB="$(awk '{print $2}' "$TMP/run.txt" | sort -g | tail -1)"
 mb_1h="$(du -m "$TMP/long_1h.rawlog" | cut -f1)"
+rm -rf "$TMP/out"
+log "spinpdr run on the 1-hour rawlog without its ground truth"
+rm "$TMP/long_1h_gt.txt"
+read -r _ rss_1h_kB < <(timed_run long_1h)
 rm -rf "$TMP/out"
 
 if ((TEN_HOURS)); then
   log "simulating the 10-hour walk (160 laps)"
   "$BIN/spinpdr" sim "$SCENARIO" --out "$TMP/long_10h" --set route.laps=160 \
     --set route.length_m=43200 >/dev/null
-  rm -f "$TMP"/long_1h*.rawlog
+  rm -f "$TMP"/long_1h*.rawlog "$TMP/long_10h_gt.txt"
   run_ini long_10h "$TMP/long_10h.rawlog"
   log "spinpdr run on the 10-hour rawlog"
   read -r run10_s rss_10h_kB < <(timed_run long_10h)
@@ -88,7 +94,9 @@ awk -v b="$bare_s" -v r="$run_s" -v n="$samples_1h" -v mb="$mb_1h" -v k="$ROUNDS
   printf "| bare MRPT read loop, 1-hour rawlog (%d IMU objects, %d MB) | %.2f s | |\n", n, mb, b
   printf "| `spinpdr run`, all 8 algorithms, same file | %.2f s | |\n", r
   printf "| run / bare loop (median of %d rounds) | %.2f | <= 1.5 |\n", k, r / b }'
-awk -v a="$rss_1h_kB" 'BEGIN { printf "| peak RSS, 1-hour rawlog | %.1f MB | <= 150 MB |\n", a / 1024 }'
+awk -v a="$rss_1h_kB" -v g="$rss_1h_gt_kB" 'BEGIN {
+  printf "| peak RSS, 1-hour rawlog | %.1f MB | <= 150 MB |\n", a / 1024
+  printf "| peak RSS, 1-hour rawlog with its ground-truth track | %.1f MB | |\n", g / 1024 }'
 if ((TEN_HOURS)); then
   awk -v a="$rss_1h_kB" -v b="$rss_10h_kB" -v s="$run10_s" -v mb="$mb_10h" 'BEGIN {
     printf "| peak RSS, 10-hour rawlog (%d MB; run %.1f s) | %.1f MB | <= 150 MB |\n", mb, s, b / 1024

@@ -5,6 +5,7 @@
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 #include "spinpdr/io/errors.h"
@@ -105,6 +106,28 @@ TEST(LengthGuard, StopsAtASensoryFrameClaimingBillionsOfEntries) {
               std::string::npos)
         << e.what();
   }
+}
+
+}  // namespace
+}  // namespace spinpdr::io
+
+namespace spinpdr::io {
+namespace {
+
+int open_descriptors() {
+  int n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator("/proc/self/fd")) ++n;
+  return n;
+}
+
+// Found by fuzz_rawlog (LeakSanitizer): a constructor that threw left the gzip file open.
+TEST(RawlogReaderErrors, ARejectedFileIsClosed) {
+  test::TempDir dir;
+  const auto path = dir.file("text.rawlog");
+  test::write_bytes(path, "this is text, not MRPT serialization\n");
+  const int before = open_descriptors();
+  for (int i = 0; i < 20; ++i) EXPECT_THROW(RawlogReader r(path), IoError);
+  EXPECT_EQ(open_descriptors(), before);
 }
 
 }  // namespace

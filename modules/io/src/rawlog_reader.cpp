@@ -144,6 +144,13 @@ struct RawlogReader::State {
   mrpt::obs::CActionCollection::Ptr actions;
   size_t action_index = 0;
 
+  // Here rather than in ~RawlogReader: when the constructor throws (not a rawlog), only the
+  // members are destroyed, and the file would stay open (found by fuzz_rawlog's LeakSanitizer).
+  ~State() {
+    archive.reset();
+    if (file) gzclose(file);
+  }
+
   void note_layout(RawlogLayout kind) {
     if (layout == RawlogLayout::kEmpty || layout == kind) {
       layout = kind;
@@ -209,10 +216,7 @@ RawlogReader::RawlogReader(const std::string& path) : s_(std::make_unique<State>
   if (!s_->prefetched && s_->objects == 0) throw IoError(path, "contains no objects");
 }
 
-RawlogReader::~RawlogReader() {
-  s_->archive.reset();
-  if (s_->file) gzclose(s_->file);
-}
+RawlogReader::~RawlogReader() = default;
 
 mrpt::serialization::CSerializable::Ptr RawlogReader::next() {
   using mrpt::obs::CActionCollection;
