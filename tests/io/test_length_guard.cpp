@@ -2,6 +2,7 @@
 // reading a byte of it; RawlogReader must stop at such an object with a one-line message
 // instead, and keep everything before it.
 #include <gtest/gtest.h>
+#include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
 #include <cstdint>
@@ -128,6 +129,71 @@ TEST(RawlogReaderErrors, ARejectedFileIsClosed) {
   const int before = open_descriptors();
   for (int i = 0; i < 20; ++i) EXPECT_THROW(RawlogReader r(path), IoError);
   EXPECT_EQ(open_descriptors(), before);
+}
+
+}  // namespace
+}  // namespace spinpdr::io
+
+namespace spinpdr::io {
+namespace {
+
+// Found by fuzz_rawlog (UBSan): MRPT copies the data-present flags from the file byte for
+// byte, so a damaged byte such as 0xF9 sat in a bool and reading it was undefined behaviour.
+// Any byte but 0 now reads as present (this test fails under the sanitizer build without it).
+TEST(RawlogReaderErrors, ADataPresentByteThatIsNotABool) {
+  test::TempDir dir;
+  const auto path = dir.file("flags.rawlog");
+  {
+    RawlogWriter w(path, {false, 1, "IMU"});
+    auto samples = test::make_samples(2, 9);
+    samples[1].has_mag = false;
+    for (const auto& s : samples) w.write(s);
+    w.commit();
+  }
+  std::string bytes = test::read_bytes(path);
+  // Object 2: [flags][timestamp][doubles][label length]["IMU"][end flag]
+  const auto label = bytes.rfind(std::string("\x03\x00\x00\x00IMU\x88", 8));
+  ASSERT_NE(label, std::string::npos);
+  const std::size_t n = mrpt::obs::COUNT_IMU_DATA_FIELDS;
+  const std::size_t flags = label - 8 * n - 8 - n;
+  ASSERT_EQ(bytes[flags + mrpt::obs::IMU_MAG_X], '\0');  // the magnetometer flags are off
+  for (int k = 0; k < 3; ++k) bytes[flags + mrpt::obs::IMU_MAG_X + k] = '\xf9';
+  test::write_bytes(path, bytes);
+  ImuReader r(path);
+  ImuSample s;
+  ASSERT_TRUE(r.next(s));
+  ASSERT_TRUE(r.next(s));
+  EXPECT_TRUE(s.has_mag);
+}
+
+}  // namespace
+}  // namespace spinpdr::io
+
+namespace spinpdr::io {
+namespace {
+
+// Found by fuzz_rawlog (-malloc_limit_mb): one byte of the nested class name changed
+// ("mrpt::posew::CPose3D") and MRPT read on through bytes of the wrong meaning until a string
+// length asked for 3 GB.
+TEST(LengthGuard, StopsAtAnImuObservationWithoutItsPose) {
+  test::TempDir dir;
+  const auto path = dir.file("pose.rawlog");
+  std::string bytes = plain_walk(dir, 10);
+  std::size_t at = 0;
+  for (int k = 0; k < 5; ++k) at = bytes.find("mrpt::poses::CPose3D", at + 1);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + std::string("mrpt::pose").size()] = 'w';
+  test::write_bytes(path, bytes);
+  ImuReader r(path);
+  ImuSample s;
+  while (r.next(s)) {
+  }
+  EXPECT_EQ(r.samples_read(), 4u);
+  ASSERT_TRUE(r.damage().has_value());
+  EXPECT_NE(r.damage()->find("damaged after object 4 (the last good one): CObservationIMU does "
+                             "not start with its sensor pose (a damaged object)"),
+            std::string::npos)
+      << *r.damage();
 }
 
 }  // namespace

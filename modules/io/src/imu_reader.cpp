@@ -4,12 +4,15 @@
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationIMU.h>
 
+#include "imu_fields.h"
+
 namespace spinpdr::io {
 namespace {
 
 bool has3(const mrpt::obs::CObservationIMU& imu, int first) {
-  const auto& present = imu.dataIsPresent;
-  return present[first] && present[first + 1] && present[first + 2];
+  const auto i = static_cast<std::size_t>(first);
+  return detail::field_present(imu, i) && detail::field_present(imu, i + 1) &&
+         detail::field_present(imu, i + 2);
 }
 
 Eigen::Vector3d get3(const mrpt::obs::CObservationIMU& imu, int first) {

@@ -14,7 +14,7 @@ namespace spinpdr::io::detail {
 namespace {
 
 constexpr std::uint32_t kMaxLabelBytes = 4096;
-constexpr std::uint32_t kMaxImuFields = 64;  // MRPT 2.5 has 21 (COUNT_IMU_DATA_FIELDS)
+constexpr std::uint32_t kMaxImuFields = 64;  // MRPT 2.5 has 31 (COUNT_IMU_DATA_FIELDS)
 constexpr std::uint32_t kMaxFrameEntries = 65536;
 constexpr std::uint8_t kEndFlag = 0x88;  // MRPT's end-of-object byte
 
@@ -90,7 +90,15 @@ std::string check_imu(std::string_view ahead, const Layout& l) {
   if (!starts_with(ahead, std::string_view(l.imu_header).substr(0, name_size))) return {};
   if (ahead.size() <= name_size) return {};
   const auto version = static_cast<std::uint8_t>(ahead[name_size]);
-  if (!starts_with(ahead.substr(name_size + 1), l.pose_header)) return {};
+  // Every version starts with the sensor pose, a nested CPose3D. Any other nested class (a
+  // damaged name) sends MRPT on through bytes of the wrong meaning, lengths included.
+  const std::string_view after = ahead.substr(name_size + 1);
+  const std::string_view pose_name =
+      std::string_view(l.pose_header).substr(0, l.pose_header.size() - 1);
+  if (after.size() >= pose_name.size() && !starts_with(after, pose_name) &&
+      (static_cast<std::uint8_t>(after[0]) & 0x80) != 0)
+    return "CObservationIMU does not start with its sensor pose (a damaged object)";
+  if (!starts_with(after, l.pose_header)) return {};
   if (version == static_cast<std::uint8_t>(l.imu_header.back())) {
     const auto n = u32_at(ahead, l.label_at);
     if (n && *n > kMaxLabelBytes)

@@ -10,6 +10,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "imu_fields.h"
+
 namespace spinpdr::io {
 namespace {
 
@@ -67,8 +69,9 @@ struct StreamBuilder {
       bool all = true;
       for (int k = 0; k < kImuGroups[g].size; ++k) {
         const auto idx = static_cast<std::size_t>(kImuGroups[g].first + k);
-        all = all && imu.dataIsPresent[idx];
-        finite = finite && (!imu.dataIsPresent[idx] || std::isfinite(imu.rawMeasurements[idx]));
+        const bool present = detail::field_present(imu, idx);
+        all = all && present;
+        finite = finite && (!present || std::isfinite(imu.rawMeasurements[idx]));
       }
       field_counts[g] += all ? 1 : 0;
     }
