@@ -173,16 +173,22 @@ namespace spinpdr::io {
 namespace {
 
 // Found by fuzz_rawlog (-malloc_limit_mb): one byte of the nested class name changed
-// ("mrpt::posew::CPose3D") and MRPT read on through bytes of the wrong meaning until a string
-// length asked for 3 GB.
-TEST(LengthGuard, StopsAtAnImuObservationWithoutItsPose) {
+// ("mrpt::posew::CPose3D", still CPose3D to MRPT, which ignores the namespace) hid a damaged
+// label length from the guard, and MRPT allocated 3 GB. A nested class MRPT does not know at
+// all is damage too.
+TEST(LengthGuard, FindsTheLabelBehindADamagedPoseName) {
   test::TempDir dir;
   const auto path = dir.file("pose.rawlog");
-  std::string bytes = plain_walk(dir, 10);
+  std::string bytes = with_label_length(plain_walk(dir, 10), 4, 0xC0000000u);
   std::size_t at = 0;
   for (int k = 0; k < 5; ++k) at = bytes.find("mrpt::poses::CPose3D", at + 1);
   ASSERT_NE(at, std::string::npos);
   bytes[at + std::string("mrpt::pose").size()] = 'w';
+  std::size_t at2 = at;
+  for (int k = 0; k < 3; ++k) at2 = bytes.find("mrpt::poses::CPose3D", at2 + 1);
+  ASSERT_NE(at2, std::string::npos);
+  bytes[at2 + std::string("mrpt::poses::CPose").size()] = 'X';  // object 8: "CPoseX"... unknown
+  bytes[at2 + std::string("mrpt::poses::CPose").size() + 1] = 'X';
   test::write_bytes(path, bytes);
   ImuReader r(path);
   ImuSample s;
@@ -190,8 +196,52 @@ TEST(LengthGuard, StopsAtAnImuObservationWithoutItsPose) {
   }
   EXPECT_EQ(r.samples_read(), 4u);
   ASSERT_TRUE(r.damage().has_value());
-  EXPECT_NE(r.damage()->find("damaged after object 4 (the last good one): CObservationIMU does "
-                             "not start with its sensor pose (a damaged object)"),
+  EXPECT_NE(r.damage()->find("damaged after object 4 (the last good one): CObservationIMU "
+                             "declares a sensor label of 3221225472 bytes"),
+            std::string::npos)
+      << *r.damage();
+  // The same file from object 7 on (the search skips offset 0): object 8 has a pose of a class
+  // MRPT does not know.
+  const auto rest = dir.file("rest.rawlog");
+  std::size_t object6 = 0;
+  for (int k = 0; k < 6; ++k) object6 = bytes.find("\x9amrpt::obs::CObservationIMU", object6 + 1);
+  test::write_bytes(rest, bytes.substr(object6));
+  ImuReader r2(rest);
+  while (r2.next(s)) {
+  }
+  EXPECT_EQ(r2.samples_read(), 1u);
+  ASSERT_TRUE(r2.damage().has_value());
+  EXPECT_NE(r2.damage()->find("CObservationIMU does not start with its sensor pose"),
+            std::string::npos)
+      << *r2.damage();
+}
+
+}  // namespace
+}  // namespace spinpdr::io
+
+namespace spinpdr::io {
+namespace {
+
+// Found by fuzz_rawlog (-malloc_limit_mb): a damaged top-level class name
+// ("mrpt:;obs::CObservationIMU", which MRPT still reads as CObservationIMU: it ignores the
+// namespace) hid a damaged label length from the guard, and MRPT allocated 2 GB.
+TEST(LengthGuard, FindsTheLabelBehindADamagedClassName) {
+  test::TempDir dir;
+  const auto path = dir.file("class.rawlog");
+  std::string bytes = with_label_length(plain_walk(dir, 10), 6, 0x90000000u);
+  std::size_t at = 0;
+  for (int k = 0; k < 7; ++k) at = bytes.find("mrpt::obs::CObservationIMU", at + 1);
+  ASSERT_NE(at, std::string::npos);
+  bytes[at + 5] = ';';
+  test::write_bytes(path, bytes);
+  ImuReader r(path);
+  ImuSample s;
+  while (r.next(s)) {
+  }
+  EXPECT_EQ(r.samples_read(), 6u);
+  ASSERT_TRUE(r.damage().has_value());
+  EXPECT_NE(r.damage()->find("damaged after object 6 (the last good one): CObservationIMU "
+                             "declares a sensor label of 2415919104 bytes"),
             std::string::npos)
       << *r.damage();
 }

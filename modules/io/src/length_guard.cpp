@@ -4,6 +4,8 @@
 #include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
+#include <mrpt/poses/CPose3D.h>
+#include <mrpt/rtti/CObject.h>
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
@@ -85,32 +87,52 @@ bool starts_with(std::string_view bytes, std::string_view prefix) {
   return bytes.substr(0, prefix.size()) == prefix;
 }
 
+// A new-format object header at `at`: [0x80 | name length][name][version byte]. MRPT resolves
+// the name ignoring its namespace, so "mrpt:;obs::CObservationIMU" is still CObservationIMU:
+// the class is what MRPT will make of it, and the offsets follow the name's actual length.
+struct Header {
+  const mrpt::rtti::TRuntimeClassId* cls = nullptr;
+  std::uint8_t version = 0;
+  std::size_t size = 0;  // of the header
+};
+std::optional<Header> header_at(std::string_view bytes, std::size_t at) {
+  if (bytes.size() <= at) return std::nullopt;
+  const auto first = static_cast<std::uint8_t>(bytes[at]);
+  const std::size_t n = first & 0x7F;
+  if ((first & 0x80) == 0 || bytes.size() < at + 2 + n) return std::nullopt;
+  Header h;
+  h.cls = mrpt::rtti::findRegisteredClass(std::string(bytes.substr(at + 1, n)));
+  h.version = static_cast<std::uint8_t>(bytes[at + 1 + n]);
+  h.size = 2 + n;
+  return h;
+}
+
 std::string check_imu(std::string_view ahead, const Layout& l) {
-  const std::size_t name_size = l.imu_header.size() - 1;
-  if (!starts_with(ahead, std::string_view(l.imu_header).substr(0, name_size))) return {};
-  if (ahead.size() <= name_size) return {};
-  const auto version = static_cast<std::uint8_t>(ahead[name_size]);
+  const auto top = header_at(ahead, 0);
+  if (!top || top->cls != CLASS_ID(mrpt::obs::CObservationIMU)) return {};
   // Every version starts with the sensor pose, a nested CPose3D. Any other nested class (a
   // damaged name) sends MRPT on through bytes of the wrong meaning, lengths included.
-  const std::string_view after = ahead.substr(name_size + 1);
-  const std::string_view pose_name =
-      std::string_view(l.pose_header).substr(0, l.pose_header.size() - 1);
-  if (after.size() >= pose_name.size() && !starts_with(after, pose_name) &&
-      (static_cast<std::uint8_t>(after[0]) & 0x80) != 0)
+  const auto pose = header_at(ahead, top->size);
+  if (!pose) return {};
+  if (pose->cls != CLASS_ID(mrpt::poses::CPose3D))
     return "CObservationIMU does not start with its sensor pose (a damaged object)";
-  if (!starts_with(after, l.pose_header)) return {};
-  if (version == static_cast<std::uint8_t>(l.imu_header.back())) {
-    const auto n = u32_at(ahead, l.label_at);
+  if (pose->version != static_cast<std::uint8_t>(l.pose_header.back())) return {};
+  // Offsets learnt with the canonical names, moved by the difference in name lengths.
+  const std::size_t shift = top->size + pose->size;
+  const std::size_t ref = l.imu_header.size() + l.pose_header.size();
+  const auto moved = [&](std::size_t offset) { return offset - ref + shift; };
+  if (top->version == static_cast<std::uint8_t>(l.imu_header.back())) {
+    const auto n = u32_at(ahead, moved(l.label_at));
     if (n && *n > kMaxLabelBytes)
       return "CObservationIMU declares a sensor label of " + std::to_string(*n) +
              " bytes (a damaged length field)";
-  } else if (version >= 1 && version <= 3) {
-    const auto bools = u32_at(ahead, l.old_fields_at);
+  } else if (top->version >= 1 && top->version <= 3) {
+    const auto bools = u32_at(ahead, moved(l.old_fields_at));
     if (bools && *bools > kMaxImuFields)
       return "CObservationIMU declares " + std::to_string(*bools) +
              " data-present flags (a damaged length field)";
     if (!bools) return {};
-    const auto doubles = u32_at(ahead, l.old_fields_at + 4 + *bools + 8);
+    const auto doubles = u32_at(ahead, moved(l.old_fields_at) + 4 + *bools + 8);
     if (doubles && *doubles > kMaxImuFields)
       return "CObservationIMU declares " + std::to_string(*doubles) +
              " measurements (a damaged length field)";
@@ -127,14 +149,31 @@ std::string check_container(std::string_view ahead, const std::string& header, c
   return {};
 }
 
+// A class name MRPT does not know (a damaged name) makes it read on through bytes of the
+// wrong meaning, lengths included: found by fuzz_rawlog as a 2 GB string allocation.
+std::string check_class_name(std::string_view ahead) {
+  if (ahead.empty()) return {};
+  const auto first = static_cast<std::uint8_t>(ahead[0]);
+  if ((first & 0x80) == 0) return {};  // MRPT's pre-2008 header: left to MRPT
+  const std::size_t n = first & 0x7F;
+  if (ahead.size() < 1 + n) return {};
+  const std::string name(ahead.substr(1, n));
+  if (name == "nullptr" || mrpt::rtti::findRegisteredClass(name) != nullptr) return {};
+  std::string shown;
+  for (const char c : name) shown += (c >= 0x20 && c < 0x7F) ? c : '?';
+  return "an object of unknown class '" + shown + "' (a damaged object)";
+}
+
 }  // namespace
 
 std::size_t length_guard_peek_bytes() {
   const Layout& l = layout();
-  return std::max(l.label_at + 4, l.old_fields_at + 4 + kMaxImuFields + 8 + 4);
+  // Names up to 127 bytes each (the top-level one and the pose's) move the fields back.
+  return 2 * 128 + std::max(l.label_at + 4, l.old_fields_at + 4 + kMaxImuFields + 8 + 4);
 }
 
 std::string check_length_fields(std::string_view ahead) {
+  if (auto r = check_class_name(ahead); !r.empty()) return r;
   const Layout& l = layout();
   if (!l.valid) return {};
   if (auto r = check_imu(ahead, l); !r.empty()) return r;

@@ -15,7 +15,8 @@ std::size_t length_guard_peek_bytes();
 /// CActionCollection, in MRPT's own layout) this reads those fields from `ahead` (the start of
 /// the next top-level object) and returns why the object cannot be genuine, or empty: a sensor
 /// label longer than 4096 bytes, more than 64 IMU fields (old versions), more than 65536
-/// entries in a frame, a CObservationIMU whose sensor pose is not a CPose3D. Objects of other
+/// entries in a frame, a CObservationIMU whose sensor pose is not a CPose3D, a top-level class
+/// name that MRPT does not know. Objects of other
 /// classes or layouts are left to MRPT.
 std::string check_length_fields(std::string_view ahead);
 
