@@ -4,12 +4,15 @@
 #include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationIMU.h>
 
+#include "imu_fields.h"
+
 namespace spinpdr::io {
 namespace {
 
 bool has3(const mrpt::obs::CObservationIMU& imu, int first) {
-  const auto& present = imu.dataIsPresent;
-  return present[first] && present[first + 1] && present[first + 2];
+  const auto i = static_cast<std::size_t>(first);
+  return detail::field_present(imu, i) && detail::field_present(imu, i + 1) &&
+         detail::field_present(imu, i + 2);
 }
 
 Eigen::Vector3d get3(const mrpt::obs::CObservationIMU& imu, int first) {
@@ -66,6 +69,10 @@ bool ImuReader::next(ImuSample& out) {
 }
 
 std::string ImuReader::no_imu_message() const {
+  return reader_.path() + ": " + no_imu_problem();
+}
+
+std::string ImuReader::no_imu_problem() const {
   std::string what;
   for (const auto& [key, count] : skipped_) {
     if (!what.empty()) what += ", ";
@@ -73,7 +80,7 @@ std::string ImuReader::no_imu_message() const {
     if (!key.second.empty()) what += " '" + key.second + "'";
   }
   if (what.empty()) what = "nothing readable";
-  return reader_.path() + ": no IMU observations" +
+  return "no IMU observations" +
          (label_fixed_ && !label_.empty() ? " labelled '" + label_ + "'" : std::string()) +
          " (the file has " + what + ")";
 }
