@@ -19,7 +19,8 @@ int merge_command(const MergeArgs& args) {
     batch::MergeOptions options;
     options.move = args.move;
     const auto merged = batch::merge_outputs(args.dirs, args.out, options);
-    batch::finish_batch(args.out);
+    for (const auto& w : batch::finish_batch(args.out, render::RenderOptions{}))
+      std::cerr << "spinpdr merge: warning: " << w << "\n";
     if (!args.quiet)
       std::cout << "merged " << merged.runs.size() << " runs (" << merged.runs_failed << " failed"
                 << (merged.interrupted ? ", some shard was interrupted" : "") << ") from "

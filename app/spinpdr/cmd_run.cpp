@@ -167,7 +167,9 @@ int run_command(const RunArgs& args) {
     reporter.clear();
     const auto summary = batch::make_summary(args.config, result, shard);
     batch::write_summary(args.out, summary);
-    batch::finish_batch(args.out);
+    for (const auto& w :
+         batch::finish_batch(args.out, render::RenderOptions::load(spec.runs.front().ini)))
+      std::cerr << "spinpdr run: warning: " << w << "\n";
     if (!args.quiet || result.interrupted || summary.runs_failed > 0)
       std::cerr << "spinpdr run: " << summary.runs_done << " of " << summary.runs_total
                 << " runs done, " << summary.runs_failed << " failed"

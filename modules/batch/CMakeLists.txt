@@ -10,7 +10,10 @@ spinpdr_add_module(batch
   PUBLIC_DEPS
     spinpdr::config
     spinpdr::pipeline
+    spinpdr::render
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
     spinpdr::io
+    spinpdr::mapmatch
+    spinpdr::report
     Threads::Threads)

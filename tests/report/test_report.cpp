@@ -161,12 +161,14 @@ TEST(Report, ParticleSnapshotsBecomeAFigure) {
   test::TempDir dir;
   const std::string out = ReportBatch::get().copy_to(dir);
   std::ostringstream p;
-  p << "# t x y phi weight\n";
+  // The format the particle stage writes (modules/pipeline/src/particle_stage.cpp).
+  p << "# snapshot t_s x_m y_m phi_rad weight\n" << std::setprecision(12);
   for (int k = 0; k < 6; ++k)
     for (int i = 0; i < 50; ++i)
-      p << 1700000010.0 + 10 * k << ' ' << 5 * k + 0.02 * i << ' ' << 0.01 * i << " 0 0.02\n";
+      p << k << ' ' << 1700000010.0 + 10 * k << ' ' << 5 * k + 0.02 * i << ' ' << 0.01 * i
+        << " 0 0.02\n";
   test::write_bytes(out + "/loop_a/particles_spincal.txt", p.str());
-  test::write_bytes(out + "/loop_b/particles_spincal.txt", "1 2 3 4 5\n1 2 x 4 5\n");
+  test::write_bytes(out + "/loop_b/particles_spincal.txt", "0 1 2 3 4 5\n0 1 2 x 4 5\n");
   auto o = small();
   o.figures = {"particles"};
   const auto r = write_report(out, o);

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/render/options.h"
 
 namespace spinpdr::batch {
 namespace {
@@ -186,6 +187,7 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
       apply_run_section(file, kRunPrefix + p.name, run.ini);
     apply_sets(sets, run.ini);
     load_run_config(run);  // fails now rather than after the runs before it
+    render::RenderOptions::load(run.ini);
     spec.runs.push_back(std::move(run));
   }
   return spec;

@@ -7,6 +7,8 @@
 
 #include "spinpdr/io/errors.h"
 #include "spinpdr/io/text_files.h"
+#include "spinpdr/mapmatch/map_file.h"
+#include "spinpdr/report/report.h"
 
 namespace spinpdr::batch {
 namespace {
@@ -155,10 +157,14 @@ void write_summary(const std::string& out_dir, const Summary& s) {
   io::write_file_atomically(out_dir + "/summary.csv", csv);
 }
 
-void finish_batch(const std::string& out_dir) {
-  // INTEGRATION POINT (issue 7): report::write_report(out_dir, options) is called here, after
-  // write_summary(), by both `spinpdr run` and `spinpdr merge`. Nothing to do until then.
-  (void)out_dir;
+std::vector<std::string> finish_batch(const std::string& out_dir,
+                                      const render::RenderOptions& render) {
+  report::ReportOptions options;
+  options.render = render;
+  options.map_loader = [](const std::string& path) {
+    return std::optional<mrpt::maps::COccupancyGridMap2D>(mapmatch::load_map(path));
+  };
+  return report::write_report(out_dir, options).warnings;
 }
 
 }  // namespace spinpdr::batch

@@ -88,9 +88,9 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
 
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
-      "input",           "sensor", "step_detection", "step_length", "heading", "spin_calibration",
-      "madgwick",        "mahony", "heuristic",      "spincal3d",   "fused",   "walk_start",
-      "particle_filter", "perturb"};
+      "input",    "sensor",          "step_detection", "step_length", "heading", "spin_calibration",
+      "madgwick", "mahony",          "heuristic",      "spincal3d",   "fused",   "walk_start",
+      "render",   "particle_filter", "perturb"};
   return names;
 }
 

@@ -55,12 +55,13 @@ std::vector<std::vector<double>> read_csv_columns(const std::string& path, std::
   return read_table(path, columns, ',', true);
 }
 
+// The particle filter's `snapshot t_s x_m y_m phi_rad weight` lines, grouped by snapshot.
 std::vector<render::ParticleSnapshot> read_particles(const std::string& path) {
-  const auto c = read_columns(path, 5);
+  const auto c = read_columns(path, 6);
   std::vector<render::ParticleSnapshot> out;
   for (std::size_t i = 0; i < c[0].size(); ++i) {
-    if (out.empty() || out.back().t_s != c[0][i]) out.push_back({c[0][i], {}});
-    out.back().particles.push_back({c[1][i], c[2][i], c[3][i], c[4][i]});
+    if (i == 0 || c[0][i] != c[0][i - 1]) out.push_back({c[1][i], {}});
+    out.back().particles.push_back({c[2][i], c[3][i], c[4][i], c[5][i]});
   }
   return out;
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <nlohmann/json.hpp>
+#include "spinpdr/render/options.h"
 
 #include <optional>
 #include <string>
@@ -53,11 +54,10 @@ std::string summary_csv(const Summary& s, const std::string& out_dir);
 void write_summary(const std::string& out_dir, const Summary& s);
 
 /// Everything a finished batch (or a merge) does once OUT/summary.json and summary.csv are
-/// written: `spinpdr run` and `spinpdr merge` both end here, and nothing else calls it.
-///
-/// INTEGRATION POINT: this is the single call site for `report::write_report(out_dir,
-/// options)` (modules/report, built separately); it goes here once that module is merged.
-/// It is empty until then, on purpose: no placeholder report is written.
-void finish_batch(const std::string& out_dir);
+/// written: `spinpdr run` and `spinpdr merge` both end here. Writes the figures and
+/// OUT/report.md and report.html (report::write_report), loading the floor plan of runs
+/// whose particle filter ran; returns the report's warnings, one line each.
+std::vector<std::string> finish_batch(const std::string& out_dir,
+                                      const render::RenderOptions& render);
 
 }  // namespace spinpdr::batch
