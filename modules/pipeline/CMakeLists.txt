@@ -8,6 +8,7 @@ spinpdr_add_module(pipeline
     src/run_config.cpp
     src/sample_checks.cpp
     src/step_fit.cpp
+    src/truth_heading.cpp
   PUBLIC_DEPS
     spinpdr::pdr
     spinpdr::eval

@@ -8,6 +8,7 @@
 #include "spinpdr/pdr/heuristic.h"
 #include "spinpdr/pdr/marg.h"
 #include "spinpdr/pdr/spincal3d.h"
+#include "spinpdr/pipeline/truth_heading.h"
 
 namespace spinpdr::pipeline {
 
@@ -55,6 +56,12 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
     }
     b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
                                                       declination_rad);
+  } else if (name == "truth") {
+    if (cfg.input.ground_truth.empty()) {
+      b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";
+      return b;
+    }
+    b.estimator = std::make_unique<TruthHeading>(io::read_track(cfg.input.ground_truth));
   } else {
     throw std::logic_error("make_estimator: unknown algorithm " + name);
   }

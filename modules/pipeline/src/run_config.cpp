@@ -59,8 +59,9 @@ void InputParams::find_side_files() {
 }
 
 const std::vector<std::string>& known_algorithms() {
-  static const std::vector<std::string> names = {"spincal",  "magnetic", "rotvec",    "heuristic",
-                                                 "madgwick", "mahony",   "spincal3d", "fused"};
+  static const std::vector<std::string> names = {"spincal",   "magnetic", "rotvec",
+                                                 "heuristic", "madgwick", "mahony",
+                                                 "spincal3d", "fused",    "truth"};
   return names;
 }
 
