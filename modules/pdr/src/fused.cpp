@@ -97,18 +97,11 @@ FusedHeading::FusedHeading(const FusedParams& params, const FieldCalibration& ca
       state_(initial_state()) {}
 
 FusedHeading::State FusedHeading::initial_state() const {
-  return State{GravityFilter(params_.gravity_tau_s),
+  // The rest of the state starts from its member initialisers.
+  return State(GravityFilter(params_.gravity_tau_s),
                StillnessDetector(params_.still_window_s, params_.still_acc_std_mps2,
                                  params_.still_gyr_std_dps * kDegToRad,
-                                 params_.still_max_rate_dps * kDegToRad),
-               std::nullopt,
-               Eigen::Vector3d::Zero(),
-               false,
-               0.0,
-               0.0,
-               0.0,
-               false,
-               false};
+                                 params_.still_max_rate_dps * kDegToRad));
 }
 
 void FusedHeading::reset() {
@@ -126,8 +119,10 @@ void FusedHeading::update(const BodySample& s) {
     const bool still = s.has_acc && st.stillness.update(s.t_s, s.acc_mps2, s.gyr_radps);
     // Standing still the true rate is zero: what the gyro reads is its bias, and the heading
     // does not change (a zero-rate update).
-    if (still)
+    if (still) {
       st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (s.gyr_radps - st.bias_radps);
+      st.still_s += dt;
+    }
     if (st.filter && up) {
       const Eigen::Vector3d w = s.gyr_radps - st.bias_radps;
       const double rate = still ? 0.0 : w.dot(*up);
@@ -148,11 +143,14 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   st.last_used = false;
   st.last_undisturbed = field_undisturbed(h.norm(), dip_angle_rad(h, up), reference_, params_);
   if (!psi) return;
+  ++st.mag_samples;
   if (!st.filter) st.filter = HeadingFilterState{*psi, M_PI * M_PI};
   if (!st.last_undisturbed) return;
+  ++st.mag_undisturbed;
   const double r = params_.mag_noise_deg * kDegToRad;
   st.last_used = correct_heading(*st.filter, *psi, r * r, params_.innovation_gate_sigma);
   if (st.last_used) {
+    ++st.mag_used;
     st.rejected_s = 0.0;
     return;
   }
@@ -161,6 +159,7 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
     st.filter = HeadingFilterState{*psi, r * r};
     st.rejected_s = 0.0;
     st.last_used = true;
+    ++st.mag_used;
   }
 }
 
@@ -171,6 +170,20 @@ std::optional<double> FusedHeading::heading_rad() const {
 
 double FusedHeading::heading_std_rad() const {
   return state_.filter ? std::sqrt(state_.filter->variance_rad2) : M_PI;
+}
+
+}  // namespace spinpdr::pdr
+
+namespace spinpdr::pdr {
+
+std::vector<std::pair<std::string, double>> FusedHeading::diagnostics() const {
+  const State& st = state_;
+  const double n = static_cast<double>(std::max<std::uint64_t>(st.mag_samples, 1));
+  return {{"mag_samples", static_cast<double>(st.mag_samples)},
+          {"mag_undisturbed_pct", 100.0 * static_cast<double>(st.mag_undisturbed) / n},
+          {"mag_used_pct", 100.0 * static_cast<double>(st.mag_used) / n},
+          {"still_s", st.still_s},
+          {"gyro_bias_dps", st.bias_radps.norm() / kDegToRad}};
 }
 
 }  // namespace spinpdr::pdr

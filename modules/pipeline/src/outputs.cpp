@@ -208,6 +208,8 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
       a.truth_n > 0
           ? nlohmann::ordered_json(std::sqrt(a.truth_sq_sum_rad2 / static_cast<double>(a.truth_n)))
           : nullptr;
+  const auto diagnostics = a.estimator->diagnostics();
+  for (const auto& [key, value] : diagnostics) m["diagnostics"][key] = value;
   return m;
 }
 

@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 #include <deque>
 #include <optional>
+#include <utility>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pdr/heading.h"
@@ -95,9 +96,13 @@ class FusedHeading : public HeadingEstimator {
   bool last_field_undisturbed() const { return state_.last_undisturbed; }
   bool last_field_used() const { return state_.last_used; }
   double heading_std_rad() const;
+  /// mag_samples, mag_undisturbed_pct (passed the norm and dip gate), mag_used_pct (corrected
+  /// the heading), still_s (time spent learning the gyro bias) and the bias learnt [deg/s].
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
 
  private:
   struct State {
+    State(GravityFilter g, StillnessDetector d) : gravity(g), stillness(std::move(d)) {}
     GravityFilter gravity;
     StillnessDetector stillness;
     std::optional<HeadingFilterState> filter;
@@ -107,6 +112,8 @@ class FusedHeading : public HeadingEstimator {
     double last_mag_t_s = 0.0;
     double rejected_s = 0.0;  ///< undisturbed but innovation-rejected time since an acceptance
     bool last_undisturbed = false, last_used = false;
+    std::uint64_t mag_samples = 0, mag_undisturbed = 0, mag_used = 0;
+    double still_s = 0.0;
   };
   State initial_state() const;
   void correct(const BodySample& s, const Eigen::Vector3d& up);

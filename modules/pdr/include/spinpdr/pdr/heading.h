@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "spinpdr/pdr/mounting.h"
 
@@ -24,6 +26,9 @@ class HeadingEstimator {
   virtual void align_heading(double /*psi_rad*/) {}
   /// True for estimators whose heading is relative until align_heading() (gyro only).
   virtual bool relative() const { return false; }
+  /// What the estimator counted that a user should see (metrics.json "diagnostics"), as
+  /// name and value pairs; empty for most.
+  virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }
 };
 
 /// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees
