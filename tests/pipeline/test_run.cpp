@@ -102,6 +102,26 @@ TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
   EXPECT_EQ(m["steps"]["detected"], 28);  // all 28 steps are in the walk
 }
 
+TEST(Run, FactoryFallbackRunsFusedOnTheXsensOwnCalibrationAndItsGateSeesTheDisturbance) {
+  // The Xsens field comes calibrated by the device (1.0 = the field at its calibration); this
+  // walk's norm wanders between 0.3 and 3.1 of nominal (datasets README). With fallback =
+  // factory fused runs on it, and its gate must turn most of it away rather than trust it.
+  test::TempDir dir;
+  const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
+                                       "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[spincal3d]\nfallback = factory\n"
+                                       "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics;
+  EXPECT_EQ(m["calibration_3d"]["source"], "factory");
+  EXPECT_EQ(m["calibration_3d"]["status"], "ok");
+  ASSERT_EQ(m["algorithms"]["fused"]["status"], "ok");
+  EXPECT_EQ(m["algorithms"]["spincal3d"]["status"], "ok");
+  const auto& d = m["algorithms"]["fused"]["diagnostics"];
+  EXPECT_EQ(d["mag_samples"], 1821);
+  EXPECT_LT(d["mag_used_pct"].get<double>(), 50.0);
+}
+
 TEST(Run, FlatSpinThenWalkGivesSpincal3dTheSpinsEllipseAndStartsTheWalkAfterIt) {
   // A level sensor (x up, z forward, as the paper's chest mount) spins 4 turns in 16 s, stands
   // 4 s, then walks east for 30 s with 1.8 steps/s. A flat spin is no ellipsoid: spincal3d

@@ -64,6 +64,7 @@ Spincal3dParams Spincal3dParams::load(const config::Ini& ini) {
   s.get("jump_skip_s", p.jump_skip_s, 0.0, 60.0);
   s.get("max_residual_pct", p.max_residual_pct, 0.1, 100.0);
   s.get("min_thickness_ratio", p.min_thickness_ratio, 0.0, 1.0);
+  s.get_choice("fallback", p.fallback, {"none", "factory"});
   s.finish();
   return p;
 }

@@ -181,6 +181,10 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
       f.end_s = spin.end_s;
       f.fitted = true;
       f.calibration = from_spin_2d(spin);
+    } else if (p.fallback == "factory") {
+      f.source = "factory";
+      f.fitted = true;
+      f.calibration = pdr::FieldCalibration{};
     } else {
       f.error = f.source + " window " + std::to_string(f.start_s) + "-" + std::to_string(f.end_s) +
                 " s: " + r.error;

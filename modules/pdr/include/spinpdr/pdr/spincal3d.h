@@ -93,6 +93,11 @@ struct Spincal3dParams {
   /// Of the ellipsoid fit: a radial residual above this share of the radius is an error [%].
   double max_residual_pct = 10.0;
   double min_thickness_ratio = 0.1;  ///< flatter point sets are planar: no 3-D fit [-]
+  /// When no fit is possible (a walk with no calibration motion): none (spincal3d and fused
+  /// cannot run), or factory, which trusts the sensor's own calibration (Xsens units, an
+  /// Android MAGN stream) as it comes, with the gate's reference from the samples before
+  /// walking.
+  std::string fallback = "none";
 
   static Spincal3dParams load(const config::Ini& ini);  ///< [spincal3d]
 };

@@ -50,7 +50,8 @@ struct FieldCalibration3d {
   bool fitted = false;
   /// Which samples were fitted: "spin_override" ([spin_calibration] start_s/end_s), "motion"
   /// (the calibration motion), "spin_2d" (a flat spin: its ellipse, the up axis left as
-  /// measured), "before_walk" (the samples before walking).
+  /// measured), "before_walk" (the samples before walking), "factory" (no fit: the sensor's
+  /// own calibration, [spincal3d] fallback = factory).
   std::string source;
   double start_s = 0.0, end_s = 0.0;  ///< the fitted samples, seconds from the first sample
   std::optional<double> jump_s;       ///< the last re-calibration jump before start_s
