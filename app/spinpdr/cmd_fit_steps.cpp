@@ -4,7 +4,7 @@
 #include <memory>
 
 #include "commands.h"
-#include "spinpdr/config/ini.h"
+#include "spinpdr/batch/batch_config.h"
 #include "spinpdr/pipeline/step_fit.h"
 
 namespace spinpdr::app {
@@ -22,20 +22,44 @@ void print_row(const pipeline::StepFit& f) {
             << std::setprecision(4) << f.k << std::setw(13) << f.weinberg_k << "\n";
 }
 
-int fit_command(const FitArgs& args) {
-  std::vector<pipeline::StepFit> fits;
+// Runs every run of one run or batch INI, steps only, and adds the fits of those with a known
+// walked distance to `fits`. Returns the number of runs that failed.
+int fit_config(const std::string& path, const std::string& out,
+               std::vector<pipeline::StepFit>& fits) {
+  // Steps only: every other section (step detection, sensor axes, walk start) applies.
+  const auto spec = batch::load_batch(path, {batch::parse_set("heading.algorithms=")});
   int failures = 0;
-  for (const auto& path : args.configs) {
+  for (const auto& run : spec.runs) {
     try {
-      auto ini = config::Ini::load(path);
-      ini.set("heading", "algorithms", "", "fit-steps");  // steps only
-      const auto outcome = pipeline::run(pipeline::RunConfig::load(ini), args.out);
+      const auto cfg = batch::load_run_config(run);
+      if (spec.skip_missing) {
+        const auto missing = batch::missing_input(cfg);
+        if (!missing.empty()) {
+          std::cerr << "spinpdr fit-steps: skipped: run " << run.name << ": " << missing << "\n";
+          continue;
+        }
+      }
+      const auto outcome = pipeline::run(cfg, out);
       std::string why;
       if (auto f = pipeline::fit_step_length(outcome, why)) {
         fits.push_back(*f);
       } else {
         std::cerr << "spinpdr fit-steps: skipped: " << why << "\n";
       }
+    } catch (const std::exception& e) {
+      std::cerr << "spinpdr fit-steps: error: run " << run.name << ": " << e.what() << "\n";
+      ++failures;
+    }
+  }
+  return failures;
+}
+
+int fit_command(const FitArgs& args) {
+  std::vector<pipeline::StepFit> fits;
+  int failures = 0;
+  for (const auto& path : args.configs) {
+    try {
+      failures += fit_config(path, args.out, fits);
     } catch (const std::exception& e) {
       std::cerr << "spinpdr fit-steps: error: " << e.what() << "\n";
       ++failures;
@@ -66,15 +90,17 @@ Action add_fit_steps_command(CLI::App& app) {
   auto* cmd =
       app.add_subcommand("fit-steps", "Fit the step-length constants on walks of known length");
   cmd->add_option("configs", args->configs,
-                  "Run INI files whose walks have ground truth or waypoints")
+                  "Run or batch INI files whose walks have ground truth or waypoints")
       ->required();
   cmd->add_option("--out", args->out, "Folder for the steps-only runs")->capture_default_str();
   cmd->footer(
-      "Runs each INI's steps only (its [step_detection] applies) and fits the linear model's k\n"
-      "and Weinberg's constant so that the steps add up to the distance walked: the length of\n"
-      "the ground-truth track from the start of walking, or of the polyline through the\n"
-      "waypoints (a lower bound, so k comes out low where the walk between waypoints is not\n"
-      "straight). Prints the fit per run and pooled, and the INI lines to use.");
+      "Runs the steps only (its [step_detection] applies) of each run INI, or of every run of\n"
+      "a batch INI ([batch] skip_missing = true skips runs whose input is missing), and fits\n"
+      "the linear model's k and Weinberg's constant so that the steps add up to the distance\n"
+      "walked: the length of the ground-truth track from the start of walking, or of the\n"
+      "polyline through the waypoints (a lower bound, so k comes out low where the walk\n"
+      "between waypoints is not straight). Prints the fit per run and pooled over all runs,\n"
+      "and the INI lines to use.");
   return [args] { return fit_command(*args); };
 }
 

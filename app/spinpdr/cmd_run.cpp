@@ -99,8 +99,11 @@ class Reporter {
       std::cerr << "\r\033[K" << o.str() << std::flush;
       drawn_ = true;
     } else {
-      o << r.name << ' ' << (r.ok ? "ok" : "error") << " (" << std::fixed << std::setprecision(1)
-        << r.seconds << " s)";
+      o << r.name << ' '
+        << (r.ok        ? "ok"
+            : r.skipped ? "skipped"
+                        : "error")
+        << " (" << std::fixed << std::setprecision(1) << r.seconds << " s)";
       std::cerr << "spinpdr run: " << o.str() << "\n";
     }
   }
@@ -159,7 +162,9 @@ int run_command(const RunArgs& args) {
     options.on_in_order = [&](const batch::RunResult& r) {
       reporter.clear();
       for (const auto& w : r.warnings) std::cerr << "spinpdr run: warning: " << w << "\n";
-      if (!r.ok) std::cerr << "spinpdr run: error: run " << r.name << ": " << r.error << "\n";
+      if (r.skipped) std::cerr << "spinpdr run: skipped: run " << r.name << ": " << r.error << "\n";
+      if (!r.ok && !r.skipped)
+        std::cerr << "spinpdr run: error: run " << r.name << ": " << r.error << "\n";
       if (r.ok && !args.quiet) print_summary(r);
     };
     reporter.start(batch::shard_indices(spec.runs.size(), shard).size());
@@ -171,6 +176,8 @@ int run_command(const RunArgs& args) {
     if (!args.quiet || result.interrupted || summary.runs_failed > 0)
       std::cerr << "spinpdr run: " << summary.runs_done << " of " << summary.runs_total
                 << " runs done, " << summary.runs_failed << " failed"
+                << (summary.runs_skipped ? ", " + std::to_string(summary.runs_skipped) + " skipped"
+                                         : std::string())
                 << (result.interrupted ? ", interrupted" : "") << "; summary in " << args.out
                 << "/summary.csv\n";
     if (result.interrupted) return 130;
@@ -220,7 +227,9 @@ Action add_run_command(CLI::App& app) {
       "batch OUT/summary.csv (a row per run and algorithm) and OUT/summary.json. An algorithm\n"
       "that cannot run on a recording (no spin found, no magnetometer) has status \"error\" and\n"
       "its run still succeeds; a run whose input cannot be read is recorded as failed and the\n"
-      "others go on. Outputs do not depend on --jobs. Ctrl-C (or SIGTERM) starts no new run,\n"
+      "others go on; with '[batch] skip_missing = true' a run whose input file does not exist\n"
+      "is skipped (status \"skipped\", one line on stderr) and is not a failure. Outputs do\n"
+      "not depend on --jobs. Ctrl-C (or SIGTERM) starts no new run,\n"
       "lets the runs under way finish and writes a summary marked \"interrupted\"; a second\n"
       "Ctrl-C stops at once. Merge the outputs of --shard runs with 'spinpdr merge'.\n"
       "Exit status: 0; 1 when the INI cannot be used or a run failed; 130 when interrupted.");

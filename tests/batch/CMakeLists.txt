@@ -2,7 +2,9 @@ add_executable(test_batch
   batch_test_util.cpp
   test_batch_config.cpp
   test_batch_run.cpp
-  test_batch_cli.cpp)
+  test_batch_cli.cpp
+  test_batch_skip.cpp
+  test_real_configs.cpp)
 target_link_libraries(test_batch PRIVATE spinpdr::batch spinpdr::sim spinpdr_test_support
                                          GTest::gtest_main)
 # The signal test drives the real command line.

@@ -85,9 +85,9 @@ TEST_F(Batch, ABadRunAmongGoodOnesIsRecordedAndTheOthersComplete) {
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 1 + 3 * 3 + 1) << csv;
 
   const auto j = nlohmann::json::parse(spinpdr::test::read_bytes(out("o") + "/summary.json"));
-  const nlohmann::json expected_batch = {{"config", ini()},      {"runs_total", 4},
-                                         {"runs_done", 4},       {"runs_failed", 1},
-                                         {"interrupted", false}, {"shard", nullptr}};
+  const nlohmann::json expected_batch = {
+      {"config", ini()},   {"runs_total", 4},      {"runs_done", 4},  {"runs_failed", 1},
+      {"runs_skipped", 0}, {"interrupted", false}, {"shard", nullptr}};
   EXPECT_EQ(j["batch"], expected_batch);
   EXPECT_EQ(j.size(), 2u);
   ASSERT_EQ(j["runs"].size(), 4u);

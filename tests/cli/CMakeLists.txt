@@ -130,6 +130,24 @@ spinpdr_cli_test(batch_bad_set 1 "error: --set k=1: expected section.key=value"
 spinpdr_cli_test(batch_demo 0
                  "run paper_loop150: 14080 samples.*run xsens_k_calibration_test1: 1821 samples, 28 steps.*spincal .* error"
                  run ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_batch}/demo --jobs 2)
+# [batch] skip_missing: a missing input is a skipped run (one line on stderr), not a failure
+file(WRITE ${_batch}/skip.ini
+     "[batch]\nruns = good, gone\nskip_missing = true\n[heading]\nalgorithms = magnetic\n"
+     "[run.good]\ninput.rawlog = ${_demo}\n[run.gone]\ninput.rawlog = nowhere.rawlog\n")
+spinpdr_cli_test(batch_skip_missing 0
+                 "spinpdr run: skipped: run gone: input.rawlog [^ ]*/batch/nowhere.rawlog does not exist.*2 of 2 runs done, 0 failed, 1 skipped"
+                 run ${_batch}/skip.ini --out ${_batch}/skip)
+# fit-steps on a batch INI: every run, then pooled; a missing input skipped
+set(_loop ${PROJECT_SOURCE_DIR}/rawlogs/paper_loop150.rawlog)
+file(WRITE ${_batch}/fit.ini
+     "[batch]\nruns = loop, loop_high, gone\nskip_missing = true\n"
+     "[sensor]\nup_axis = +x\nforward_axis = +z\n[heading]\nalgorithms = spincal\n"
+     "[run.loop]\ninput.rawlog = ${_loop}\n"
+     "[run.loop_high]\ninput.rawlog = ${_loop}\nstep_detection.min_peak_mps2 = 14\n"
+     "[run.gone]\ninput.rawlog = nowhere.rawlog\n")
+spinpdr_cli_test(fit_steps_batch 0
+                 "skipped: run gone: input.rawlog [^ ]*nowhere.rawlog does not exist.* loop +215 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].* loop_high +[0-9]+ +1(49\\.9[0-9]|50\\.00)  ground_truth .* pooled +[0-9]+ +[0-9.]+  sum .*INI lines \\(pooled over 2 runs\\).*k = 0\\.[0-9]+"
+                 fit-steps ${_batch}/fit.ini --out ${_batch}/fit)
 spinpdr_cli_test(merge_help 0 "Usage: spinpdr merge.*--out.*--move" merge --help)
 spinpdr_cli_test(merge_no_summary 1 "spinpdr merge: error: /no/such/out/summary.json: cannot be read"
                  merge /no/such/out -o ${_batch}/never)

@@ -92,12 +92,14 @@ struct Planned {
 };
 
 // The runs `[batch]` names, checked against the [run.*] sections.
-std::vector<Planned> plan_runs(const config::Ini& file, std::string& rawlogs_origin) {
+std::vector<Planned> plan_runs(const config::Ini& file, std::string& rawlogs_origin,
+                               bool& skip_missing) {
   std::vector<std::string> names;
   std::string pattern;
   config::Section s(file, "batch");
   const bool has_runs = s.get_list("runs", names);
   const bool has_glob = s.get("rawlogs", pattern);
+  s.get("skip_missing", skip_missing);
   s.finish();
   const std::string where = file.section_origin("batch");
   if (has_runs == has_glob)
@@ -178,7 +180,7 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
     return spec;
   }
   std::string rawlogs_origin;
-  for (const auto& p : plan_runs(file, rawlogs_origin)) {
+  for (const auto& p : plan_runs(file, rawlogs_origin, spec.skip_missing)) {
     RunSpec run{p.name, global};
     if (!p.rawlog.empty())
       run.ini.set("input", "rawlog", p.rawlog, rawlogs_origin + " ([batch] rawlogs)");
@@ -195,6 +197,16 @@ pipeline::RunConfig load_run_config(const RunSpec& spec) {
   auto cfg = pipeline::RunConfig::load(spec.ini);
   cfg.name = spec.name;
   return cfg;
+}
+
+std::string missing_input(const pipeline::RunConfig& cfg) {
+  const bool source = !cfg.input.source.empty();
+  const std::string& path = source ? cfg.input.source : cfg.input.rawlog;
+  std::error_code ec;
+  if (std::filesystem::exists(path, ec)) return "";
+  // Normalised: "../../../shared" in a message hides which folder is missing.
+  return std::string(source ? "input.source " : "input.rawlog ") +
+         std::filesystem::path(path).lexically_normal().string() + " does not exist";
 }
 
 std::string describe_run(const RunSpec& spec) {

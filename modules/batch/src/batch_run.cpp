@@ -15,18 +15,25 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-RunResult run_one(const RunSpec& spec, std::size_t index, const std::string& out_dir) {
+RunResult run_one(const RunSpec& spec, std::size_t index, const std::string& out_dir,
+                  bool skip_missing) {
   RunResult r;
   r.index = index;
   r.name = spec.name;
   r.out_dir = out_dir + "/" + spec.name;
   const auto t0 = Clock::now();
   try {
-    auto outcome = pipeline::run(load_run_config(spec), out_dir);
-    r.ok = true;
-    r.metrics = std::move(outcome.metrics);
-    r.warnings = std::move(outcome.warnings);
-    r.out_dir = outcome.out_dir;
+    const auto cfg = load_run_config(spec);
+    if (skip_missing) r.error = missing_input(cfg);
+    if (!r.error.empty()) {
+      r.skipped = true;
+    } else {
+      auto outcome = pipeline::run(cfg, out_dir);
+      r.ok = true;
+      r.metrics = std::move(outcome.metrics);
+      r.warnings = std::move(outcome.warnings);
+      r.out_dir = outcome.out_dir;
+    }
   } catch (const std::exception& e) {
     r.error = io::brief_message(e.what());
   }
@@ -47,7 +54,13 @@ struct Shared {
 
 std::size_t BatchResult::failed() const {
   std::size_t n = 0;
-  for (const auto& r : results) n += !r.ok;
+  for (const auto& r : results) n += !r.ok && !r.skipped;
+  return n;
+}
+
+std::size_t BatchResult::skipped() const {
+  std::size_t n = 0;
+  for (const auto& r : results) n += r.skipped;
   return n;
 }
 
@@ -71,11 +84,12 @@ BatchResult run_batch(const BatchSpec& spec, const std::string& out_dir,
         if (stop_requested()) return;
         pos = shared.next++;
       }
-      RunResult r = run_one(spec.runs[selected[pos]], selected[pos], out_dir);
+      RunResult r = run_one(spec.runs[selected[pos]], selected[pos], out_dir, spec.skip_missing);
       std::lock_guard<std::mutex> lock(shared.mutex);
       Progress& p = shared.progress;
       ++p.done;
-      p.failed += !r.ok;
+      p.failed += !r.ok && !r.skipped;
+      p.skipped += r.skipped;
       if (r.ok && r.metrics.contains("samples"))
         p.samples += r.metrics["samples"].get<std::uint64_t>();
       p.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();

@@ -125,6 +125,7 @@ Summary merge_outputs(const std::vector<std::string>& dirs, const std::string& o
     merged.runs_total += s.summary.runs_total;
     merged.runs_done += s.summary.runs_done;
     merged.runs_failed += s.summary.runs_failed;
+    merged.runs_skipped += s.summary.runs_skipped;
     merged.interrupted = merged.interrupted || s.summary.interrupted;
   }
   for (const auto& p : placed) {

@@ -64,9 +64,10 @@ Summary make_summary(const std::string& config_path, const BatchResult& result,
   s.runs_total = result.total;
   s.runs_done = result.results.size();
   s.runs_failed = result.failed();
+  s.runs_skipped = result.skipped();
   s.interrupted = result.interrupted;
   s.shard = shard;
-  for (const auto& r : result.results) s.runs.push_back({r.name, r.ok, r.error, r.name});
+  for (const auto& r : result.results) s.runs.push_back({r.name, r.ok, r.skipped, r.error, r.name});
   return s;
 }
 
@@ -75,7 +76,9 @@ nlohmann::ordered_json to_json(const Summary& s) {
   for (const auto& r : s.runs)
     runs.push_back(
         {{"name", r.name},
-         {"status", r.ok ? "ok" : "error"},
+         {"status", r.ok        ? "ok"
+                    : r.skipped ? "skipped"
+                                : "error"},
          {"error", r.ok ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(r.error)},
          {"dir", r.dir}});
   return {{"batch",
@@ -83,6 +86,7 @@ nlohmann::ordered_json to_json(const Summary& s) {
             {"runs_total", s.runs_total},
             {"runs_done", s.runs_done},
             {"runs_failed", s.runs_failed},
+            {"runs_skipped", s.runs_skipped},
             {"interrupted", s.interrupted},
             {"shard", s.shard ? nlohmann::ordered_json(s.shard->text()) : nullptr}}},
           {"runs", runs}};
@@ -95,6 +99,7 @@ Summary summary_from_json(const nlohmann::json& j, const std::string& where) {
   s.runs_total = field<std::size_t>(b, "runs_total", where);
   s.runs_done = field<std::size_t>(b, "runs_done", where);
   s.runs_failed = field<std::size_t>(b, "runs_failed", where);
+  if (b.contains("runs_skipped")) s.runs_skipped = field<std::size_t>(b, "runs_skipped", where);
   s.interrupted = field<bool>(b, "interrupted", where);
   const auto shard = field<nlohmann::json>(b, "shard", where);
   if (!shard.is_null()) {
@@ -108,9 +113,10 @@ Summary summary_from_json(const nlohmann::json& j, const std::string& where) {
     SummaryRun run;
     run.name = field<std::string>(r, "name", where);
     const auto status = field<std::string>(r, "status", where);
-    if (status != "ok" && status != "error")
-      throw io::IoError(where, "run '" + run.name + "': status must be ok or error");
+    if (status != "ok" && status != "error" && status != "skipped")
+      throw io::IoError(where, "run '" + run.name + "': status must be ok, error or skipped");
     run.ok = status == "ok";
+    run.skipped = status == "skipped";
     if (!run.ok) run.error = field<std::string>(r, "error", where);
     run.dir = field<std::string>(r, "dir", where);
     s.runs.push_back(std::move(run));
@@ -128,7 +134,7 @@ std::string summary_csv(const Summary& s, const std::string& out_dir) {
   csv << kCsvHeader;
   for (const auto& r : s.runs) {
     if (!r.ok) {
-      csv << csv_cell(r.name) << ",,,,,,,,error\n";
+      csv << csv_cell(r.name) << ",,,,,,,," << (r.skipped ? "skipped" : "error") << '\n';
       continue;
     }
     const std::string path = out_dir + "/" + r.dir + "/metrics.json";

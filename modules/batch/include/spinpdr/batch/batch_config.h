@@ -30,6 +30,9 @@ struct RunSpec {
 struct BatchSpec {
   std::string config_path;  ///< the batch INI as given
   std::vector<RunSpec> runs;
+  /// `[batch] skip_missing = true`: a run whose input file does not exist is skipped
+  /// (recorded with status "skipped"), not failed. For batches over data that may be absent.
+  bool skip_missing = false;
 };
 
 /// Reads a batch INI. The sections of the single-run format (pipeline::known_sections()) apply
@@ -38,6 +41,7 @@ struct BatchSpec {
 /// path, named after the file's stem (a `[run.STEM]` section may then override that run). In a
 /// `[run.NAME]` section every key is `section.key = value`. An INI without [batch] is a batch
 /// of one run named by RunConfig (the rawlog's stem). `sets` override every run.
+/// `[batch] skip_missing = true|false` (default false) sets BatchSpec::skip_missing.
 ///
 /// Every run's RunConfig is loaded here, so that a typo anywhere fails before anything runs:
 /// unknown sections and keys, malformed values, duplicate run names, a [run.NAME] no run uses
@@ -46,6 +50,10 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
 
 /// The run's configuration: its INI loaded by pipeline::RunConfig::load, named `spec.name`.
 pipeline::RunConfig load_run_config(const RunSpec& spec);
+
+/// The input file a run reads (`input.source` when given, else `input.rawlog`) when it does
+/// not exist: "input.source PATH does not exist"; empty when it exists.
+std::string missing_input(const pipeline::RunConfig& cfg);
 
 /// `section.key = value  ; origin` for every key a run sets, in section order, for --dry-run.
 /// Keys it does not set keep the defaults documented in config_ini/demo.ini.

@@ -17,6 +17,9 @@ struct RunResult {
   std::size_t index = 0;  ///< in the batch
   std::string name;
   bool ok = false;
+  /// Not run: its input file is missing and the batch has skip_missing (then !ok, and
+  /// `error` says which file). A skipped run is not a failed one.
+  bool skipped = false;
   std::string error;               ///< one line naming the file and place, when !ok
   nlohmann::ordered_json metrics;  ///< metrics.json, when ok
   std::vector<std::string> warnings;
@@ -26,8 +29,9 @@ struct RunResult {
 
 /// Where a batch stands, after a run finished.
 struct Progress {
-  std::size_t done = 0;  ///< runs finished (ok or failed)
+  std::size_t done = 0;  ///< runs finished (ok, failed or skipped)
   std::size_t failed = 0;
+  std::size_t skipped = 0;
   std::size_t total = 0;      ///< runs this batch (or shard) will run
   std::uint64_t samples = 0;  ///< IMU samples of the runs finished
   double elapsed_s = 0.0;
@@ -51,14 +55,16 @@ struct BatchResult {
   std::size_t total = 0;           ///< runs selected (all, or the shard's)
   std::vector<RunResult> results;  ///< the runs that ran, in batch order
   bool interrupted = false;        ///< stopped before every selected run had started
-  std::size_t failed() const;
+  std::size_t failed() const;      ///< runs that failed (skipped ones not counted)
+  std::size_t skipped() const;     ///< runs skipped for a missing input
 };
 
 /// Runs the selected runs of `spec`, each with pipeline::run into `out_dir`/<name>, on
 /// `options.jobs` threads. Runs are independent: each writes only its own folder, so outputs
 /// do not depend on the number of jobs. A run that throws is recorded with its message and
-/// the others go on. Runs start in batch order, so the runs that ran are always a prefix of
-/// the selection.
+/// the others go on. With spec.skip_missing, a run whose input file (missing_input) does not
+/// exist is recorded as skipped without running. Runs start in batch order, so the runs that ran
+/// are always a prefix of the selection.
 BatchResult run_batch(const BatchSpec& spec, const std::string& out_dir,
                       const BatchOptions& options);
 

@@ -14,22 +14,27 @@ namespace spinpdr::batch {
 struct SummaryRun {
   std::string name;
   bool ok = false;
-  std::string error;  ///< when !ok
-  std::string dir;    ///< the run's folder, relative to OUT (its name)
+  bool skipped = false;  ///< not run: its input is missing ([batch] skip_missing)
+  std::string error;     ///< when !ok: why it failed or was skipped
+  std::string dir;       ///< the run's folder, relative to OUT (its name)
 };
 
 /// OUT/summary.json:
 ///   {"batch": {"config": PATH, "runs_total": N, "runs_done": n, "runs_failed": f,
-///              "interrupted": bool, "shard": null | "K/N"},
-///    "runs": [{"name": ..., "status": "ok" | "error", "error": null | MESSAGE, "dir": NAME}]}
+///              "runs_skipped": s, "interrupted": bool, "shard": null | "K/N"},
+///    "runs": [{"name": ..., "status": "ok" | "error" | "skipped", "error": null | MESSAGE,
+///              "dir": NAME}]}
 /// runs_total counts the runs selected (the shard's, with --shard); runs_done those that
-/// finished, failed ones included; runs_failed those that failed. `runs` lists the finished
+/// finished, failed and skipped ones included; runs_failed those that failed; runs_skipped
+/// those skipped for a missing input ([batch] skip_missing; their "error" names the file,
+/// and they have no folder). A summary without runs_skipped reads as 0. `runs` lists the finished
 /// runs in batch order; an interrupted batch lists fewer than runs_total.
 struct Summary {
   std::string config;
   std::size_t runs_total = 0;
   std::size_t runs_done = 0;
   std::size_t runs_failed = 0;
+  std::size_t runs_skipped = 0;
   bool interrupted = false;
   std::optional<Shard> shard;
   std::vector<SummaryRun> runs;
@@ -46,7 +51,8 @@ Summary read_summary(const std::string& out_dir);
 /// OUT/summary.csv: `run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,
 /// waypoint_p75_m,status`, a row per run and algorithm from OUT/<dir>/metrics.json, in the
 /// order of the summary and of the algorithms in metrics.json; empty cells for null metrics;
-/// a failed run is one row with an empty algorithm and status `error`.
+/// a failed run is one row with an empty algorithm and status `error`, a skipped one the same
+/// with status `skipped`.
 std::string summary_csv(const Summary& s, const std::string& out_dir);
 
 /// Writes OUT/summary.json and OUT/summary.csv, each atomically.
