@@ -25,3 +25,8 @@ add_executable(batch_bench batch_bench.cpp)
 target_link_libraries(batch_bench PRIVATE spinpdr::batch spinpdr::sim)
 target_compile_definitions(batch_bench PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(batch_bench)
+
+add_executable(real_accuracy real_accuracy.cpp)
+target_link_libraries(real_accuracy PRIVATE spinpdr::batch spinpdr::eval)
+target_compile_definitions(real_accuracy PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(real_accuracy)
