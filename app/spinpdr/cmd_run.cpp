@@ -95,6 +95,7 @@ class Reporter {
     if (tty_) {
       o << std::fixed << std::setprecision(0) << rate << " samples/s, ETA " << clock_text(eta);
       if (p.failed) o << ", " << p.failed << " failed";
+      if (p.skipped) o << ", " << p.skipped << " skipped";
       if (p.stopping) o << ", interrupted: finishing the runs under way";
       std::cerr << "\r\033[K" << o.str() << std::flush;
       drawn_ = true;

@@ -52,7 +52,8 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
 pipeline::RunConfig load_run_config(const RunSpec& spec);
 
 /// The input file a run reads (`input.source` when given, else `input.rawlog`) when it does
-/// not exist: "input.source PATH does not exist"; empty when it exists.
+/// not exist: "input.source PATH does not exist" (PATH lexically normalised); empty when it
+/// exists.
 std::string missing_input(const pipeline::RunConfig& cfg);
 
 /// `section.key = value  ; origin` for every key a run sets, in section order, for --dry-run.
