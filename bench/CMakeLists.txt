@@ -39,3 +39,8 @@ if(benchmark_FOUND)
 else()
   message(STATUS "Google Benchmark not found (libbenchmark-dev): bench_heading not built")
 endif()
+
+add_executable(real_accuracy real_accuracy.cpp)
+target_link_libraries(real_accuracy PRIVATE spinpdr::batch spinpdr::eval)
+target_compile_definitions(real_accuracy PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(real_accuracy)
