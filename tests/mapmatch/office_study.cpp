@@ -21,11 +21,11 @@ namespace fs = std::filesystem;
 
 const std::string kSource = SPINPDR_SOURCE_DIR;
 
-// The run configuration: demo.ini (the chest mount the scenario simulates) with the paper's
+// The run configuration: paper_chest.ini (the chest mount the scenario simulates) with the paper's
 // heading only, the known errors injected, and the filter on the scenario's map.
 pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& sc,
                                const OfficeStudyOptions& o, bool uniform) {
-  auto ini = config::Ini::load(kSource + "/config_ini/demo.ini");
+  auto ini = config::Ini::load(kSource + "/config_ini/paper_chest.ini");
   const auto set = [&](const char* section, const char* key, const std::string& v) {
     ini.set(section, key, v, "office_study");
   };

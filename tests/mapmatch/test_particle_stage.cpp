@@ -29,8 +29,9 @@ std::string write_room(const test::TempDir& dir) {
 }
 
 config::Ini demo_ini(const std::string& extra) {
-  auto ini = config::Ini::parse(test::read_bytes(kSource + "/config_ini/demo.ini") + "\n" + extra,
-                                "demo.ini", kSource + "/config_ini");
+  auto ini =
+      config::Ini::parse(test::read_bytes(kSource + "/config_ini/paper_chest.ini") + "\n" + extra,
+                         "paper_chest.ini", kSource + "/config_ini");
   ini.set("heading", "algorithms", "spincal, magnetic", "test");
   return ini;
 }

@@ -15,7 +15,7 @@ const ReportBatch& ReportBatch::get() {
 
 ReportBatch::ReportBatch() {
   auto cfg = pipeline::RunConfig::load(
-      config::Ini::load(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/demo.ini"));
+      config::Ini::load(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/paper_chest.ini"));
   for (const char* name : {"loop_a", "loop_b"}) {
     cfg.name = name;
     pipeline::run(cfg, out());

@@ -1,6 +1,6 @@
 #pragma once
 // A real batch for the report tests: the committed paper_loop150 rawlog run twice through
-// pipeline::run with config_ini/demo.ini (as runs loop_a and loop_b), and a failed run.
+// pipeline::run with config_ini/paper_chest.ini (as runs loop_a and loop_b), and a failed run.
 #include <nlohmann/json.hpp>
 
 #include <string>

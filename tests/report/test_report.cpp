@@ -63,7 +63,7 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   const std::string md = test::read_bytes(out + "/report.md");
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0), 0u);
   EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
-  EXPECT_NE(html.find("<title>spinpdr report: out</title>"), std::string::npos);
+  EXPECT_NE(html.find("<title>spinpdr report: batch</title>"), std::string::npos);
   EXPECT_EQ(occurrences(html, "<img "), 8u);
   EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 8u);
   EXPECT_EQ(occurrences(html, " alt=\"loop_"), 8u);

@@ -55,6 +55,10 @@ Batch read_batch(const std::string& out, std::vector<std::string>& warnings) {
   if (!j.is_object() || !j.contains("runs") || !j["runs"].is_array())
     throw io::IoError(summary, "has no \"runs\" array");
   if (j.contains("batch")) b.info = j["batch"];
+  // Named after the batch's INI rather than the folder, so that a batch run in one go and
+  // the merge of its shards give the same report.
+  if (b.info.is_object() && b.info.contains("config") && b.info["config"].is_string())
+    b.title = "spinpdr report: " + fs::path(b.info["config"].get<std::string>()).stem().string();
   for (std::size_t i = 0; i < j["runs"].size(); ++i) {
     const Json& r = j["runs"][i];
     if (!r.is_object() || !r.contains("name") || !r["name"].is_string())
