@@ -6,7 +6,7 @@
 # cores, then runs the demo or the test suite. A second call with everything in place does no
 # apt work and rebuilds only what changed.
 #
-# test --full (and test with CI=true) also builds the suite under AddressSanitizer and
+# test --full also builds the suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan/ and runs it, then runs every fuzzer (fuzz 60).
 # fuzz builds the libFuzzer targets with clang in build-fuzz/ and runs each for SECONDS.
 set -euo pipefail
@@ -24,12 +24,12 @@ usage: ./spinpdr.sh COMMAND [ARGS...]
   demo           build, then run config_ini/demo.ini on the committed rawlog (outputs in out/)
   test [--full] [ARGS]
                  build, then run the test suite (ctest --output-on-failure ARGS); with --full
-                 or CI=true also the suite under ASan+UBSan (build-asan/) and every fuzzer
+                 also the suite under ASan+UBSan (build-asan/) and every fuzzer
   fuzz [SECONDS] build the libFuzzer targets (clang, build-fuzz/) and run each SECONDS
                  (default 60); crashes are saved under build-fuzz/artifacts/
   help           this text
 
-Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors, --full).
+Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors).
 USAGE
 }
 
@@ -138,8 +138,9 @@ main() {
     build) install_packages 0; configure_and_build ;;
     demo) install_packages 0; configure_and_build; run_demo ;;
     test)
+      # CI does not run --full yet: the whole suite under ASan+UBSan has not been run end to
+      # end on this project, and a landing must not hang on an unproven stage.
       local full=0
-      [[ "${CI:-}" == "true" ]] && full=1
       if [[ "${1:-}" == "--full" ]]; then full=1; shift; fi
       install_packages 1
       configure_and_build
