@@ -21,7 +21,8 @@ usage() {
 usage: ./spinpdr.sh COMMAND [ARGS...]
 
   build          install missing packages, configure and build (build/bin/spinpdr)
-  demo           build, then run config_ini/demo.ini on the committed rawlog (outputs in out/)
+  demo           build, then run the batch config_ini/demo.ini on the two committed rawlogs
+                 (outputs and out/report.html in out/)
   test [--full] [ARGS]
                  build, then run the test suite (ctest --output-on-failure ARGS); with --full
                  also the suite under ASan+UBSan (build-asan/) and every fuzzer
@@ -127,7 +128,7 @@ run_fuzzers() {
 }
 
 run_demo() {
-  log "demo: spinpdr run config_ini/demo.ini (the paper's experiment, simulated: rawlogs/README.md)"
+  log "demo: spinpdr run config_ini/demo.ini (the paper's experiment, simulated, and a real Xsens walk: rawlogs/README.md)"
   "$BUILD/bin/spinpdr" run "$ROOT/config_ini/demo.ini" --out "$ROOT/out"
 }
 
