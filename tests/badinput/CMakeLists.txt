@@ -30,6 +30,6 @@ foreach(_line IN LISTS _lines)
   add_test(NAME badinput.${_name}
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:spinpdr> -DEXIT=${_exit}
                    "-DPATTERN=${_pattern}" "-DARGS=${_args}" "-DOUT=${_out}"
-                   "-DDIRS=${_dir}|${_out}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check.cmake)
+                   "-DINPUTS=${_dir}" -P ${CMAKE_CURRENT_SOURCE_DIR}/check.cmake)
   set_tests_properties(badinput.${_name} PROPERTIES FIXTURES_REQUIRED badinput_inputs)
 endforeach()

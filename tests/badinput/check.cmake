@@ -1,6 +1,8 @@
 # One bad-input case: runs EXE with ARGS (words separated by |), checks the exit code, that
 # stdout+stderr (newlines folded to spaces) match PATTERN, that no line of the output is a bare
-# exception or sanitizer report, and that no partial output (*.tmp-*) is left in DIRS.
+# exception or sanitizer report, and that no partial output (*.tmp-*) is left in OUT (this
+# case's own output folder, recursively) or beside the inputs in INPUTS (not recursively: the
+# other cases, which ctest may run at the same time, write below INPUTS/out).
 string(REPLACE "|" ";" _args "${ARGS}")
 file(REMOVE_RECURSE "${OUT}")
 file(MAKE_DIRECTORY "${OUT}")
@@ -16,11 +18,9 @@ endif()
 if(_flat MATCHES "(std::|terminate called|Sanitizer|runtime error:)")
   message(FATAL_ERROR "output has a bare exception or sanitizer report:\n${_out}")
 endif()
-string(REPLACE "|" ";" _dirs "${DIRS}")
-foreach(_d IN LISTS _dirs)
-  file(GLOB_RECURSE _partial "${_d}/*.tmp-*")
-  if(_partial)
-    message(FATAL_ERROR "partial output left behind: ${_partial}")
-  endif()
-endforeach()
+file(GLOB_RECURSE _partial_out "${OUT}/*.tmp-*")
+file(GLOB _partial_inputs "${INPUTS}/*.tmp-*")
+if(_partial_out OR _partial_inputs)
+  message(FATAL_ERROR "partial output left behind: ${_partial_out} ${_partial_inputs}")
+endif()
 message(STATUS "exit ${_rc}, output matches '${PATTERN}'")
