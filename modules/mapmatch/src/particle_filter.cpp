@@ -148,20 +148,27 @@ void ParticleFilter::draw_free_around(std::size_t i, double x_m, double y_m, dou
   s.y[i] = y_m;
 }
 
-void ParticleFilter::reset_at(double t_s, double x_m, double y_m, double heading_rad) {
+void ParticleFilter::draw_errors(std::size_t i, double heading_rad) {
   auto& s = state_;
-  const double offset = params_.heading_offset_deg * kDeg;
-  for (std::size_t i = 0; i < s.x.size(); ++i) {
-    draw_free_around(i, x_m, y_m, params_.start_spread_m);
-    s.bias[i] = offset + params_.bias_spread_deg * kDeg * rng_.normal();
-    s.scale[i] = std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min,
-                            params_.scale_max);
-    s.phi[i] = heading_rad + s.bias[i];
-    s.w[i] = 1.0 / static_cast<double>(s.x.size());
-  }
-  s.last_psi_rad = heading_rad;
+  s.bias[i] = params_.heading_offset_deg * kDeg + params_.bias_spread_deg * kDeg * rng_.normal();
+  s.scale[i] =
+      std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min, params_.scale_max);
+  s.phi[i] = heading_rad + s.bias[i];
+  s.w[i] = 1.0 / static_cast<double>(s.x.size());
+}
+
+void ParticleFilter::finish_reset(double t_s, double heading_rad) {
+  state_.last_psi_rad = heading_rad;
   record_layer(true);
   push_estimate(t_s);
+}
+
+void ParticleFilter::reset_at(double t_s, double x_m, double y_m, double heading_rad) {
+  for (std::size_t i = 0; i < state_.x.size(); ++i) {
+    draw_free_around(i, x_m, y_m, params_.start_spread_m);
+    draw_errors(i, heading_rad);
+  }
+  finish_reset(t_s, heading_rad);
 }
 
 void ParticleFilter::reset_uniform(double t_s, double heading_rad) {
@@ -169,7 +176,6 @@ void ParticleFilter::reset_uniform(double t_s, double heading_rad) {
   if (free_cells_.empty())
     for (std::size_t c = 0; c < map_.blocked.size(); ++c)
       if (!map_.blocked[c]) free_cells_.push_back(static_cast<std::uint32_t>(c));
-  const double offset = params_.heading_offset_deg * kDeg;
   const auto w = static_cast<std::size_t>(map_.width);
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     if (free_cells_.empty()) {
@@ -180,15 +186,9 @@ void ParticleFilter::reset_uniform(double t_s, double heading_rad) {
       s.x[i] = map_.x_min_m + (static_cast<double>(c % w) + rng_.uniform()) * map_.resolution_m;
       s.y[i] = map_.y_min_m + (static_cast<double>(c / w) + rng_.uniform()) * map_.resolution_m;
     }
-    s.bias[i] = offset + params_.bias_spread_deg * kDeg * rng_.normal();
-    s.scale[i] = std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min,
-                            params_.scale_max);
-    s.phi[i] = heading_rad + s.bias[i];
-    s.w[i] = 1.0 / static_cast<double>(s.x.size());
+    draw_errors(i, heading_rad);
   }
-  s.last_psi_rad = heading_rad;
-  record_layer(true);
-  push_estimate(t_s);
+  finish_reset(t_s, heading_rad);
 }
 
 void ParticleFilter::step(const StepInput& in) {

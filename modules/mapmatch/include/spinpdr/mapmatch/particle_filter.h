@@ -126,6 +126,10 @@ class ParticleFilter {
   void reseed(const StepInput& in);
   std::uint32_t best_index() const;
   void draw_free_around(std::size_t i, double x_m, double y_m, double spread_m);
+  /// Draws particle i's heading bias and step scale and sets its heading and weight.
+  void draw_errors(std::size_t i, double heading_rad);
+  /// The end of both resets: the heading reference, the first ancestry layer and estimate.
+  void finish_reset(double t_s, double heading_rad);
 
   FilterParams params_;
   const OccupancyBitmap& map_;
