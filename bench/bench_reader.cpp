@@ -5,8 +5,6 @@
 // deserialisation loop (CFileGZInputStream + `archive >> obj` until EOF: the floor for this
 // format), spinpdr's ImuReader, and MRPT's `rawlog-edit --info` when it is installed. The
 // readers take turns, N rounds; the table shows the median time of each.
-#include <mrpt/io/CFileGZInputStream.h>
-#include <mrpt/serialization/CArchive.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -20,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "bare_mrpt_loop.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/rawlog_writer.h"
 
@@ -66,21 +65,6 @@ std::size_t write_rawlog(const std::string& path, const Args& a, bool compress) 
     w.write(s);
   }
   w.commit();
-  return n;
-}
-
-std::size_t bare_mrpt_loop(const std::string& path) {
-  mrpt::io::CFileGZInputStream f(path);
-  auto ar = mrpt::serialization::archiveFrom(f);
-  std::size_t n = 0;
-  try {
-    for (;;) {
-      mrpt::serialization::CSerializable::Ptr obj;
-      ar >> obj;
-      ++n;
-    }
-  } catch (const mrpt::serialization::CExceptionEOF&) {
-  }
   return n;
 }
 
@@ -144,8 +128,9 @@ int main(int argc, char** argv) try {
   const auto dir = std::filesystem::temp_directory_path() /
                    ("spinpdr-bench-reader-" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
-  std::vector<Method> methods = {{"bare MRPT loop (`archive >> obj`)", bare_mrpt_loop},
-                                 {"spinpdr `ImuReader`", spinpdr_reader}};
+  std::vector<Method> methods = {
+      {"bare MRPT loop (`archive >> obj`)", spinpdr::bench::bare_mrpt_loop},
+      {"spinpdr `ImuReader`", spinpdr_reader}};
   const bool have_rawlog_edit = std::system("command -v rawlog-edit >/dev/null 2>&1") == 0;
   if (have_rawlog_edit) methods.push_back({"MRPT `rawlog-edit --info`", rawlog_edit_info});
 
