@@ -57,6 +57,36 @@ TEST(TextFiles, MalformedLinesAreErrorsWithFileAndLine) {
   EXPECT_THROW(read_track(dir.file("missing.txt")), IoError);
 }
 
+TEST(TextFiles, NumbersTakeALeadingPlusAndRejectPartWordsAndNonFinite) {
+  test::TempDir dir;
+  const auto p = dir.file("t.txt");
+  test::write_bytes(p, "+1 -2.5 .5 1e-3\n");
+  const auto t = read_track(p);
+  ASSERT_EQ(t.size(), 1u);
+  EXPECT_EQ(t[0].t_s, 1.0);
+  EXPECT_EQ(t[0].pose.x(), -2.5);
+  EXPECT_EQ(t[0].pose.y(), 0.5);
+  for (const char* bad : {"1 2 3 4x\n", "1 2 3 nan\n", "1 2 3 inf\n", "1 2 3 1e999\n"}) {
+    test::write_bytes(p, bad);
+    EXPECT_THROW(read_track(p), IoError) << bad;
+  }
+}
+
+TEST(TextFiles, TrackReaderGivesWhatReadTrackGivesPoseByPose) {
+  test::TempDir dir;
+  const auto p = dir.file("t.txt");
+  test::write_bytes(p, "# c\n\n1 0 0 0\n2 1 0 0.5\n  # indented comment\n3 2 1 1\n");
+  TrackReader r(p);
+  std::vector<double> times;
+  for (TimedPose pose; r.next(pose);) times.push_back(pose.t_s);
+  EXPECT_EQ(times, (std::vector<double>{1, 2, 3}));
+  test::write_bytes(p, "1 0 0 0\n0.5 0 0 0\n");
+  TrackReader back(p);
+  TimedPose pose;
+  EXPECT_TRUE(back.next(pose));
+  EXPECT_THROW(back.next(pose), IoError);  // time does not increase, at line 2
+}
+
 TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
   test::TempDir dir;
   write_steps(dir.file("s.txt"), {{1.0, 0.7}, {1.5, std::nullopt}});

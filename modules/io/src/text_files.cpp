@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <cerrno>
+#include <charconv>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -24,32 +25,65 @@ std::string comment_block(const std::string& comment) {
   return out;
 }
 
+std::string place(const std::string& path, int line_no) {
+  return path + ":" + std::to_string(line_no);
+}
+
+// Opens a text file to read; throws IoError naming it.
+void open_text(std::ifstream& in, const std::string& path) {
+  if (!std::filesystem::exists(path)) throw IoError(path, "no such file");
+  in.open(path);
+  if (!in) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+}
+
+// Reads the numbers of the next data line of `in` into `v` ('#' comment lines and blank lines
+// are skipped); false at the end. Throws "file:line: ..." for a word that is not a finite
+// number.
+bool next_row(std::istream& in, const std::string& path, int& line_no, std::string& line,
+              std::vector<double>& v) {
+  while (std::getline(in, line)) {
+    ++line_no;
+    const auto first = line.find_first_not_of(" \t\r");
+    if (first == std::string::npos || line[first] == '#') continue;
+    v.clear();
+    const auto space = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    for (const char* p = line.c_str();;) {
+      while (space(*p)) ++p;
+      if (*p == '\0') break;
+      const char* word = p;
+      while (*p != '\0' && !space(*p)) ++p;
+      // from_chars (fast_float in GCC 12), not strtod: it was a tenth of a run with a 100 Hz
+      // truth. It takes no leading '+', which strtod did: skipped here.
+      double x = 0.0;
+      const auto r = std::from_chars(word + (*word == '+' ? 1 : 0), p, x);
+      if (r.ptr != p || r.ec != std::errc() || !std::isfinite(x))
+        throw IoError(place(path, line_no),
+                      "'" + std::string(word, p) + "' is not a finite number");
+      v.push_back(x);
+    }
+    return true;
+  }
+  return false;
+}
+
+void check_count(const std::vector<double>& v, std::size_t expected, bool optional_last,
+                 const std::string& where) {
+  if (v.size() != expected && !(optional_last && v.size() + 1 == expected))
+    throw IoError(where, "expected " + std::to_string(expected) + " numbers, found " +
+                             std::to_string(v.size()));
+}
+
 // Calls `row` with the numbers of every data line; throws "file:line: ..." for a line that is
 // not `expected` (or, when optional_last, one fewer) finite numbers.
 void read_rows(const std::string& path, std::size_t expected, bool optional_last,
                const std::function<void(const std::vector<double>&, const std::string&)>& row) {
-  std::ifstream in(path);
-  if (!std::filesystem::exists(path)) throw IoError(path, "no such file");
-  if (!in) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+  std::ifstream in;
+  open_text(in, path);
   std::string line;
   std::vector<double> v;
-  for (int n = 1; std::getline(in, line); ++n) {
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
-    std::istringstream ss(line);
-    v.clear();
-    std::string word;
-    const std::string where = path + ":" + std::to_string(n);
-    while (ss >> word) {
-      char* end = nullptr;
-      const double x = std::strtod(word.c_str(), &end);
-      if (*end != '\0' || !std::isfinite(x))
-        throw IoError(where, "'" + word + "' is not a finite number");
-      v.push_back(x);
-    }
-    if (v.size() != expected && !(optional_last && v.size() + 1 == expected))
-      throw IoError(where, "expected " + std::to_string(expected) + " numbers, found " +
-                               std::to_string(v.size()));
+  for (int n = 0; next_row(in, path, n, line, v);) {
+    const std::string where = place(path, n);
+    check_count(v, expected, optional_last, where);
     row(v, where);
   }
 }
@@ -105,31 +139,57 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   }
 }
 
-void write_track(const std::string& path, const Track& track, const std::string& comment) {
-  std::ostringstream o;
-  o << comment_block(comment) << "# t x y phi\n" << std::setprecision(17);
-  for (const auto& p : track)
+TrackWriter::TrackWriter(const std::string& path, Format format, const std::string& comment)
+    : file_(path), format_(format) {
+  auto& o = file_.stream();
+  if (format_ == Format::txt)
+    o << comment_block(comment) << "# t x y phi\n";
+  else
+    o << "# t x y z qx qy qz qw\n";
+  o << std::setprecision(17);
+}
+
+void TrackWriter::add(const TimedPose& p) {
+  auto& o = file_.stream();
+  if (format_ == Format::txt) {
     o << p.t_s << ' ' << p.pose.x() << ' ' << p.pose.y() << ' ' << p.pose.phi() << '\n';
-  write_file_atomically(path, o.str());
+    return;
+  }
+  const double h = 0.5 * p.pose.phi();
+  o << p.t_s << ' ' << p.pose.x() << ' ' << p.pose.y() << " 0 0 0 " << std::sin(h) << ' '
+    << std::cos(h) << '\n';
+}
+
+void write_track(const std::string& path, const Track& track, const std::string& comment) {
+  TrackWriter w(path, TrackWriter::Format::txt, comment);
+  for (const auto& p : track) w.add(p);
+  w.commit();
 }
 
 void write_track_tum(const std::string& path, const Track& track) {
-  std::ostringstream o;
-  o << "# t x y z qx qy qz qw\n" << std::setprecision(17);
-  for (const auto& p : track) {
-    const double h = 0.5 * p.pose.phi();
-    o << p.t_s << ' ' << p.pose.x() << ' ' << p.pose.y() << " 0 0 0 " << std::sin(h) << ' '
-      << std::cos(h) << '\n';
-  }
-  write_file_atomically(path, o.str());
+  TrackWriter w(path, TrackWriter::Format::tum);
+  for (const auto& p : track) w.add(p);
+  w.commit();
+}
+
+TrackReader::TrackReader(const std::string& path) : path_(path) {
+  open_text(in_, path_);
+}
+
+bool TrackReader::next(TimedPose& pose) {
+  if (!next_row(in_, path_, line_no_, line_, row_)) return false;
+  const std::string where = place(path_, line_no_);
+  check_count(row_, 4, false, where);
+  if (last_t_s_ && row_[0] <= *last_t_s_) throw IoError(where, "time does not increase");
+  last_t_s_ = row_[0];
+  pose = {row_[0], mrpt::poses::CPose2D(row_[1], row_[2], row_[3])};
+  return true;
 }
 
 Track read_track(const std::string& path) {
   Track track;
-  read_rows(path, 4, false, [&](const std::vector<double>& v, const std::string& where) {
-    if (!track.empty() && v[0] <= track.back().t_s) throw IoError(where, "time does not increase");
-    track.push_back({v[0], mrpt::poses::CPose2D(v[1], v[2], v[3])});
-  });
+  TrackReader reader(path);
+  for (TimedPose p; reader.next(p);) track.push_back(p);
   return track;
 }
 

@@ -41,9 +41,40 @@ using Track = std::vector<TimedPose>;
 void write_track(const std::string& path, const Track& track, const std::string& comment = "");
 /// The same poses as TUM (`t x y z qx qy qz qw`, z = 0) for evo and other trajectory tools.
 void write_track_tum(const std::string& path, const Track& track);
+
+/// A track file written pose by pose, as write_track (`txt`) or write_track_tum (`tum`) write
+/// it, for tracks that are not kept in memory: it appears complete at commit() or not at all.
+class TrackWriter {
+ public:
+  enum class Format { txt, tum };
+  TrackWriter(const std::string& path, Format format, const std::string& comment = "");
+  void add(const TimedPose& p);
+  void commit() { file_.commit(); }  ///< throws IoError
+
+ private:
+  AtomicTextFile file_;
+  Format format_;
+};
 /// Reads a `t x y phi` file; '#' comments and blank lines allowed, anything else malformed is
 /// an IoError naming "file:line". Times must increase.
 Track read_track(const std::string& path);
+
+/// read_track pose by pose, for tracks too long to load whole (a 100 Hz ground truth of a
+/// long walk), with the same checks.
+class TrackReader {
+ public:
+  explicit TrackReader(const std::string& path);  ///< throws IoError
+  /// The next pose; false at the end of the file. Throws IoError "file:line: ...".
+  bool next(TimedPose& pose);
+
+ private:
+  std::string path_;
+  std::ifstream in_;
+  std::string line_;
+  std::vector<double> row_;
+  int line_no_ = 0;
+  std::optional<double> last_t_s_;
+};
 
 /// One true step: its time and, where known, its length.
 struct TrueStep {
