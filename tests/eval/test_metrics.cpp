@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 namespace spinpdr::eval {
 namespace {
@@ -52,7 +53,10 @@ TEST(Metrics, AteIsZeroForARigidlyMovedCopyAndFinalErrorSeesTheRotation) {
   const auto e = compare_to_ground_truth(est, truth);
   EXPECT_EQ(e.matched, truth.size());
   ASSERT_TRUE(e.ate_rmse_m);
-  EXPECT_NEAR(*e.ate_rmse_m, 0.0, 1e-9);
+  // The alignment's squared error comes from running sums (the track is not kept): it is a
+  // difference of sums of about 1e3 m^2, so an exact zero comes out near sqrt(1e-16 * 1e3 / n)
+  // ~ 1e-7 m, far below any ATE worth reporting.
+  EXPECT_NEAR(*e.ate_rmse_m, 0.0, 1e-6);
   ASSERT_TRUE(e.final_error_m);
   EXPECT_NEAR(*e.final_error_m, 0.0, 1e-9);  // a closed loop ends where it started anyway
 }
@@ -108,6 +112,57 @@ TEST(Metrics, WaypointErrorsStartAtTheFirstWaypointAndAlign) {
   EXPECT_NEAR(*w.p75_m, 75.0 * chord, 1e-9);
   EXPECT_NEAR(*w.aligned_max_m, 0.0, 1e-9);  // a rotated copy aligns exactly
   EXPECT_EQ(waypoint_errors(est, {{500.0, 0, 0, 0}}).matched, 0u);
+}
+
+TEST(Metrics, RunningSumAteEqualsTheUmeyamaAlignmentOnANoisyKilometreTrack) {
+  // Far from the origin (UTM-like 4e5 m offsets) and with noise, so that a closed form that
+  // lost digits to large coordinates, or picked the wrong rotation, would show.
+  std::mt19937 rng(7);
+  std::normal_distribution<double> noise(0.0, 0.3);
+  std::vector<Eigen::Vector2d> est, ref;
+  TrackErrorAccumulator acc;
+  const double rot = 0.7;
+  for (int k = 0; k < 5000; ++k) {
+    const Eigen::Vector2d q(4e5 + 0.5 * k + 30.0 * std::sin(k / 300.0),
+                            5e6 + 20.0 * std::cos(k / 200.0));
+    const Eigen::Vector2d p(std::cos(rot) * q.x() - std::sin(rot) * q.y() + noise(rng) - 1e3,
+                            std::sin(rot) * q.x() + std::cos(rot) * q.y() + noise(rng) + 2e3);
+    est.push_back(p);
+    ref.push_back(q);
+    acc.add(p, q);
+  }
+  const auto a = align_se2(est, ref);
+  ASSERT_TRUE(a);
+  double sum = 0.0;
+  for (std::size_t i = 0; i < est.size(); ++i) sum += (a->apply(est[i]) - ref[i]).squaredNorm();
+  const double umeyama_rmse = std::sqrt(sum / static_cast<double>(est.size()));
+  const auto e = acc.result();
+  EXPECT_EQ(e.matched, est.size());
+  // Noise of 0.3 m per axis: the aligned RMSE is about 0.3 sqrt(2).
+  EXPECT_NEAR(umeyama_rmse, 0.3 * std::sqrt(2.0), 0.02);
+  // Both are the same optimum; 1e-6 m allows for rounding in sums of 5000 terms of 1e6 m^2.
+  EXPECT_NEAR(*e.ate_rmse_m, umeyama_rmse, 1e-6);
+  EXPECT_NEAR(*e.final_error_m, (est.back() - est.front() + ref.front() - ref.back()).norm(), 1e-9);
+}
+
+TEST(Metrics, RunningSumAteOfOneRepeatedPointIsUndefined) {
+  TrackErrorAccumulator acc;
+  for (int k = 0; k < 3; ++k) acc.add({1.0, 2.0}, {k * 1.0, 0.0});
+  const auto e = acc.result();
+  EXPECT_EQ(e.matched, 3u);
+  EXPECT_FALSE(e.ate_rmse_m);
+  EXPECT_NEAR(*e.final_error_m, 2.0, 1e-12);
+}
+
+TEST(Metrics, WaypointAccumulatorTakesWaypointsInTimeOrderAndInterpolates) {
+  // Waypoints listed out of order; the track passes (0,0) at t=0 and (10,0) at t=10.
+  WaypointAccumulator acc({{7.5, 7.5, 1.0, 0}, {2.5, 2.5, 1.0, 0}, {20.0, 0.0, 0.0, 0}});
+  acc.add({0.0, {0.0, 0.0, 0.0}});
+  acc.add({10.0, {10.0, 0.0, 0.0}});
+  const auto w = acc.result();
+  EXPECT_EQ(w.matched, 2u);  // t = 20 is after the track
+  // Shifted onto the first waypoint in time (t = 2.5): both errors 0.
+  EXPECT_NEAR(*w.max_m, 0.0, 1e-12);
 }
 
 }  // namespace

@@ -25,12 +25,16 @@ std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t
   const auto hi = std::lower_bound(track.begin(), track.end(), t_s,
                                    [](const io::TimedPose& p, double t) { return p.t_s < t; });
   if (hi->t_s == t_s || hi == track.begin()) return hi->pose;
-  const auto lo = hi - 1;
-  const double u = (t_s - lo->t_s) / (hi->t_s - lo->t_s);
-  const double dphi = std::remainder(hi->pose.phi() - lo->pose.phi(), 2.0 * M_PI);
-  return mrpt::poses::CPose2D(lo->pose.x() + u * (hi->pose.x() - lo->pose.x()),
-                              lo->pose.y() + u * (hi->pose.y() - lo->pose.y()),
-                              lo->pose.phi() + u * dphi);
+  return interpolate_between(*(hi - 1), *hi, t_s);
+}
+
+mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,
+                                         double t_s) {
+  const double u = (t_s - lo.t_s) / (hi.t_s - lo.t_s);
+  const double dphi = std::remainder(hi.pose.phi() - lo.pose.phi(), 2.0 * M_PI);
+  return mrpt::poses::CPose2D(lo.pose.x() + u * (hi.pose.x() - lo.pose.x()),
+                              lo.pose.y() + u * (hi.pose.y() - lo.pose.y()),
+                              lo.pose.phi() + u * dphi);
 }
 
 std::optional<Se2Alignment> align_se2(const std::vector<Eigen::Vector2d>& from,
@@ -52,26 +56,48 @@ std::optional<Se2Alignment> align_se2(const std::vector<Eigen::Vector2d>& from,
   return a;
 }
 
-TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth) {
+void TrackErrorAccumulator::add(const Eigen::Vector2d& est, const Eigen::Vector2d& ref) {
+  if (s_.n == 0) {
+    s_.first_est_m = est;
+    s_.first_ref_m = ref;
+  }
+  ++s_.n;
+  s_.last_est_m = est;
+  s_.last_ref_m = ref;
+  const Eigen::Vector2d p = est - s_.first_est_m, q = ref - s_.first_ref_m;
+  s_.sum_p_m += p;
+  s_.sum_q_m += q;
+  s_.sum_pp_m2 += p.squaredNorm();
+  s_.sum_qq_m2 += q.squaredNorm();
+  s_.sum_dot_m2 += p.dot(q);
+  s_.sum_cross_m2 += p.x() * q.y() - p.y() * q.x();
+}
+
+TrackErrors TrackErrorAccumulator::result() const {
   TrackErrors e;
-  std::vector<Eigen::Vector2d> est, ref;
-  for (const auto& p : estimate) {
-    if (const auto g = interpolate(truth, p.t_s)) {
-      est.emplace_back(p.pose.x(), p.pose.y());
-      ref.emplace_back(g->x(), g->y());
-    }
-  }
-  e.matched = est.size();
-  if (est.empty()) return e;
+  e.matched = s_.n;
+  if (s_.n == 0) return e;
   // The estimate starts at its own origin: move it onto the truth at its first matched pose.
-  const Eigen::Vector2d shift = ref.front() - est.front();
-  e.final_error_m = (est.back() + shift - ref.back()).norm();
-  if (const auto a = align_se2(est, ref)) {
-    double sum = 0.0;
-    for (std::size_t i = 0; i < est.size(); ++i) sum += (a->apply(est[i]) - ref[i]).squaredNorm();
-    e.ate_rmse_m = std::sqrt(sum / static_cast<double>(est.size()));
-  }
+  e.final_error_m = (s_.last_est_m - s_.first_est_m + s_.first_ref_m - s_.last_ref_m).norm();
+  const double n = static_cast<double>(s_.n);
+  const Eigen::Vector2d mp = s_.sum_p_m / n, mq = s_.sum_q_m / n;
+  // Centred sums; the rotation angle atan2(cross, dot) maximises sum q . R p, whose maximum is
+  // hypot(dot, cross), so the aligned squared error needs no second pass.
+  const double pp = s_.sum_pp_m2 - n * mp.squaredNorm();
+  const double qq = s_.sum_qq_m2 - n * mq.squaredNorm();
+  const double dot = s_.sum_dot_m2 - n * mp.dot(mq);
+  const double cross = s_.sum_cross_m2 - n * (mp.x() * mq.y() - mp.y() * mq.x());
+  if (s_.n < 2 || pp < 1e-24 * std::max(1.0, s_.sum_pp_m2)) return e;  // one repeated point
+  e.ate_rmse_m = std::sqrt(std::max(0.0, pp + qq - 2.0 * std::hypot(dot, cross)) / n);
   return e;
+}
+
+TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth) {
+  TrackErrorAccumulator acc;
+  for (const auto& p : estimate)
+    if (const auto g = interpolate(truth, p.t_s))
+      acc.add({p.pose.x(), p.pose.y()}, {g->x(), g->y()});
+  return acc.result();
 }
 
 std::optional<double> quantile(std::vector<double> v, double q) {
@@ -97,16 +123,35 @@ void summarise(const std::vector<double>& e, std::optional<double>& mean,
 
 }  // namespace
 
-WaypointErrors waypoint_errors(const io::Track& estimate,
-                               const std::vector<io::Waypoint>& waypoints) {
-  WaypointErrors w;
-  std::vector<Eigen::Vector2d> est, ref;
-  for (const auto& p : waypoints) {
-    if (const auto e = interpolate(estimate, p.t_s)) {
-      est.emplace_back(e->x(), e->y());
-      ref.emplace_back(p.x_m, p.y_m);
+WaypointAccumulator::WaypointAccumulator(std::vector<io::Waypoint> waypoints) {
+  std::stable_sort(waypoints.begin(), waypoints.end(),
+                   [](const io::Waypoint& a, const io::Waypoint& b) { return a.t_s < b.t_s; });
+  s_.waypoints = std::move(waypoints);
+}
+
+void WaypointAccumulator::add(const io::TimedPose& p) {
+  // As interpolate(): a waypoint takes the first pose at or after its time, interpolated from
+  // the pose before unless the times are equal; waypoints before the first pose never match.
+  auto& w = s_.waypoints;
+  for (; s_.next < w.size() && w[s_.next].t_s <= p.t_s; ++s_.next) {
+    const io::Waypoint& wp = w[s_.next];
+    Eigen::Vector2d at(p.pose.x(), p.pose.y());
+    if (wp.t_s != p.t_s) {
+      if (!s_.last) continue;
+      const auto& lo = s_.last->pose;
+      const double u = (wp.t_s - s_.last->t_s) / (p.t_s - s_.last->t_s);
+      at = Eigen::Vector2d(lo.x(), lo.y()) + u * (at - Eigen::Vector2d(lo.x(), lo.y()));
     }
+    s_.est_m.push_back(at);
+    s_.ref_m.emplace_back(wp.x_m, wp.y_m);
   }
+  s_.last = p;
+}
+
+WaypointErrors WaypointAccumulator::result() const {
+  WaypointErrors w;
+  const auto& est = s_.est_m;
+  const auto& ref = s_.ref_m;
   w.matched = est.size();
   if (est.empty()) return w;
   const Eigen::Vector2d shift = ref.front() - est.front();
@@ -119,6 +164,13 @@ WaypointErrors waypoint_errors(const io::Track& estimate,
     summarise(aligned, w.aligned_mean_m, w.aligned_p75_m, w.aligned_max_m);
   }
   return w;
+}
+
+WaypointErrors waypoint_errors(const io::Track& estimate,
+                               const std::vector<io::Waypoint>& waypoints) {
+  WaypointAccumulator acc(waypoints);
+  for (const auto& p : estimate) acc.add(p);
+  return acc.result();
 }
 
 }  // namespace spinpdr::eval

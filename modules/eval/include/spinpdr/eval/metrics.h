@@ -18,6 +18,9 @@ double closure_error_m(const io::Track& track);
 /// The pose at t_s by linear interpolation between the two poses around it (heading along the
 /// shorter arc); nullopt outside the track's time span.
 std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t_s);
+/// The same between two poses with lo.t_s < hi.t_s, for lo.t_s <= t_s <= hi.t_s.
+mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,
+                                         double t_s);
 
 /// The rigid 2-D motion (rotation, translation; no scale) that best maps `from` onto `to` in
 /// the least-squares sense (Umeyama), or nullopt for fewer than two distinct point pairs.
@@ -38,6 +41,26 @@ struct TrackErrors {
 };
 TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth);
 
+/// compare_to_ground_truth one matched pair at a time, for tracks that are not kept in memory:
+/// the SE(2) alignment in closed form from running sums (the optimum Umeyama finds, without
+/// the points).
+class TrackErrorAccumulator {
+ public:
+  void add(const Eigen::Vector2d& estimate_m, const Eigen::Vector2d& truth_m);
+  TrackErrors result() const;
+
+ private:
+  struct State {
+    std::size_t n = 0;
+    Eigen::Vector2d first_est_m, first_ref_m, last_est_m, last_ref_m;
+    // Sums over p = estimate - first estimate, q = truth - first truth (shifted so that the
+    // closed form does not lose digits to large coordinates).
+    Eigen::Vector2d sum_p_m = Eigen::Vector2d::Zero(), sum_q_m = Eigen::Vector2d::Zero();
+    double sum_pp_m2 = 0.0, sum_qq_m2 = 0.0, sum_dot_m2 = 0.0, sum_cross_m2 = 0.0;
+  };
+  State s_;
+};
+
 /// The q-quantile (0..1) by linear interpolation between order statistics (the common
 /// "type 7" definition); nullopt for no values.
 std::optional<double> quantile(std::vector<double> values, double q);
@@ -53,5 +76,23 @@ struct WaypointErrors {
 };
 WaypointErrors waypoint_errors(const io::Track& estimate,
                                const std::vector<io::Waypoint>& waypoints);
+
+/// waypoint_errors with the track given pose by pose (times increasing), for tracks that are
+/// not kept in memory; the waypoints are taken in time order.
+class WaypointAccumulator {
+ public:
+  explicit WaypointAccumulator(std::vector<io::Waypoint> waypoints);
+  void add(const io::TimedPose& pose);
+  WaypointErrors result() const;
+
+ private:
+  struct State {
+    std::vector<io::Waypoint> waypoints;  ///< sorted by time
+    std::size_t next = 0;                 ///< the first waypoint not yet passed
+    std::optional<io::TimedPose> last;
+    std::vector<Eigen::Vector2d> est_m, ref_m;  ///< matched pairs
+  };
+  State s_;
+};
 
 }  // namespace spinpdr::eval
