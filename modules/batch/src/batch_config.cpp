@@ -177,6 +177,7 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
     RunSpec run{"", global};
     apply_sets(sets, run.ini);
     run.name = pipeline::RunConfig::load(run.ini).name;
+    render::RenderOptions::load(run.ini);  // fails now rather than after the run
     spec.runs.push_back(std::move(run));
     return spec;
   }
