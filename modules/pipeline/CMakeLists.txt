@@ -10,6 +10,8 @@ spinpdr_add_module(pipeline
     src/run_config.cpp
     src/sample_checks.cpp
     src/step_fit.cpp
+    src/track_output.cpp
+    src/truth_stream.cpp
     src/truth_heading.cpp
   PUBLIC_DEPS
     spinpdr::pdr

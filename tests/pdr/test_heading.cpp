@@ -62,15 +62,15 @@ TEST(Angles, WrapAndCircularMean) {
 
 TEST(DeadReckoning, SquareWalkClosesAndSumsDistance) {
   DeadReckoning dr;
-  dr.start(0.0, 0.0);
+  io::Track track = {dr.start(0.0, 0.0)};
   double t = 0.0;
   for (int side = 0; side < 4; ++side) {
     for (int k = 0; k < 10; ++k) {
       dr.add_heading(side * M_PI / 2);
-      dr.step(t += 0.5, 0.7);
+      track.push_back(dr.step(t += 0.5, 0.7));
     }
   }
-  const auto& track = dr.track();
+  EXPECT_EQ(dr.pose().t_s, track.back().t_s);
   ASSERT_EQ(track.size(), 41u);
   EXPECT_NEAR(track[10].pose.x(), 7.0, 1e-12);
   EXPECT_NEAR(track.back().pose.x(), 0.0, 1e-9);

@@ -44,9 +44,17 @@ TEST(Diagnostics, StepSignalIsWhatTheDetectorSaw) {
   const auto m = b.metrics("loop_a");
   const auto d = m["diagnostics"];
   const auto signal = rows(b.out() + "/loop_a/step_signal.txt");
-  // The simulated walk has an accelerometer in every sample.
-  EXPECT_EQ(signal.size(), m["samples"].get<std::size_t>());
+  // The simulated walk has an accelerometer in every sample: the file holds every one from
+  // the first ([output] step_signal_walk_s, default 60 s, into the walk), none skipped.
   EXPECT_EQ(d["step_signal_rows"].get<std::size_t>(), signal.size());
+  ASSERT_GT(signal.size(), 100u);
+  EXPECT_LT(signal.size(), m["samples"].get<std::size_t>());
+  const double end_s = m["walk_start_s"].get<double>() + 60.0;
+  EXPECT_EQ(signal.front()[0], m["t0_s"].get<double>());
+  EXPECT_LE(signal.back()[0], end_s);
+  EXPECT_GT(signal.back()[0], end_s - 0.05);  // within a few 100 Hz samples of the end
+  for (std::size_t i = 1; i < signal.size(); ++i)
+    ASSERT_LT(signal[i][0] - signal[i - 1][0], 0.015) << "a sample missing at row " << i;
   EXPECT_EQ(d["step_threshold"]["method"], "paper");
   std::map<double, double> by_t;
   for (const auto& r : signal) {
@@ -57,12 +65,16 @@ TEST(Diagnostics, StepSignalIsWhatTheDetectorSaw) {
   // Every detected step's peak is the low-passed |a| at its time, as printed (15 digits).
   const auto steps = rows(b.out() + "/loop_a/steps.csv", ',', true);
   ASSERT_EQ(steps.size(), m["steps"]["detected"].get<std::size_t>());
+  std::size_t in_file = 0;
   for (const auto& s : steps) {
+    if (s[0] > end_s) continue;
+    ++in_file;
     const auto it = by_t.find(s[0]);
     ASSERT_NE(it, by_t.end()) << s[0];
     EXPECT_NEAR(it->second, s[2], 1e-12 * s[2]);
     EXPECT_GT(it->second, 11.0);
   }
+  EXPECT_GT(in_file, 50u);  // a minute of walking at about 2 steps/s
 }
 
 TEST(Diagnostics, SpinFieldIsWhatTheEllipseWasFittedTo) {

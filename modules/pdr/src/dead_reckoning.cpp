@@ -9,18 +9,20 @@ mrpt::poses::CPose2D advance(const mrpt::poses::CPose2D& pose, double length_m, 
           psi_rad};
 }
 
-void DeadReckoning::start(double t_s, double psi_rad) {
+io::TimedPose DeadReckoning::start(double t_s, double psi_rad) {
   state_ = State{};
-  state_.track.push_back({t_s, mrpt::poses::CPose2D(0.0, 0.0, psi_rad)});
+  state_.started = true;
+  state_.pose = {t_s, mrpt::poses::CPose2D(0.0, 0.0, psi_rad)};
   state_.last_heading_rad = psi_rad;
+  return state_.pose;
 }
 
-void DeadReckoning::step(double t_s, double length_m) {
+io::TimedPose DeadReckoning::step(double t_s, double length_m) {
   if (!state_.step_heading.empty()) state_.last_heading_rad = state_.step_heading.mean_rad();
   state_.step_heading.clear();
-  state_.track.push_back(
-      {t_s, advance(state_.track.back().pose, length_m, state_.last_heading_rad)});
+  state_.pose = {t_s, advance(state_.pose.pose, length_m, state_.last_heading_rad)};
   state_.distance_m += length_m;
+  return state_.pose;
 }
 
 }  // namespace spinpdr::pdr

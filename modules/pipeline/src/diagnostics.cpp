@@ -5,9 +5,11 @@
 namespace spinpdr::pipeline {
 
 RunDiagnostics::RunDiagnostics(const std::string& out_dir, const Calibrations& calibrations,
-                               const pdr::StepDetectionParams& step_detection)
+                               const pdr::StepDetectionParams& step_detection,
+                               double step_signal_walk_s)
     : calibrations_(calibrations),
       step_detection_(step_detection),
+      step_signal_end_s_(calibrations.walk.walk_start_s + step_signal_walk_s),
       step_signal_(out_dir + "/step_signal.txt"),
       spin_field_(out_dir + "/spin_field.txt") {
   step_signal_.stream() << "# t_s acc_lp_mps2 threshold_mps2\n" << std::setprecision(15);
@@ -19,7 +21,7 @@ void RunDiagnostics::add(const pdr::BodySample& s, const pdr::StepDetector& dete
   // The first pass counts the spin window from its first accepted sample; this pass accepts
   // the same samples, so its first one is the same clock.
   if (!t0_s_) t0_s_ = s.t_s;
-  if (s.has_acc) {
+  if (s.has_acc && s.t_s <= step_signal_end_s_) {
     step_signal_.stream() << s.t_s << ' ' << detector.filtered_mps2() << ' '
                           << detector.threshold_mps2() << '\n';
     ++step_signal_rows_;

@@ -50,27 +50,44 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
       out_dir_(std::move(out_dir)),
       calibrations_(calibrations),
       detector_(config.step_detection, rate_hz),
-      diagnostics_(out_dir_, calibrations, config.step_detection),
+      diagnostics_(out_dir_, calibrations, config.step_detection, config.output.step_signal_walk_s),
       walk_start_s_(calibrations.walk.walk_start_s) {
+  if (!config.input.ground_truth.empty()) truth_.emplace(config.input.ground_truth, walk_start_s_);
+  if (!config.input.waypoints.empty()) waypoints_ = io::read_waypoints(config.input.waypoints);
+  const double row_hz = config.output.sample_rate_hz;
+  if (row_hz > 0.0 && rate_hz > row_hz)
+    row_stride_ = static_cast<std::uint64_t>(std::llround(rate_hz / row_hz));
+  const std::string rows =
+      row_stride_ == 1 ? "" : " (every " + std::to_string(row_stride_) + "th IMU sample)";
   for (const auto& name : config.heading.algorithms) {
     auto built = make_estimator(name, config, calibrations);
     Algorithm a;
     a.name = name;
     a.estimator = std::move(built.estimator);
     a.error = built.error;
-    if (a.estimator)
-      a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
-    if (a.heading_file) a.heading_file->stream() << "# t psi\n" << std::setprecision(15);
-    if (a.estimator && (name == "madgwick" || name == "mahony")) {
+    if (name == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
+    if (!a.estimator) {
+      algorithms_.push_back(std::move(a));
+      continue;
+    }
+    a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
+    a.heading_file->stream() << "# t psi" << rows << "\n";
+    if (name == "madgwick" || name == "mahony") {
       a.attitude_file =
           std::make_unique<io::AtomicTextFile>(out_dir_ + "/attitude_" + name + ".txt");
-      a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)\n"
-                                << std::setprecision(17);
+      a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)" << rows
+                                << "\n";
     }
-    if (name == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
+    // The particle stage needs the whole tracks; everything else is judged as they grow.
+    a.track = std::make_unique<TrackOutput>(
+        out_dir_, name, "spinpdr " + name + " track of run " + config_.name,
+        config.particle_filter.enabled, waypoints_ ? &*waypoints_ : nullptr);
     algorithms_.push_back(std::move(a));
   }
-  if (!config.input.ground_truth.empty()) truth_ = io::read_track(config.input.ground_truth);
+}
+
+std::optional<mrpt::poses::CPose2D> RunWriter::truth_at(double t_s) {
+  return truth_ ? truth_->at(t_s) : std::nullopt;
 }
 
 void RunWriter::add(const pdr::BodySample& s) {
@@ -87,19 +104,20 @@ void RunWriter::add(const pdr::BodySample& s) {
   if (walking && !aligned_) align_relative_estimators();
   for (auto& a : algorithms_) a.psi_rad = a.estimator ? a.estimator->heading_rad() : std::nullopt;
   if (walking) compare_headings(s.t_s);
+  const bool row = (samples_ - 1) % row_stride_ == 0;  // [output] sample_rate_hz
   for (auto& a : algorithms_) {
     if (!a.estimator) continue;
-    if (a.attitude_file) {
+    if (a.attitude_file && row) {
       if (const auto q = a.estimator->attitude())
         write_line(a.attitude_file->stream(), {s.t_s, q->w(), q->x(), q->y(), q->z()}, 17);
     }
     const auto& psi = a.psi_rad;
     if (!psi) continue;
-    write_line(a.heading_file->stream(), {s.t_s, *psi}, 15);
+    if (row) write_line(a.heading_file->stream(), {s.t_s, *psi}, 15);
     if (!walking) continue;
     const double bias = config_.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
     if (!a.dr.started()) {
-      a.dr.start(s.t_s, *psi + bias);
+      a.track->add(a.dr.start(s.t_s, *psi + bias), truth_at(s.t_s));
     } else {
       a.dr.add_heading(*psi + bias);
     }
@@ -112,7 +130,7 @@ void RunWriter::compare_headings(double t_s) {
   const bool have_ref =
       reference_ >= 0 && algorithms_[static_cast<std::size_t>(reference_)].psi_rad.has_value();
   const double ref = have_ref ? *algorithms_[static_cast<std::size_t>(reference_)].psi_rad : 0.0;
-  const auto truth = truth_ ? eval::interpolate(*truth_, t_s) : std::nullopt;
+  const auto truth = truth_at(t_s);
   for (auto& a : algorithms_) {
     if (!a.psi_rad) continue;
     if (have_ref) {
@@ -151,8 +169,13 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   }
   const double length = pdr::step_length_m(config_.step_length, e);
   steps_.push_back({e, length});
-  for (auto& a : algorithms_)
-    if (a.dr.started()) a.dr.step(e.t_s, length * config_.perturb.step_scale);  // [perturb]
+  std::optional<mrpt::poses::CPose2D> truth;
+  bool truth_done = false;
+  for (auto& a : algorithms_) {
+    if (!a.dr.started()) continue;
+    if (!truth_done) truth = truth_at(e.t_s), truth_done = true;
+    a.track->add(a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
+  }
 }
 
 nlohmann::ordered_json RunWriter::steps_metrics() const {
@@ -190,28 +213,26 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
     m["error"] = a.error;
     return m;
   }
-  const auto& track = a.dr.track();
-  io::write_track(out_dir_ + "/track_" + a.name + ".txt", track,
-                  "spinpdr " + a.name + " track of run " + config_.name);
-  io::write_track_tum(out_dir_ + "/track_" + a.name + ".tum", track);
+  TrackOutput& track = *a.track;
+  track.commit();
   a.heading_file->commit();
   if (a.attitude_file) a.attitude_file->commit();
   if (a.estimator->relative())
     m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
-  const double closure = eval::closure_error_m(track);
+  const double closure = track.closure_error_m();
   const bool known = ref.length_m > 0.0;
   const double distance = known ? ref.length_m : a.dr.distance_m();
   m["distance_m"] = a.dr.distance_m();
   m["closure_error_m"] = closure;
   m["distance_source"] = known ? ref.length_source : "estimated";
   m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
-  if (ref.truth) {
-    const auto e = eval::compare_to_ground_truth(track, *ref.truth);
+  if (ref.has_truth) {
+    const auto e = track.truth_errors();
     m["ate_rmse_m"] = or_null(e.ate_rmse_m);
     m["final_error_m"] = or_null(e.final_error_m);
   }
   if (ref.waypoints) {
-    const auto w = eval::waypoint_errors(track, *ref.waypoints);
+    const auto w = track.waypoint_errors();
     m["waypoint_mean_m"] = or_null(w.mean_m);
     m["waypoint_p75_m"] = or_null(w.p75_m);
     m["waypoint_max_m"] = or_null(w.max_m);
@@ -235,13 +256,15 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
 RunWriter::Reference RunWriter::make_reference() {
   Reference ref;
   if (truth_) {
-    walking_truth_ = truth_from(*truth_, walk_start_s_);
-    ref.truth = &*walking_truth_;
-    ref.length_m = eval::path_length_m(*walking_truth_);
+    ref.has_truth = true;
+    ref.length_m = truth_->walking_length_m();
     ref.length_source = "ground_truth";
+    if (config_.particle_filter.enabled) {  // the particle stage judges whole tracks
+      walking_truth_ = truth_from(io::read_track(config_.input.ground_truth), walk_start_s_);
+      ref.truth = &*walking_truth_;
+    }
   }
-  if (!config_.input.waypoints.empty()) {
-    waypoints_ = io::read_waypoints(config_.input.waypoints);
+  if (waypoints_) {
     ref.waypoints = &*waypoints_;
     if (!truth_) {
       // The polyline through the surveyed points: a lower bound of the distance walked.
@@ -279,7 +302,8 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
   }
   std::vector<std::pair<std::string, const io::Track*>> tracks;
   for (const auto& a : algorithms_)
-    if (a.error.empty() && a.dr.started()) tracks.emplace_back(a.name, &a.dr.track());
+    if (a.error.empty() && a.dr.started() && a.track->kept())
+      tracks.emplace_back(a.name, a.track->kept());
   const auto particle_metrics = run_particle_stage(
       config_, out_dir_, tracks, {ref.truth, ref.waypoints, ref.length_m, ref.length_source}, algos,
       warnings);

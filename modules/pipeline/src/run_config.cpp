@@ -87,11 +87,20 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
   return p;
 }
 
+OutputParams OutputParams::load(const config::Ini& ini) {
+  OutputParams p;
+  config::Section s(ini, "output");
+  s.get("sample_rate_hz", p.sample_rate_hz, 0.0, 1e6);
+  s.get("step_signal_walk_s", p.step_signal_walk_s, 0.0, 1e9);
+  s.finish();
+  return p;
+}
+
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
       "input",    "sensor",          "step_detection", "step_length", "heading", "spin_calibration",
       "madgwick", "mahony",          "heuristic",      "spincal3d",   "fused",   "walk_start",
-      "render",   "particle_filter", "perturb"};
+      "render",   "particle_filter", "perturb",        "output"};
   return names;
 }
 
@@ -104,6 +113,7 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.step_detection = pdr::StepDetectionParams::load(ini);
   c.step_length = pdr::StepLengthParams::load(ini);
   c.heading = HeadingParams::load(ini);
+  c.output = OutputParams::load(ini);
   c.particle_filter = mapmatch::FilterParams::load(ini);
   c.perturb = mapmatch::PerturbParams::load(ini);
   check_particle_filter(c);

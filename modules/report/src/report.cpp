@@ -149,11 +149,14 @@ void RunFigures::map_figure() {
       f.tracks.push_back({a.name, io::read_track(path("track_" + a.name + ".txt"))});
   const std::string truth = string_or(run_.metrics, "ground_truth", "");
   if (!truth.empty()) {
-    // The tracks start with the walk; so does the truth drawn beside them.
+    // The tracks start with the walk; so does the truth drawn beside them. At most 10 poses
+    // a second: a 100 Hz truth of a long walk is not read into memory whole for a drawing.
+    io::TrackReader reader(truth);
     io::Track walking;
-    for (const auto& p : io::read_track(truth))
-      if (p.t_s >= walk_start_s_) walking.push_back(p);
-    f.ground_truth = walking;
+    for (io::TimedPose p; reader.next(p);)
+      if (p.t_s >= walk_start_s_ && (walking.empty() || p.t_s >= walking.back().t_s + 0.1))
+        walking.push_back(p);
+    f.ground_truth = std::move(walking);
   }
   const std::string waypoints = string_or(run_.metrics, "waypoints", "");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);

@@ -9,24 +9,27 @@ namespace spinpdr::pdr {
 /// x += L cos psi, y += L sin psi; the pose takes the step's heading.
 mrpt::poses::CPose2D advance(const mrpt::poses::CPose2D& pose, double length_m, double psi_rad);
 
-/// Builds one algorithm's track: headings are averaged (circularly) over each step's samples,
-/// and each step appends the pose it reaches.
+/// Builds one algorithm's track pose by pose: headings are averaged (circularly) over each
+/// step's samples, and each step returns the pose it reaches. The track itself is the caller's
+/// to keep or to stream, so that memory does not grow with the length of the walk.
 class DeadReckoning {
  public:
   /// Every sample's heading, between steps.
   void add_heading(double psi_rad) { state_.step_heading.add(psi_rad); }
-  /// Starts the track at the origin at time t_s (the start of walking), facing psi_rad.
-  void start(double t_s, double psi_rad);
-  bool started() const { return !state_.track.empty(); }
+  /// Starts the track at the origin at time t_s (the start of walking), facing psi_rad, and
+  /// returns that first pose.
+  io::TimedPose start(double t_s, double psi_rad);
+  bool started() const { return state_.started; }
   /// Ends a step at t_s: moves by length_m along the mean heading since the last step (or the
-  /// latest heading when no sample came in between).
-  void step(double t_s, double length_m);
-  const io::Track& track() const { return state_.track; }
+  /// latest heading when no sample came in between) and returns the new pose.
+  io::TimedPose step(double t_s, double length_m);
+  const io::TimedPose& pose() const { return state_.pose; }  ///< the latest pose
   double distance_m() const { return state_.distance_m; }
 
  private:
   struct State {
-    io::Track track;
+    bool started = false;
+    io::TimedPose pose;
     CircularMean step_heading;
     double last_heading_rad = 0.0;
     double distance_m = 0.0;

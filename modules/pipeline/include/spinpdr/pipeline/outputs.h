@@ -12,12 +12,15 @@
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/diagnostics.h"
 #include "spinpdr/pipeline/run_config.h"
+#include "spinpdr/pipeline/track_output.h"
+#include "spinpdr/pipeline/truth_stream.h"
 
 namespace spinpdr::pipeline {
 
 /// The second pass: feeds every sample to the step detector and to every algorithm, streams
-/// the heading files, builds the tracks, and at the end writes the tracks, steps.csv and
-/// metrics.json.
+/// the heading files and the tracks, and at the end writes steps.csv and metrics.json. Its
+/// memory does not grow with the walk unless the particle stage runs (it needs whole tracks
+/// and the whole ground truth).
 class RunWriter {
  public:
   RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
@@ -35,6 +38,7 @@ class RunWriter {
     std::unique_ptr<pdr::HeadingEstimator> estimator;
     std::string error;
     pdr::DeadReckoning dr;
+    std::unique_ptr<TrackOutput> track;  ///< created with the estimator
     std::unique_ptr<io::AtomicTextFile> heading_file;
     std::unique_ptr<io::AtomicTextFile> attitude_file;  ///< MARG filters only
     std::optional<double> psi_rad;                      ///< this sample's heading
@@ -51,12 +55,15 @@ class RunWriter {
   };
   /// What the tracks are judged against.
   struct Reference {
-    const io::Track* truth = nullptr;  ///< ground truth from the start of walking
+    bool has_truth = false;
+    const io::Track* truth = nullptr;  ///< ground truth from the start of walking, loaded
+                                       ///< only for the particle stage
     const std::vector<io::Waypoint>* waypoints = nullptr;
     double length_m = 0.0;      ///< the distance walked, when known (else 0)
     std::string length_source;  ///< "ground_truth" or "waypoints"
   };
   void on_step(const pdr::StepEvent& event);
+  std::optional<mrpt::poses::CPose2D> truth_at(double t_s);
   Reference make_reference();
   void write_steps_csv() const;
   void align_relative_estimators();
@@ -72,10 +79,11 @@ class RunWriter {
   std::vector<Algorithm> algorithms_;
   std::vector<Step> steps_;
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
-  double walk_start_s_ = 0.0;  ///< UNIX time, from the first pass
+  std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
+  double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
   bool aligned_ = false;
-  std::optional<io::Track> truth_;          ///< the whole ground truth, when there is one
-  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking
+  std::optional<TruthStream> truth_;        ///< the ground truth, when there is one
+  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking, whole
   std::optional<std::vector<io::Waypoint>> waypoints_;
   int reference_ = -1;      ///< index of [heading] reference in algorithms_
   std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to

@@ -37,6 +37,20 @@ struct HeadingParams {
   static HeadingParams load(const config::Ini& ini);
 };
 
+/// [output]: how much per-sample state a run writes besides its tracks and metrics. The
+/// estimators run on every sample whatever these say; only the rows written thin out.
+struct OutputParams {
+  /// Rows per second in heading_<algo>.txt and attitude_<algo>.txt (every k-th sample, k the
+  /// sample rate over this, rounded); 0 writes every sample. At 100 Hz every sample costs about
+  /// 11 MB an hour per algorithm.
+  double sample_rate_hz = 10.0;  ///< [Hz]
+  /// step_signal.txt holds every sample from the start of the recording to this long after
+  /// the start of walking (the report's step figure shows the first [render] step_window_s).
+  double step_signal_walk_s = 60.0;  ///< [s]
+
+  static OutputParams load(const config::Ini& ini);
+};
+
 /// The names `[heading] algorithms` accepts.
 const std::vector<std::string>& known_algorithms();
 
@@ -48,6 +62,7 @@ struct RunConfig {
   pdr::StepDetectionParams step_detection;
   pdr::StepLengthParams step_length;
   HeadingParams heading;
+  OutputParams output;                     ///< [output]
   mapmatch::FilterParams particle_filter;  ///< [particle_filter]
   mapmatch::PerturbParams perturb;         ///< [perturb]
   config::Ini ini;                         ///< kept for sections that estimators load themselves

@@ -1,0 +1,55 @@
+#include "spinpdr/pipeline/truth_stream.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+#include "spinpdr/eval/metrics.h"
+
+namespace spinpdr::pipeline {
+
+TruthStream::TruthStream(const std::string& path, double walk_start_s, double history_s)
+    : reader_(path), walk_start_s_(walk_start_s), history_s_(history_s) {}
+
+bool TruthStream::read_one() {
+  io::TimedPose p;
+  if (state_.at_end || !reader_.next(p)) {
+    state_.at_end = true;
+    return false;
+  }
+  const auto& last = state_.last_read;
+  if (last && last->t_s >= walk_start_s_)
+    state_.walking_length_m += std::hypot(p.pose.x() - last->pose.x(), p.pose.y() - last->pose.y());
+  state_.last_read = p;
+  state_.window.push_back(p);
+  return true;
+}
+
+std::optional<mrpt::poses::CPose2D> TruthStream::at(double t_s) {
+  auto& w = state_.window;
+  while ((w.empty() || w.back().t_s < t_s) && read_one()) {
+  }
+  // Keep one pose at or before t_s - history_s, so that a later query that far back still
+  // has the pose below it.
+  while (w.size() > 2 && w[1].t_s <= t_s - history_s_) {
+    w.pop_front();
+    state_.dropped = true;
+  }
+  if (w.empty() || t_s > w.back().t_s) return std::nullopt;
+  if (t_s < w.front().t_s) {
+    if (state_.dropped)
+      throw std::logic_error("TruthStream: a time more than history_s before the latest query");
+    return std::nullopt;  // before the truth starts
+  }
+  const auto hi = std::lower_bound(w.begin(), w.end(), t_s,
+                                   [](const io::TimedPose& p, double t) { return p.t_s < t; });
+  if (hi->t_s == t_s || hi == w.begin()) return hi->pose;
+  return eval::interpolate_between(*(hi - 1), *hi, t_s);
+}
+
+double TruthStream::walking_length_m() {
+  while (read_one()) state_.window.pop_front();
+  return state_.walking_length_m;
+}
+
+}  // namespace spinpdr::pipeline
