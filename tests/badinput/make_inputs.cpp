@@ -154,6 +154,9 @@ void make_all(const fs::path& dir) {
   write_text(f("bad_number.ini"), "[input]\nrawlog = good.rawlog\n[step_length]\nk = 0.05x\n");
   write_text(f("missing_rawlog.ini"), "[input]\nrawlog = nowhere.rawlog\n");
   write_text(f("no_rawlog_key.ini"), "[input]\n");
+  // A single run (no [batch]) whose [render] is wrong: an error before the run, not after it.
+  write_text(f("bad_figure.ini"),
+             "[input]\nrawlog = good.rawlog\n[render]\nfigures = map, heding\n");
   // A regular file: nothing can be created below it, not even by root.
   write_text(f("a_file"), "not a folder\n");
   // Importer inputs.
