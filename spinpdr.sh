@@ -78,11 +78,13 @@ configure_and_build() {
 
 # The whole suite under ASan+UBSan, built by gcc in build-asan/ (MRPT and the other system
 # libraries are not instrumented; see the README's "Sanitizers" for the options below).
+# Never with -Werror: GCC's manual (-fsanitize=address) warns that sanitizers raise false
+# -Wmaybe-uninitialized warnings and advises against combining the two, and GCC 12 does flag
+# Eigen's fixed-size vectors here. The Release build keeps the project at zero warnings.
 run_asan_tests() {
-  local dir="$ROOT/build-asan" werror=OFF
-  [[ "${CI:-}" == "true" ]] && werror=ON
+  local dir="$ROOT/build-asan"
   if [[ ! -f "$dir/build.ninja" ]]; then
-    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPINPDR_WERROR="$werror" \
+    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPINPDR_WERROR=OFF \
       -DSPINPDR_SANITIZE=address,undefined -DSPINPDR_BUILD_BENCH=OFF
   fi
   log "building the ASan+UBSan test suite in $dir"
