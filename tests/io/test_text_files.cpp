@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <sstream>
+
+#include <iomanip>
+
 #include <cmath>
 #include <filesystem>
 
@@ -69,6 +73,24 @@ TEST(TextFiles, NumbersTakeALeadingPlusAndRejectPartWordsAndNonFinite) {
   for (const char* bad : {"1 2 3 4x\n", "1 2 3 nan\n", "1 2 3 inf\n", "1 2 3 1e999\n"}) {
     test::write_bytes(p, bad);
     EXPECT_THROW(read_track(p), IoError) << bad;
+  }
+}
+
+TEST(TextFiles, WriteNumbersWritesWhatSetprecisionWrites) {
+  const std::initializer_list<double> values = {
+      0.0,  -0.0, 1.0 / 3.0, 1700000000.123456789, -2.5e-300, 1e300, 123456789012345678.0,
+      M_PI, -1e-5};
+  for (const int precision : {6, 15, 17}) {
+    std::ostringstream expected, got;
+    expected << std::setprecision(precision);
+    bool first = true;
+    for (const double v : values) {
+      expected << (first ? "" : " ") << v;
+      first = false;
+    }
+    expected << '\n';
+    write_numbers(got, values, precision);
+    EXPECT_EQ(got.str(), expected.str()) << precision;
   }
 }
 

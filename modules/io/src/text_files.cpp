@@ -90,6 +90,18 @@ void read_rows(const std::string& path, std::size_t expected, bool optional_last
 
 }  // namespace
 
+void write_numbers(std::ostream& out, std::initializer_list<double> values, int precision) {
+  char line[512];
+  char* p = line;
+  char* const end = line + sizeof line;
+  for (const double v : values) {
+    if (p != line) *p++ = ' ';
+    p = std::to_chars(p, end - 1, v, std::chars_format::general, precision).ptr;
+  }
+  *p++ = '\n';
+  out.write(line, p - line);
+}
+
 AtomicTextFile::AtomicTextFile(const std::string& path)
     : path_(path), tmp_(path + ".tmp-" + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
@@ -146,18 +158,16 @@ TrackWriter::TrackWriter(const std::string& path, Format format, const std::stri
     o << comment_block(comment) << "# t x y phi\n";
   else
     o << "# t x y z qx qy qz qw\n";
-  o << std::setprecision(17);
 }
 
 void TrackWriter::add(const TimedPose& p) {
   auto& o = file_.stream();
   if (format_ == Format::txt) {
-    o << p.t_s << ' ' << p.pose.x() << ' ' << p.pose.y() << ' ' << p.pose.phi() << '\n';
+    write_numbers(o, {p.t_s, p.pose.x(), p.pose.y(), p.pose.phi()}, 17);
     return;
   }
   const double h = 0.5 * p.pose.phi();
-  o << p.t_s << ' ' << p.pose.x() << ' ' << p.pose.y() << " 0 0 0 " << std::sin(h) << ' '
-    << std::cos(h) << '\n';
+  write_numbers(o, {p.t_s, p.pose.x(), p.pose.y(), 0.0, 0.0, 0.0, std::sin(h), std::cos(h)}, 17);
 }
 
 void write_track(const std::string& path, const Track& track, const std::string& comment) {

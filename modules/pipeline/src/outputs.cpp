@@ -1,6 +1,5 @@
 #include "spinpdr/pipeline/outputs.h"
 
-#include <charconv>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -17,21 +16,6 @@ namespace {
 
 nlohmann::ordered_json or_null(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
-// Writes one line of numbers as `<< std::setprecision(precision)` would ("%.<precision>g"),
-// through std::to_chars: the ostream path goes through the locale and vsnprintf, and with one
-// heading line per IMU sample per algorithm it was over half of the run's time (callgrind).
-void write_line(std::ostream& out, std::initializer_list<double> values, int precision) {
-  char line[256];
-  char* p = line;
-  char* const end = line + sizeof line;
-  for (const double v : values) {
-    if (p != line) *p++ = ' ';
-    p = std::to_chars(p, end - 1, v, std::chars_format::general, precision).ptr;
-  }
-  *p++ = '\n';
-  out.write(line, p - line);
 }
 
 // The part of a ground-truth track from t_s on.
@@ -109,11 +93,11 @@ void RunWriter::add(const pdr::BodySample& s) {
     if (!a.estimator) continue;
     if (a.attitude_file && row) {
       if (const auto q = a.estimator->attitude())
-        write_line(a.attitude_file->stream(), {s.t_s, q->w(), q->x(), q->y(), q->z()}, 17);
+        io::write_numbers(a.attitude_file->stream(), {s.t_s, q->w(), q->x(), q->y(), q->z()}, 17);
     }
     const auto& psi = a.psi_rad;
     if (!psi) continue;
-    if (row) write_line(a.heading_file->stream(), {s.t_s, *psi}, 15);
+    if (row) io::write_numbers(a.heading_file->stream(), {s.t_s, *psi}, 15);
     if (!walking) continue;
     const double bias = config_.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
     if (!a.dr.started()) {

@@ -2,6 +2,7 @@
 #include <mrpt/poses/CPose2D.h>
 
 #include <fstream>
+#include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
@@ -11,6 +12,11 @@ namespace spinpdr::io {
 /// Writes `content` to a temporary file beside `path` and renames it into place, so that
 /// `path` is either the old file or the complete new one. Throws IoError.
 void write_file_atomically(const std::string& path, const std::string& content);
+
+/// Writes one line of numbers separated by spaces, each as `<< std::setprecision(precision)`
+/// writes it ("%.<precision>g"), through std::to_chars: the ostream path goes through the
+/// locale and vsnprintf, and with a line per IMU sample it was over half of a run (callgrind).
+void write_numbers(std::ostream& out, std::initializer_list<double> values, int precision);
 
 /// A text file written through a temporary name beside `path` and renamed into place by
 /// commit(); destroyed without commit(), it leaves nothing behind. For outputs too large to
