@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 
 #include "spinpdr/render/ticks.h"
@@ -21,6 +22,28 @@ cv::Point fixed(const cv::Point2d& p, const cv::Point& origin) {
   const double x = std::clamp(p.x - origin.x, -1e5, 1e5);
   const double y = std::clamp(p.y - origin.y, -1e5, 1e5);
   return {static_cast<int>(std::lround(x * kScale)), static_cast<int>(std::lround(y * kScale))};
+}
+
+// The polyline without the points that lie within half a pixel of the last one kept (the
+// last of such a cluster is kept before the next far point, and the run's end always): an
+// hour's heading has about 30 samples a pixel column, and anti-aliased segments that no one
+// can see cost most of the report's time. The drawing moves by less than half a pixel.
+std::vector<cv::Point> thinned(const std::vector<cv::Point>& run) {
+  constexpr int kHalfPx = static_cast<int>(kScale) / 2;
+  std::vector<cv::Point> out;
+  std::optional<cv::Point> pending;
+  for (const auto& p : run) {
+    if (!out.empty() && std::abs(p.x - out.back().x) < kHalfPx &&
+        std::abs(p.y - out.back().y) < kHalfPx) {
+      pending = p;
+      continue;
+    }
+    if (pending) out.push_back(*pending);
+    pending.reset();
+    out.push_back(p);
+  }
+  if (pending) out.push_back(*pending);
+  return out;
 }
 
 }  // namespace
@@ -180,7 +203,8 @@ void Canvas::line(const Frame& f, const std::vector<double>& x, const std::vecto
   for (const auto& r : runs) {
     if (r.size() == 1 && !dashed)
       cv::circle(roi, r[0], thickness * 8, scalar(c), cv::FILLED, cv::LINE_AA, kShift);
-    if (r.size() >= 2) cv::polylines(roi, r, false, scalar(c), thickness, cv::LINE_AA, kShift);
+    if (r.size() >= 2)
+      cv::polylines(roi, thinned(r), false, scalar(c), thickness, cv::LINE_AA, kShift);
   }
 }
 
