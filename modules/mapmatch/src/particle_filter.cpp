@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 #include <algorithm>
+#include <array>
 
 #include <cmath>
 #include <cstdlib>
@@ -347,12 +348,52 @@ io::Track ParticleFilter::mean_track() const {
   return t;
 }
 
+std::uint32_t ParticleFilter::representative_final() const {
+  const auto& s = state_;
+  const std::size_t n = s.x.size(), last = s.estimates.size() - 1;
+  // The final stretch of ancestry: from the last (re-)seed on.
+  const std::size_t first = s.reseeds.empty() ? 0 : s.reseeds.back().step;
+  // Backwards: each particle's share of the final weight, and with it the smoothing mean of
+  // every layer (the weighted mean of the final particles' ancestors).
+  std::vector<double> share(s.w), before(n);
+  std::vector<std::array<double, 2>> mean(last + 1);
+  for (std::size_t k = last + 1; k-- > first;) {
+    const Ancestor* a = layer(k);
+    double sw = 0.0, mx = 0.0, my = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      sw += share[i];
+      mx += share[i] * a[i].x_m;
+      my += share[i] * a[i].y_m;
+    }
+    mean[k] = {mx / sw, my / sw};
+    if (k == first) break;
+    std::fill(before.begin(), before.end(), 0.0);
+    for (std::size_t i = 0; i < n; ++i) before[a[i].parent] += share[i];
+    share.swap(before);
+  }
+  // Forwards: each lineage's summed squared distance from those means.
+  std::vector<double> cost(n, 0.0), next(n);
+  for (std::size_t k = first; k <= last; ++k) {
+    const Ancestor* a = layer(k);
+    for (std::size_t i = 0; i < n; ++i) {
+      const double dx = a[i].x_m - mean[k][0], dy = a[i].y_m - mean[k][1];
+      next[i] = (k == first ? 0.0 : cost[a[i].parent]) + dx * dx + dy * dy;
+    }
+    cost.swap(next);
+  }
+  std::uint32_t best = s.layer_best;
+  for (std::size_t i = 0; i < n; ++i)
+    if (s.w[i] > 0.0 && (s.w[best] <= 0.0 || cost[i] < cost[best]))
+      best = static_cast<std::uint32_t>(i);
+  return best;
+}
+
 io::Track ParticleFilter::smoothed() const {
   const auto& s = state_;
   const std::size_t layers = s.estimates.size();
   io::Track t(layers);
   if (layers == 0) return t;
-  std::uint32_t idx = s.layer_best;
+  std::uint32_t idx = representative_final();
   std::size_t next_reseed = s.best_before_reseed.size();
   for (std::size_t k = layers; k-- > 0;) {
     const Ancestor& a = layer(k)[idx];

@@ -57,9 +57,12 @@ class ParticleFilter {
   /// The weighted-mean pose after each step, the initial one first.
   const std::vector<Estimate>& estimates() const { return state_.estimates; }
   io::Track mean_track() const;
-  /// The ancestry of the best final particle, step by step: every segment is one particle's
+  /// The ancestry of one final particle, step by step: every segment is one particle's
   /// surviving move, so it crosses no wall, except where a re-seed broke the ancestry (there
-  /// the track jumps to the best particle before the re-seed).
+  /// the track jumps to the best particle before the re-seed). The final particle is the
+  /// live one whose lineage stays closest (summed squared distance) to the smoothing mean,
+  /// the weighted mean of all final particles' ancestors at each step: with flat weights after
+  /// a resampling, "the heaviest" would be any particle, often one at the edge of the cloud.
   io::Track smoothed() const;
   const std::vector<Reseed>& reseeds() const { return state_.reseeds; }
   Snapshot snapshot() const;
@@ -125,6 +128,7 @@ class ParticleFilter {
   void resample_if_needed();
   void reseed(const StepInput& in);
   std::uint32_t best_index() const;
+  std::uint32_t representative_final() const;  ///< see smoothed()
   void draw_free_around(std::size_t i, double x_m, double y_m, double spread_m);
   /// Draws particle i's heading bias and step scale and sets its heading and weight.
   void draw_errors(std::size_t i, double heading_rad);
