@@ -76,6 +76,10 @@ std::string fixed(double v, int digits) {
   return o.str();
 }
 
+std::string step_or_never(long step) {
+  return step < 0 ? std::string("never") : std::to_string(step);
+}
+
 }  // namespace
 
 double OfficeSeed::ate(const std::string& a) const {
@@ -102,12 +106,14 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");
     r.pose_run = pose.metrics;
     r.pose_smooth = io::read_track(pose.out_dir + "/track_spincal_pf_smooth.txt");
+    const auto truth = io::read_track(sim.files.ground_truth);
+    r.pose_settled_step = convergence_step(io::read_track(pose.out_dir + "/track_spincal_pf.txt"),
+                                           truth, o.converged_m);
     const auto uniform = pipeline::run(run_config(sim, sc, o, true), work_dir + "/uniform");
     r.uniform_run = uniform.metrics;
     const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
     r.steps = mean.size() - 1;
-    r.converged_step =
-        convergence_step(mean, io::read_track(sim.files.ground_truth), o.converged_m);
+    r.converged_step = convergence_step(mean, truth, o.converged_m);
     out.push_back(std::move(r));
   }
   return out;
@@ -117,8 +123,9 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
   std::ostringstream o;
   o << "| seed | steps | ATE PDR [m] | ATE pf [m] | ATE smooth [m] | smooth/PDR | walls PDR | "
        "walls "
-       "pf | walls smooth | reseeds | uniform: converged at step |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "pf | walls smooth | reseeds | known start: mean settled at step | uniform: converged at "
+       "step |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int converged = 0, ratio_ok = 0, ate_ok = 0;
   long smooth_walls = 0;
   for (const auto& s : seeds) {
@@ -133,7 +140,7 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
       << fixed(smooth / pdr, 3) << " | " << s.wall_crossings("spincal") << " | "
       << s.wall_crossings("spincal_pf") << " | " << s.wall_crossings("spincal_pf_smooth") << " | "
       << s.pose_run["algorithms"]["spincal_pf"]["reseeds"].get<long>() << " | "
-      << (conv < 0 ? std::string("never") : std::to_string(conv)) << " |\n";
+      << step_or_never(s.pose_settled_step) << " | " << step_or_never(conv) << " |\n";
   }
   const auto n = seeds.size();
   o << "\nsmoothed ATE <= 0.5 m: " << ate_ok << "/" << n << "; <= PDR/4: " << ratio_ok << "/" << n

@@ -32,6 +32,9 @@ struct OfficeSeed {
   /// First step after which the uniform-start weighted mean stays within converged_m of the
   /// truth for the rest of the walk (20 steps at least); -1 if it never does.
   long converged_step = -1;
+  /// The same for the known-start weighted mean: how soon the filter's mean can settle at all
+  /// on this walk when the start is known (a floor for converged_step).
+  long pose_settled_step = -1;
   double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
   long wall_crossings(const std::string& algorithm) const;
 };
