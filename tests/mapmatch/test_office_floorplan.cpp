@@ -16,16 +16,21 @@ namespace {
 
 const std::string kMap = "/usr/share/mrpt/datasets/2006-MalagaCampus.gridmap.gz";
 
-// What the filter reaches on seeds 1-3, held as a regression floor. The issue's goals are
-// stricter in two places and not met (README "Particle filter" has the 10-seed table):
-// smoothed ATE <= 0.5 m (here <= 0.75 m) and a uniform start converged within 60 steps (here:
-// converged at all, for at least the last 20 steps of the walk, on one seed of three).
+// The issue's goals for the known start, held on seeds 1-3 (measured 0.25-0.29 m with 5000
+// particles; the 10-seed table in README "Particle filter" has 0.23-0.43 m): smoothed ATE at
+// most 0.5 m and at most a quarter of the unconstrained track's, no smoothed wall crossing.
+// The issue's global-localisation goal (converged within 60 steps) is not met and not asserted:
+// the walk's first 54 steps are one straight line east, which fits many places on this map,
+// and even the known-start weighted mean only settles within 2 m after the turn at the bottom
+// (step 213-214, pose_settled_step). What is asserted is what the uniform start reaches: one
+// seed of three localised by the end (for the last 20 steps at least), never before the
+// known-start mean settled.
 TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
   if (!std::filesystem::exists(kMap)) GTEST_SKIP() << kMap << " missing (Debian mrpt-common)";
   test::TempDir dir;
   OfficeStudyOptions o;
   o.seeds = {1, 2, 3};
-  o.particles_pose = 1000;
+  o.particles_pose = 5000;
   o.particles_uniform = 20000;
   const auto runs = run_office_study(o, dir.path().string());
   ASSERT_EQ(runs.size(), o.seeds.size());
@@ -34,15 +39,19 @@ TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
   int converged = 0;
   for (const auto& r : runs) {
     const double pdr = r.ate("spincal"), smooth = r.ate("spincal_pf_smooth");
-    EXPECT_LE(smooth, 0.25 * pdr) << "seed " << r.seed;  // the issue's goal
-    EXPECT_LE(smooth, 0.75) << "seed " << r.seed;        // the issue asks 0.5
+    EXPECT_LE(smooth, 0.25 * pdr) << "seed " << r.seed;  // the issue's goals
+    EXPECT_LE(smooth, 0.5) << "seed " << r.seed;
     // Checked here against the map, independently of the metric the pipeline reports.
     ASSERT_GT(r.pose_smooth.size(), 100u);
     EXPECT_EQ(count_wall_crossings(map, r.pose_smooth), 0u) << "seed " << r.seed;
     EXPECT_EQ(r.wall_crossings("spincal_pf_smooth"), 0) << "seed " << r.seed;
     // The unconstrained track does walk through walls: the goal is not met trivially.
     EXPECT_GT(r.wall_crossings("spincal"), 0) << "seed " << r.seed;
-    converged += r.converged_step >= 0;
+    EXPECT_GE(r.pose_settled_step, 0) << "seed " << r.seed;
+    if (r.converged_step >= 0) {
+      ++converged;
+      EXPECT_GE(r.converged_step, r.pose_settled_step) << "seed " << r.seed;
+    }
   }
   EXPECT_GE(converged, 1);
 }

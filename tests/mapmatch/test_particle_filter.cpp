@@ -120,6 +120,26 @@ TEST(ParticleFilter, TheSmoothedTrackNeverCrossesAWall) {
   // the guarantee. (No assertion on the mean's crossings.)
 }
 
+// After a resampling every weight is the same, so "the heaviest final particle" would be any
+// one of them. The smoother picks the lineage closest to the smoothing mean instead: its end
+// lies well inside the final cloud, not somewhere along the corridor's open length.
+TEST(ParticleFilter, TheSmoothedTrackEndsInsideTheFinalCloud) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(6.0, 1.08);
+  for (int seed = 1; seed <= 8; ++seed) {
+    ParticleFilter pf(params(500, seed), map);
+    pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+    for (const auto& s : walk.steps) pf.step(s);
+    const Estimate& end = pf.estimates().back();
+    const auto& last = pf.smoothed().back().pose;
+    // Half the cloud's RMS radius: a particle drawn at random is about one radius from the
+    // mean (the first survivor of flat weights ended 0.68-2.3 radii away on these seeds; the
+    // lineage closest to the smoothing mean ends 0.03-0.31 radii away).
+    EXPECT_LT(std::hypot(last.x() - end.x_m, last.y() - end.y_m), 0.5 * end.spread_m)
+        << "seed " << seed << ", cloud radius " << end.spread_m << " m";
+  }
+}
+
 TEST(ParticleFilter, IsDeterministicForASeed) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(4.0, 1.05);
