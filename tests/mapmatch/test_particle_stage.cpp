@@ -75,13 +75,17 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
   EXPECT_EQ(header, "# snapshot t_s x_m y_m phi_rad weight");
   int snapshot = 0, lines = 0;
   double t = 0, x = 0, y = 0, phi = 0, w = 0, wsum[3] = {0, 0, 0};
+  double t_last = 0.0;
   while (in >> snapshot >> t >> x >> y >> phi >> w) {
     ASSERT_GE(snapshot, 0);
     ASSERT_LT(snapshot, 3);
     wsum[snapshot] += w;
     ++lines;
+    t_last = t;
   }
   EXPECT_EQ(lines, 900);
+  // The last snapshot is taken after the last step, at its time (to the millisecond).
+  EXPECT_NEAR(t_last, io::read_track(out.out_dir + "/track_spincal_pf.txt").back().t_s, 1e-3);
   for (const double s : wsum) EXPECT_NEAR(s, 1.0, 1e-4);
 }
 

@@ -58,8 +58,9 @@ std::vector<std::size_t> snapshot_steps(std::size_t steps, int count) {
 
 void append_snapshot(std::ostringstream& o, int index, const mapmatch::Snapshot& s) {
   for (std::size_t i = 0; i < s.x_m.size(); ++i)
-    o << index << ' ' << s.t_s << ' ' << s.x_m[i] << ' ' << s.y_m[i] << ' ' << s.phi_rad[i] << ' '
-      << s.weight[i] << '\n';
+    // The time in full: UNIX seconds need 13 digits for milliseconds, the stream keeps 9.
+    o << index << ' ' << std::setprecision(17) << s.t_s << std::setprecision(9) << ' ' << s.x_m[i]
+      << ' ' << s.y_m[i] << ' ' << s.phi_rad[i] << ' ' << s.weight[i] << '\n';
 }
 
 struct FilterResult {
