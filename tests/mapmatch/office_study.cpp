@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iomanip>
 #include <limits>
 #include <sstream>
@@ -53,7 +54,11 @@ pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& s
   set("particle_filter", "length_sigma", "0.03");
   set("particle_filter", "bias_walk_deg", "0.05");
   set("particle_filter", "scale_walk", "0.001");
-  if (uniform) set("particle_filter", "init", "uniform");
+  if (uniform) {
+    set("particle_filter", "init", "uniform");
+    // Every 20th step on the 400-step walk: one snapshot at step 60, the goal's deadline.
+    set("particle_filter", "snapshots", "21");
+  }
   for (const auto& [key, value] : o.filter_keys) set("particle_filter", key.c_str(), value);
   return pipeline::RunConfig::load(ini);
 }
@@ -67,6 +72,34 @@ long convergence_step(const io::Track& estimate, const io::Track& truth, double 
   }
   // Only when it then stays for 20 steps or more: a last-moment hit is not localisation.
   return last_bad + 1 + 20 < static_cast<long>(estimate.size()) ? last_bad + 1 : -1;
+}
+
+// From particles_<algo>.txt: the snapshot taken nearest after `step` steps of `steps` (the
+// pipeline spreads `count` snapshots evenly), and its weight share within within_m of the
+// truth.
+void weight_near_truth(const std::string& path, std::size_t steps, int count, long step,
+                       const io::Track& truth, double within_m, OfficeSeed& r) {
+  long pick = -1;
+  for (int i = 0; i < count; ++i) {
+    const long at = std::lround(static_cast<double>(i) * static_cast<double>(steps) / (count - 1));
+    if (pick < 0 || std::abs(at - step) < std::abs(r.early_step - step)) {
+      pick = i;
+      r.early_step = at;
+    }
+  }
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);  // header
+  double near = 0.0, total = 0.0;
+  long index = 0;
+  double t = 0, x = 0, y = 0, phi = 0, w = 0;
+  while (in >> index >> t >> x >> y >> phi >> w) {
+    if (index != pick) continue;
+    const auto p = eval::interpolate(truth, t);
+    total += w;
+    if (p && std::hypot(x - p->x(), y - p->y()) <= within_m) near += w;
+  }
+  if (total > 0.0) r.early_weight_near = near / total;
 }
 
 std::string fixed(double v, int digits) {
@@ -114,6 +147,8 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
     r.steps = mean.size() - 1;
     r.converged_step = convergence_step(mean, truth, o.converged_m);
+    weight_near_truth(uniform.out_dir + "/particles_spincal.txt", r.steps, 21, 60, truth,
+                      o.converged_m, r);
     out.push_back(std::move(r));
   }
   return out;
@@ -123,9 +158,9 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
   std::ostringstream o;
   o << "| seed | steps | ATE PDR [m] | ATE pf [m] | ATE smooth [m] | smooth/PDR | walls PDR | "
        "walls "
-       "pf | walls smooth | reseeds | known start: mean settled at step | uniform: converged at "
-       "step |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+       "pf | walls smooth | reseeds | known start: mean settled at step | uniform: weight near "
+       "truth at step | uniform: converged at step |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   int converged = 0, ratio_ok = 0, ate_ok = 0;
   long smooth_walls = 0;
   for (const auto& s : seeds) {
@@ -140,7 +175,8 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
       << fixed(smooth / pdr, 3) << " | " << s.wall_crossings("spincal") << " | "
       << s.wall_crossings("spincal_pf") << " | " << s.wall_crossings("spincal_pf_smooth") << " | "
       << s.pose_run["algorithms"]["spincal_pf"]["reseeds"].get<long>() << " | "
-      << step_or_never(s.pose_settled_step) << " | " << step_or_never(conv) << " |\n";
+      << step_or_never(s.pose_settled_step) << " | " << fixed(100.0 * s.early_weight_near, 1)
+      << " % at " << s.early_step << " | " << step_or_never(conv) << " |\n";
   }
   const auto n = seeds.size();
   o << "\nsmoothed ATE <= 0.5 m: " << ate_ok << "/" << n << "; <= PDR/4: " << ratio_ok << "/" << n

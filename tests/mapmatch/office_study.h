@@ -4,6 +4,7 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -35,6 +36,10 @@ struct OfficeSeed {
   /// The same for the known-start weighted mean: how soon the filter's mean can settle at all
   /// on this walk when the start is known (a floor for converged_step).
   long pose_settled_step = -1;
+  /// The uniform-start cloud at the snapshot nearest step 60 (the goal's deadline): its step
+  /// and the share of its weight within converged_m of the truth (NaN without a snapshot).
+  long early_step = -1;
+  double early_weight_near = std::numeric_limits<double>::quiet_NaN();
   double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
   long wall_crossings(const std::string& algorithm) const;
 };
