@@ -140,6 +140,22 @@ TEST(ParticleFilter, TheSmoothedTrackEndsInsideTheFinalCloud) {
   }
 }
 
+// A last step that kills much of the cloud (it ends 0.2 m short of the corridor's end wall)
+// makes the filter resample after it: the particles are then copies, no longer in the order of
+// the last ancestry layer, and the smoother must still end on a particle that survived.
+TEST(ParticleFilter, TheSmoothedTrackSurvivesAResamplingAtTheLastStep) {
+  const auto map = l_corridor();
+  auto walk = corridor_walk(6.0, 1.08);
+  walk.steps.resize(27);  // the east corridor only: the walker is at x = 19.4
+  walk.steps.push_back({walk.steps.back().t_s + 0.6, 0.4 * 1.08, 6.0 * kDeg, std::nullopt});
+  for (int seed = 1; seed <= 8; ++seed) {
+    ParticleFilter pf(params(500, seed), map);
+    pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+    for (const auto& s : walk.steps) pf.step(s);
+    EXPECT_EQ(count_wall_crossings(map, pf.smoothed()), 0u) << "seed " << seed;
+  }
+}
+
 TEST(ParticleFilter, IsDeterministicForASeed) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(4.0, 1.05);

@@ -354,8 +354,12 @@ std::uint32_t ParticleFilter::representative_final() const {
   // The final stretch of ancestry: from the last (re-)seed on.
   const std::size_t first = s.reseeds.empty() ? 0 : s.reseeds.back().step;
   // Backwards: each particle's share of the final weight, and with it the smoothing mean of
-  // every layer (the weighted mean of the final particles' ancestors).
-  std::vector<double> share(s.w), before(n);
+  // every layer (the weighted mean of the final particles' ancestors). The final weights reach
+  // the last layer through origin: after a resampling at the last step the particles are
+  // copies, no longer in that layer's order, and a dead one's slot has share 0.
+  std::vector<double> share(n, 0.0), before(n);
+  for (std::size_t i = 0; i < n; ++i) share[s.origin[i]] += s.w[i];
+  const std::vector<double> final_share = share;
   std::vector<std::array<double, 2>> mean(last + 1);
   for (std::size_t k = last + 1; k-- > first;) {
     const Ancestor* a = layer(k);
@@ -381,10 +385,9 @@ std::uint32_t ParticleFilter::representative_final() const {
     }
     cost.swap(next);
   }
-  std::uint32_t best = s.layer_best;
+  std::uint32_t best = s.layer_best;  // live by construction (the heaviest of the last layer)
   for (std::size_t i = 0; i < n; ++i)
-    if (s.w[i] > 0.0 && (s.w[best] <= 0.0 || cost[i] < cost[best]))
-      best = static_cast<std::uint32_t>(i);
+    if (final_share[i] > 0.0 && cost[i] < cost[best]) best = static_cast<std::uint32_t>(i);
   return best;
 }
 
