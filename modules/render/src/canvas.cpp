@@ -5,7 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
-#include <optional>
 #include <sstream>
 
 #include "spinpdr/render/ticks.h"
@@ -24,25 +23,25 @@ cv::Point fixed(const cv::Point2d& p, const cv::Point& origin) {
   return {static_cast<int>(std::lround(x * kScale)), static_cast<int>(std::lround(y * kScale))};
 }
 
-// The polyline without the points that lie within half a pixel of the last one kept (the
-// last of such a cluster is kept before the next far point, and the run's end always): an
-// hour's heading has about 30 samples a pixel column, and anti-aliased segments that no one
-// can see cost most of the report's time. The drawing moves by less than half a pixel.
+// The polyline with each group of consecutive points inside one pixel column reduced to its
+// first, lowest, highest and last point, in their order (the "M4" reduction of time-series
+// plots): the path keeps its extent in every column, so the drawing moves by under a pixel.
+// An hour's heading has about 30 samples a column, and the anti-aliased segments no one can
+// see cost most of the report's time.
 std::vector<cv::Point> thinned(const std::vector<cv::Point>& run) {
-  constexpr int kHalfPx = static_cast<int>(kScale) / 2;
+  const auto column = [](const cv::Point& p) { return static_cast<int>(std::floor(p.x / kScale)); };
   std::vector<cv::Point> out;
-  std::optional<cv::Point> pending;
-  for (const auto& p : run) {
-    if (!out.empty() && std::abs(p.x - out.back().x) < kHalfPx &&
-        std::abs(p.y - out.back().y) < kHalfPx) {
-      pending = p;
-      continue;
+  for (std::size_t i = 0; i < run.size();) {
+    std::size_t j = i, lo = i, hi = i;
+    while (j + 1 < run.size() && column(run[j + 1]) == column(run[i])) {
+      ++j;
+      if (run[j].y < run[lo].y) lo = j;
+      if (run[j].y > run[hi].y) hi = j;
     }
-    if (pending) out.push_back(*pending);
-    pending.reset();
-    out.push_back(p);
+    for (const std::size_t k : {i, std::min(lo, hi), std::max(lo, hi), j})
+      if (out.empty() || k == i || out.back() != run[k]) out.push_back(run[k]);
+    i = j + 1;
   }
-  if (pending) out.push_back(*pending);
   return out;
 }
 
