@@ -74,7 +74,8 @@ void heading_update(benchmark::State& state, const std::string& name) {
 
 int main(int argc, char** argv) {
   for (const auto& name : spinpdr::pipeline::known_algorithms())
-    benchmark::RegisterBenchmark(("heading/" + name).c_str(), heading_update, name);
+    if (name != "truth")  // a yardstick that reads the ground truth, not an estimator
+      benchmark::RegisterBenchmark(("heading/" + name).c_str(), heading_update, name);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

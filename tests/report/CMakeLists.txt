@@ -1,5 +1,7 @@
 add_executable(test_report report_fixture.cpp test_report.cpp test_diagnostics.cpp
-                           test_report_browser.cpp)
+                           test_report_browser.cpp test_run_files.cpp)
+# test_run_files.cpp tests the module's private readers.
+target_include_directories(test_report PRIVATE ${PROJECT_SOURCE_DIR}/modules/report/src)
 target_link_libraries(test_report PRIVATE spinpdr::report spinpdr::pipeline spinpdr_test_support
                                           mrpt::system GTest::gtest_main)
 target_compile_definitions(test_report PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

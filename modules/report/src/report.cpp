@@ -16,6 +16,11 @@
 namespace spinpdr::report {
 namespace {
 
+// Rows of a track or a heading file that a figure reads at most (every k-th beyond): about
+// 20 a pixel column, several hours of steps, and a report's memory that does not grow with
+// the walk.
+constexpr std::size_t kFigureRows = 20000;
+
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
 using detail::Batch;
@@ -146,7 +151,8 @@ void RunFigures::map_figure() {
   f.map = map_ ? &*map_ : nullptr;
   for (const auto& a : algorithms_)
     if (a.ok && exists("track_" + a.name + ".txt"))
-      f.tracks.push_back({a.name, io::read_track(path("track_" + a.name + ".txt"))});
+      f.tracks.push_back(
+          {a.name, detail::read_track_thinned(path("track_" + a.name + ".txt"), kFigureRows)});
   const std::string truth = string_or(run_.metrics, "ground_truth", "");
   if (!truth.empty()) {
     // The tracks start with the walk; so does the truth drawn beside them. At most 10 poses
@@ -173,7 +179,7 @@ void RunFigures::heading_figure() {
   f.t0_s = t0_s_;
   for (const auto& a : algorithms_) {
     if (!a.ok || !exists("heading_" + a.name + ".txt")) continue;
-    auto c = detail::read_columns(path("heading_" + a.name + ".txt"), 2);
+    auto c = detail::read_columns_thinned(path("heading_" + a.name + ".txt"), 2, kFigureRows);
     f.headings_rad.push_back({a.name, std::move(c[0]), std::move(c[1])});
   }
   add("fig_heading.png", "Heading against time of every algorithm (the paper's Fig. 10)",

@@ -1,10 +1,12 @@
 #include "run_files.h"
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
 #include "spinpdr/io/errors.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::report::detail {
 namespace {
@@ -24,31 +26,68 @@ bool parse_numbers(const std::string& line, char separator, std::vector<double>&
   }
 }
 
+bool is_data(const std::string& line) {
+  const auto first = line.find_first_not_of(" \t\r");
+  return first != std::string::npos && line[first] != '#';
+}
+
+// Every `stride`-th data row and the last one.
 std::vector<std::vector<double>> read_table(const std::string& path, std::size_t columns,
-                                            char separator, bool header) {
+                                            char separator, bool header, std::size_t stride = 1) {
   std::ifstream in(path);
   if (!in) throw io::IoError(path, "cannot be opened");
   std::vector<std::vector<double>> cols(columns);
   std::string line;
   std::vector<double> row;
   int n = 0;
+  std::size_t data = 0;
+  bool last_kept = true;
   while (std::getline(in, line)) {
     ++n;
-    if (header && n == 1) continue;
-    const auto first = line.find_first_not_of(" \t\r");
-    if (first == std::string::npos || line[first] == '#') continue;
+    if ((header && n == 1) || !is_data(line)) continue;
     if (!parse_numbers(line, separator, row) || row.size() < columns)
       throw io::IoError(path + ":" + std::to_string(n),
                         "expected " + std::to_string(columns) + " numbers, got '" + line + "'");
-    for (std::size_t c = 0; c < columns; ++c) cols[c].push_back(row[c]);
+    last_kept = data++ % stride == 0;
+    if (last_kept)
+      for (std::size_t c = 0; c < columns; ++c) cols[c].push_back(row[c]);
   }
+  if (!last_kept)
+    for (std::size_t c = 0; c < columns; ++c) cols[c].push_back(row[c]);
   return cols;
+}
+
+// The stride that leaves at most max_rows of a file's data lines (a cheap first pass).
+std::size_t stride_for(const std::string& path, std::size_t max_rows) {
+  std::ifstream in(path);
+  if (!in) throw io::IoError(path, "cannot be opened");
+  std::size_t rows = 0;
+  for (std::string line; std::getline(in, line);) rows += is_data(line);
+  return std::max<std::size_t>(1, (rows + max_rows - 1) / std::max<std::size_t>(1, max_rows));
 }
 
 }  // namespace
 
 std::vector<std::vector<double>> read_columns(const std::string& path, std::size_t columns) {
   return read_table(path, columns, ' ', false);
+}
+
+std::vector<std::vector<double>> read_columns_thinned(const std::string& path, std::size_t columns,
+                                                      std::size_t max_rows) {
+  return read_table(path, columns, ' ', false, stride_for(path, max_rows));
+}
+
+io::Track read_track_thinned(const std::string& path, std::size_t max_poses) {
+  const std::size_t stride = stride_for(path, max_poses);
+  io::Track out;
+  io::TrackReader reader(path);
+  std::size_t n = 0;
+  bool last_kept = true;
+  io::TimedPose p;
+  for (; reader.next(p); ++n)
+    if ((last_kept = n % stride == 0)) out.push_back(p);
+  if (!last_kept) out.push_back(p);
+  return out;
 }
 
 std::vector<std::vector<double>> read_csv_columns(const std::string& path, std::size_t columns) {

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/render/figures.h"
 
 namespace spinpdr::report::detail {
@@ -12,6 +13,12 @@ namespace spinpdr::report::detail {
 /// Columns of a whitespace-separated numeric text file, '#' comments and blank lines skipped;
 /// every row must have at least `columns` numbers (io::IoError "file:line: ..." otherwise).
 std::vector<std::vector<double>> read_columns(const std::string& path, std::size_t columns);
+/// read_columns keeping every k-th row (and the last), k chosen so that at most max_rows
+/// remain: a figure of a 10-hour walk does not need its 360,000 heading rows in memory.
+std::vector<std::vector<double>> read_columns_thinned(const std::string& path, std::size_t columns,
+                                                      std::size_t max_rows);
+/// io::read_track thinned the same way.
+io::Track read_track_thinned(const std::string& path, std::size_t max_poses);
 /// The same for a CSV file with one header line.
 std::vector<std::vector<double>> read_csv_columns(const std::string& path, std::size_t columns);
 

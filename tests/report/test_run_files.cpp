@@ -1,0 +1,44 @@
+// The report's readers of a run's files: thinning keeps every k-th row and the last.
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "run_files.h"
+#include "test_support.h"
+
+namespace spinpdr::report::detail {
+namespace {
+
+std::string numbered_rows(int n) {
+  std::string s = "# t psi\n";
+  for (int i = 0; i < n; ++i) s += std::to_string(i) + " " + std::to_string(0.5 * i) + "\n";
+  return s;
+}
+
+TEST(RunFiles, ThinnedColumnsKeepEveryKthRowAndTheLast) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("h.txt"), numbered_rows(1001));
+  const auto c = read_columns_thinned(dir.file("h.txt"), 2, 100);
+  // 1001 rows, at most 100: every 11th (0, 11, ..., 990) is 91 rows, and the last one.
+  ASSERT_EQ(c[0].size(), 92u);
+  EXPECT_EQ(c[0][1], 11.0);
+  EXPECT_EQ(c[0].back(), 1000.0);
+  EXPECT_EQ(c[1].back(), 500.0);
+  // Under the bound nothing is dropped, and the last row is not repeated.
+  EXPECT_EQ(read_columns_thinned(dir.file("h.txt"), 2, 5000)[0].size(), 1001u);
+}
+
+TEST(RunFiles, ThinnedTrackKeepsItsEnds) {
+  test::TempDir dir;
+  io::Track t;
+  for (int i = 0; i < 250; ++i) t.push_back({1.0 * i, {0.1 * i, 0.0, 0.0}});
+  io::write_track(dir.file("t.txt"), t);
+  const auto thin = read_track_thinned(dir.file("t.txt"), 100);
+  ASSERT_EQ(thin.size(), 84u);  // every 3rd of 250: 0, 3, ..., 249, the last among them
+  EXPECT_EQ(thin.front().t_s, 0.0);
+  EXPECT_EQ(thin.back().t_s, 249.0);
+  EXPECT_EQ(read_track_thinned(dir.file("t.txt"), 250).size(), 250u);
+}
+
+}  // namespace
+}  // namespace spinpdr::report::detail
