@@ -6,7 +6,7 @@
 # cores, then runs the demo or the test suite. A second call with everything in place does no
 # apt work and rebuilds only what changed.
 #
-# test --full also builds the suite under AddressSanitizer and
+# test --full (implied by CI=true) also builds the suite under AddressSanitizer and
 # UndefinedBehaviorSanitizer in build-asan/ and runs it, then runs every fuzzer (fuzz 60).
 # fuzz builds the libFuzzer targets with clang in build-fuzz/ and runs each for SECONDS.
 set -euo pipefail
@@ -25,12 +25,14 @@ usage: ./spinpdr.sh COMMAND [ARGS...]
                  (outputs and out/report.html in out/)
   test [--full] [ARGS]
                  build, then run the test suite (ctest --output-on-failure ARGS); with --full
-                 also the suite under ASan+UBSan (build-asan/) and every fuzzer
+                 (or CI=true) also the suite under ASan+UBSan (build-asan/) and every fuzzer
+                 for 60 s (about half an hour more on 2 cores)
   fuzz [SECONDS] build the libFuzzer targets (clang, build-fuzz/) and run each SECONDS
                  (default 60); crashes are saved under build-fuzz/artifacts/
   help           this text
 
-Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors).
+Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors, test is
+--full).
 USAGE
 }
 
@@ -84,7 +86,9 @@ configure_and_build() {
 run_asan_tests() {
   local dir="$ROOT/build-asan"
   if [[ ! -f "$dir/build.ninja" ]]; then
-    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release -DSPINPDR_WERROR=OFF \
+    # -O1, the level the AddressSanitizer documentation suggests; it compiles faster than -O3.
+    cmake -S "$ROOT" -B "$dir" -G Ninja -DCMAKE_BUILD_TYPE=Release \
+      -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" -DSPINPDR_WERROR=OFF \
       -DSPINPDR_SANITIZE=address,undefined -DSPINPDR_BUILD_BENCH=OFF
   fi
   log "building the ASan+UBSan test suite in $dir"
@@ -141,9 +145,9 @@ main() {
     build) install_packages 0; configure_and_build ;;
     demo) install_packages 0; configure_and_build; run_demo ;;
     test)
-      # CI does not run --full yet: the whole suite under ASan+UBSan has not been run end to
-      # end on this project, and a landing must not hang on an unproven stage.
+      # CI runs everything; a user's plain `test` stays quick.
       local full=0
+      [[ "${CI:-}" == "true" ]] && full=1
       if [[ "${1:-}" == "--full" ]]; then full=1; shift; fi
       install_packages 1
       configure_and_build
