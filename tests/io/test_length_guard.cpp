@@ -2,6 +2,7 @@
 // reading a byte of it; RawlogReader must stop at such an object with a one-line message
 // instead, and keep everything before it.
 #include <gtest/gtest.h>
+#include <mrpt/obs/CActionCollection.h>
 #include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
 
@@ -225,6 +226,33 @@ namespace {
 // Found by fuzz_rawlog (-malloc_limit_mb): a damaged top-level class name
 // ("mrpt:;obs::CObservationIMU", which MRPT still reads as CObservationIMU: it ignores the
 // namespace) hid a damaged label length from the guard, and MRPT allocated 2 GB.
+// Found by fuzz_rawlog (out of memory): a damaged first letter that MRPT still resolves hid
+// an action collection's count from the guard, and MRPT grew a deque of a billion actions.
+TEST(LengthGuard, FindsTheCountBehindADamagedContainerName) {
+  test::TempDir dir;
+  const auto path = dir.file("actions.rawlog");
+  {
+    RawlogWriter w(path, {false, 1, "IMU"});
+    w.write(mrpt::obs::CActionCollection());
+    w.commit();
+  }
+  std::string bytes = test::read_bytes(path);
+  const auto at = bytes.find("mrpt::obs::CActionCollection");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at] = 'M';
+  ASSERT_GE(bytes.size(), 5u);
+  bytes.replace(bytes.size() - 5, 4, std::string("\x72\x70\x74\x3a", 4));  // the fuzzer's
+  test::write_bytes(path, bytes);
+  try {
+    RawlogReader r(path);
+    FAIL() << "no error";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("CActionCollection declares 980709490 entries"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(LengthGuard, FindsTheLabelBehindADamagedClassName) {
   test::TempDir dir;
   const auto path = dir.file("class.rawlog");

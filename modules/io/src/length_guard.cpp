@@ -83,10 +83,6 @@ std::optional<std::uint32_t> u32_at(std::string_view bytes, std::size_t at) {
   return v;  // MRPT archives are little-endian
 }
 
-bool starts_with(std::string_view bytes, std::string_view prefix) {
-  return bytes.substr(0, prefix.size()) == prefix;
-}
-
 // A new-format object header at `at`: [0x80 | name length][name][version byte]. MRPT resolves
 // the name ignoring its namespace, so "mrpt:;obs::CObservationIMU" is still CObservationIMU:
 // the class is what MRPT will make of it, and the offsets follow the name's actual length.
@@ -140,9 +136,15 @@ std::string check_imu(std::string_view ahead, const Layout& l) {
   return {};
 }
 
-std::string check_container(std::string_view ahead, const std::string& header, const char* what) {
-  if (!starts_with(ahead, header)) return {};
-  const auto n = u32_at(ahead, header.size());
+// A CSensoryFrame or CActionCollection (of the version learnt from `canonical`) by the class
+// MRPT resolves its name to: found by fuzz_rawlog, "Mrpt::obs::CActionCollection" slipped past
+// an exact header match, and MRPT grew a deque of a billion actions.
+std::string check_container(std::string_view ahead, const std::string& canonical,
+                            const mrpt::rtti::TRuntimeClassId* cls, const char* what) {
+  const auto top = header_at(ahead, 0);
+  if (!top || top->cls != cls || top->version != static_cast<std::uint8_t>(canonical.back()))
+    return {};
+  const auto n = u32_at(ahead, top->size);
   if (n && *n > kMaxFrameEntries)
     return std::string(what) + " declares " + std::to_string(*n) +
            " entries (a damaged length field)";
@@ -177,8 +179,12 @@ std::string check_length_fields(std::string_view ahead) {
   const Layout& l = layout();
   if (!l.valid) return {};
   if (auto r = check_imu(ahead, l); !r.empty()) return r;
-  if (auto r = check_container(ahead, l.frame_header, "CSensoryFrame"); !r.empty()) return r;
-  return check_container(ahead, l.actions_header, "CActionCollection");
+  if (auto r = check_container(ahead, l.frame_header, CLASS_ID(mrpt::obs::CSensoryFrame),
+                               "CSensoryFrame");
+      !r.empty())
+    return r;
+  return check_container(ahead, l.actions_header, CLASS_ID(mrpt::obs::CActionCollection),
+                         "CActionCollection");
 }
 
 }  // namespace spinpdr::io::detail
