@@ -131,7 +131,8 @@ TEST(ParticleFilter, TheSmoothedTrackEndsInsideTheFinalCloud) {
     pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
     for (const auto& s : walk.steps) pf.step(s);
     const Estimate& end = pf.estimates().back();
-    const auto& last = pf.smoothed().back().pose;
+    const auto smooth = pf.smoothed();  // by value: a reference into it must outlive it
+    const auto& last = smooth.back().pose;
     // Half the cloud's RMS radius: a particle drawn at random is about one radius from the
     // mean (the first survivor of flat weights ended 0.68-2.3 radii away on these seeds; the
     // lineage closest to the smoothing mean ends 0.03-0.31 radii away).
