@@ -90,6 +90,21 @@ TEST(OxfordImport, MalformedVariants) {
   EXPECT_EQ(r.samples, lines.size() - 4);
 }
 
+// Found by fuzz_import_oxford (out of memory): a count of a billion made a billion steps.
+TEST(OxfordImport, ACountThatJumpsByFarMoreThanAWalkIsAMalformedLine) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("j.csv"),
+                    "1000000000,0,0,9.8,0,5,0\n"
+                    "1010000000,0,0,9.8,0,1022441916,0\n"  // 10 ms later
+                    "1020000000,0,0,9.8,0,6,0\n"
+                    "61020000000,0,0,9.8,0,206,0\n");  // 60 s later: 200 steps is a walk
+  const auto r = test::import_into(dir, ImportFormat::kOxford, dir.file("j.csv"));
+  EXPECT_EQ(r.malformed.count, 1u);
+  EXPECT_EQ(r.malformed.first_line, 2);
+  EXPECT_EQ(r.samples, 3u);
+  EXPECT_EQ(read_steps(dir.file("out_steps.txt")).size(), 201u);
+}
+
 TEST(OxfordImport, ACountThatGoesDownIsWarnedAbout) {
   test::TempDir dir;
   test::write_bytes(dir.file("c.csv"),

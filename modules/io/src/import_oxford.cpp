@@ -1,5 +1,7 @@
 #include "spinpdr/io/import_oxford.h"
 
+#include <algorithm>
+
 #include "spinpdr/config/section.h"
 #include "spinpdr/io/errors.h"
 
@@ -8,6 +10,12 @@ namespace {
 
 constexpr std::size_t kFields = 7;
 constexpr int kGroundTruthColumn = 5;
+// A walker makes at most a few steps a second: a count that rises by more than this many
+// steps, plus 5 a second of the time since the last row, is a damaged line, not a walk
+// (fuzz_import_oxford: a count of a billion made a billion true steps, out of memory).
+constexpr long long kMaxStepJump = 10;
+constexpr double kMaxSteps_per_s = 5.0;
+constexpr long long kMaxStepJumpCap = 100000;  // whatever the time says
 
 // Parses a row; false (with the problem recorded) for a bad one.
 bool parse_row(const std::vector<std::string_view>& f, ImuSample& s, long long& truth,
@@ -55,13 +63,28 @@ std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportO
   std::vector<std::string_view> f;
   std::vector<TrueStep> steps;
   std::optional<long long> counted;  // ground-truth count at the previous accepted sample
+  double last_t_s = 0.0;             // that sample's time
   LineIssue backwards;
   ImuSample s;
   while (in.next(line)) {
     if (trim_cell(line).empty()) continue;
     split_fields(line, ',', false, f);
     long long truth = 0;
-    if (!parse_row(f, s, truth, in, report) || !sink.push(s, in.line_number())) continue;
+    if (!parse_row(f, s, truth, in, report)) continue;
+    if (counted && truth > *counted) {
+      const double dt_s = std::max(0.0, s.t_s - last_t_s);
+      const long long allowed =
+          std::min(kMaxStepJumpCap, kMaxStepJump + static_cast<long long>(kMaxSteps_per_s * dt_s));
+      if (truth - *counted > allowed) {
+        report.malformed.add(
+            in.line_number(),
+            line_problem(in, "the step count jumps from " + std::to_string(*counted) + " to " +
+                                 std::to_string(truth)));
+        continue;
+      }
+    }
+    if (!sink.push(s, in.line_number())) continue;
+    last_t_s = s.t_s;
     if (counted && truth < *counted)
       backwards.add(in.line_number(), "ground-truth count " + std::to_string(truth) + " after " +
                                           std::to_string(*counted));
