@@ -103,6 +103,14 @@ TEST(OxfordImport, ACountThatJumpsByFarMoreThanAWalkIsAMalformedLine) {
   EXPECT_EQ(r.malformed.first_line, 2);
   EXPECT_EQ(r.samples, 3u);
   EXPECT_EQ(read_steps(dir.file("out_steps.txt")).size(), 201u);
+  // Found by fuzz_import_oxford (UndefinedBehaviorSanitizer): a time 1e9 s later and the
+  // largest count overflowed the integer bound; the check is done in doubles.
+  test::write_bytes(dir.file("k.csv"),
+                    "-9223372036854775807,0,0,9.8,0,-9223372036854775807,0\n"
+                    "999999999999999999,0,0,9.8,0,9223372036854775807,0\n");
+  const auto k = test::import_into(dir, ImportFormat::kOxford, dir.file("k.csv"));
+  EXPECT_EQ(k.malformed.count, 1u);
+  EXPECT_EQ(k.samples, 1u);
 }
 
 TEST(OxfordImport, ACountThatGoesDownIsWarnedAbout) {

@@ -72,10 +72,11 @@ std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportO
     long long truth = 0;
     if (!parse_row(f, s, truth, in, report)) continue;
     if (counted && truth > *counted) {
+      // In doubles: a damaged time or count must not overflow an integer.
       const double dt_s = std::max(0.0, s.t_s - last_t_s);
-      const long long allowed =
-          std::min(kMaxStepJumpCap, kMaxStepJump + static_cast<long long>(kMaxSteps_per_s * dt_s));
-      if (truth - *counted > allowed) {
+      const double allowed = std::min(static_cast<double>(kMaxStepJumpCap),
+                                      static_cast<double>(kMaxStepJump) + kMaxSteps_per_s * dt_s);
+      if (static_cast<double>(truth) - static_cast<double>(*counted) > allowed) {
         report.malformed.add(
             in.line_number(),
             line_problem(in, "the step count jumps from " + std::to_string(*counted) + " to " +
