@@ -22,10 +22,7 @@ double closure_error_m(const io::Track& track) {
 
 std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t_s) {
   if (track.empty() || t_s < track.front().t_s || t_s > track.back().t_s) return std::nullopt;
-  const auto hi = std::lower_bound(track.begin(), track.end(), t_s,
-                                   [](const io::TimedPose& p, double t) { return p.t_s < t; });
-  if (hi->t_s == t_s || hi == track.begin()) return hi->pose;
-  return interpolate_between(*(hi - 1), *hi, t_s);
+  return interpolate_in(track.begin(), track.end(), t_s);
 }
 
 mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,

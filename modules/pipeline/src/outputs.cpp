@@ -153,13 +153,10 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   }
   const double length = pdr::step_length_m(config_.step_length, e);
   steps_.push_back({e, length});
-  std::optional<mrpt::poses::CPose2D> truth;
-  bool truth_done = false;
-  for (auto& a : algorithms_) {
-    if (!a.dr.started()) continue;
-    if (!truth_done) truth = truth_at(e.t_s), truth_done = true;
-    a.track->add(a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
-  }
+  const auto truth = truth_at(e.t_s);
+  for (auto& a : algorithms_)
+    if (a.dr.started())
+      a.track->add(a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
 }
 
 nlohmann::ordered_json RunWriter::steps_metrics() const {
@@ -210,7 +207,7 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
   m["closure_error_m"] = closure;
   m["distance_source"] = known ? ref.length_source : "estimated";
   m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
-  if (ref.has_truth) {
+  if (truth_) {
     const auto e = track.truth_errors();
     m["ate_rmse_m"] = or_null(e.ate_rmse_m);
     m["final_error_m"] = or_null(e.final_error_m);
@@ -240,7 +237,6 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
 RunWriter::Reference RunWriter::make_reference() {
   Reference ref;
   if (truth_) {
-    ref.has_truth = true;
     ref.length_m = truth_->walking_length_m();
     ref.length_source = "ground_truth";
     if (config_.particle_filter.enabled) {  // the particle stage judges whole tracks

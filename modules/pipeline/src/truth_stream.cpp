@@ -1,6 +1,5 @@
 #include "spinpdr/pipeline/truth_stream.h"
 
-#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -41,10 +40,7 @@ std::optional<mrpt::poses::CPose2D> TruthStream::at(double t_s) {
       throw std::logic_error("TruthStream: a time more than history_s before the latest query");
     return std::nullopt;  // before the truth starts
   }
-  const auto hi = std::lower_bound(w.begin(), w.end(), t_s,
-                                   [](const io::TimedPose& p, double t) { return p.t_s < t; });
-  if (hi->t_s == t_s || hi == w.begin()) return hi->pose;
-  return eval::interpolate_between(*(hi - 1), *hi, t_s);
+  return eval::interpolate_in(w.begin(), w.end(), t_s);
 }
 
 double TruthStream::walking_length_m() {

@@ -2,6 +2,7 @@
 #include <mrpt/poses/CPose2D.h>
 #include <Eigen/Core>
 
+#include <algorithm>
 #include <optional>
 #include <vector>
 
@@ -21,6 +22,15 @@ std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t
 /// The same between two poses with lo.t_s < hi.t_s, for lo.t_s <= t_s <= hi.t_s.
 mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,
                                          double t_s);
+/// interpolate()'s lookup in any random-access range of poses sorted by time that spans t_s
+/// (first->t_s <= t_s <= the last pose's t_s), such as a window of a streamed track.
+template <class It>
+mrpt::poses::CPose2D interpolate_in(It first, It last, double t_s) {
+  const It hi = std::lower_bound(first, last, t_s,
+                                 [](const io::TimedPose& p, double t) { return p.t_s < t; });
+  if (hi->t_s == t_s || hi == first) return hi->pose;
+  return interpolate_between(*(hi - 1), *hi, t_s);
+}
 
 /// The rigid 2-D motion (rotation, translation; no scale) that best maps `from` onto `to` in
 /// the least-squares sense (Umeyama), or nullopt for fewer than two distinct point pairs.

@@ -55,7 +55,6 @@ class RunWriter {
   };
   /// What the tracks are judged against.
   struct Reference {
-    bool has_truth = false;
     const io::Track* truth = nullptr;  ///< ground truth from the start of walking, loaded
                                        ///< only for the particle stage
     const std::vector<io::Waypoint>* waypoints = nullptr;
