@@ -87,27 +87,37 @@ TEST(LengthGuard, ALongButPlausibleLabelIsRead) {
   EXPECT_FALSE(r.damage().has_value());
 }
 
-TEST(LengthGuard, StopsAtASensoryFrameClaimingBillionsOfEntries) {
-  test::TempDir dir;
-  const auto path = dir.file("frame.rawlog");
+// Writes a rawlog of one object (an empty container ends with its entry count, 0, and the
+// end-of-object flag) and returns its bytes.
+std::string one_object_rawlog(const std::string& path,
+                              const mrpt::serialization::CSerializable& object) {
   {
     RawlogWriter w(path, {false, 1, "IMU"});
-    w.write(mrpt::obs::CSensoryFrame());
+    w.write(object);
     w.commit();
   }
-  std::string bytes = test::read_bytes(path);
-  // An empty frame ends with its entry count (0) and the end-of-object flag.
-  ASSERT_GE(bytes.size(), 5u);
-  bytes.replace(bytes.size() - 5, 4, std::string("\x00\x00\x00\x40", 4));
+  return test::read_bytes(path);
+}
+
+// Writes `bytes` to `path`; RawlogReader must refuse it with a message containing `expected`.
+void expect_refused(const std::string& path, const std::string& bytes,
+                    const std::string& expected) {
   test::write_bytes(path, bytes);
   try {
     RawlogReader r(path);
     FAIL() << "no error";
   } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("CSensoryFrame declares 1073741824 entries"),
-              std::string::npos)
-        << e.what();
+    EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
+}
+
+TEST(LengthGuard, StopsAtASensoryFrameClaimingBillionsOfEntries) {
+  test::TempDir dir;
+  const auto path = dir.file("frame.rawlog");
+  std::string bytes = one_object_rawlog(path, mrpt::obs::CSensoryFrame());
+  ASSERT_GE(bytes.size(), 5u);
+  bytes.replace(bytes.size() - 5, 4, std::string("\x00\x00\x00\x40", 4));
+  expect_refused(path, bytes, "CSensoryFrame declares 1073741824 entries");
 }
 
 }  // namespace
@@ -226,33 +236,6 @@ namespace {
 // Found by fuzz_rawlog (-malloc_limit_mb): a damaged top-level class name
 // ("mrpt:;obs::CObservationIMU", which MRPT still reads as CObservationIMU: it ignores the
 // namespace) hid a damaged label length from the guard, and MRPT allocated 2 GB.
-// Found by fuzz_rawlog (out of memory): a damaged first letter that MRPT still resolves hid
-// an action collection's count from the guard, and MRPT grew a deque of a billion actions.
-TEST(LengthGuard, FindsTheCountBehindADamagedContainerName) {
-  test::TempDir dir;
-  const auto path = dir.file("actions.rawlog");
-  {
-    RawlogWriter w(path, {false, 1, "IMU"});
-    w.write(mrpt::obs::CActionCollection());
-    w.commit();
-  }
-  std::string bytes = test::read_bytes(path);
-  const auto at = bytes.find("mrpt::obs::CActionCollection");
-  ASSERT_NE(at, std::string::npos);
-  bytes[at] = 'M';
-  ASSERT_GE(bytes.size(), 5u);
-  bytes.replace(bytes.size() - 5, 4, std::string("\x72\x70\x74\x3a", 4));  // the fuzzer's
-  test::write_bytes(path, bytes);
-  try {
-    RawlogReader r(path);
-    FAIL() << "no error";
-  } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("CActionCollection declares 980709490 entries"),
-              std::string::npos)
-        << e.what();
-  }
-}
-
 TEST(LengthGuard, FindsTheLabelBehindADamagedClassName) {
   test::TempDir dir;
   const auto path = dir.file("class.rawlog");
@@ -272,6 +255,20 @@ TEST(LengthGuard, FindsTheLabelBehindADamagedClassName) {
                              "declares a sensor label of 2415919104 bytes"),
             std::string::npos)
       << *r.damage();
+}
+
+// Found by fuzz_rawlog (out of memory): a damaged first letter that MRPT still resolves hid
+// an action collection's count from the guard, and MRPT grew a deque of a billion actions.
+TEST(LengthGuard, FindsTheCountBehindADamagedContainerName) {
+  test::TempDir dir;
+  const auto path = dir.file("actions.rawlog");
+  std::string bytes = one_object_rawlog(path, mrpt::obs::CActionCollection());
+  const auto at = bytes.find("mrpt::obs::CActionCollection");
+  ASSERT_NE(at, std::string::npos);
+  bytes[at] = 'M';
+  ASSERT_GE(bytes.size(), 5u);
+  bytes.replace(bytes.size() - 5, 4, std::string("\x72\x70\x74\x3a", 4));  // the fuzzer's
+  expect_refused(path, bytes, "CActionCollection declares 980709490 entries");
 }
 
 }  // namespace
