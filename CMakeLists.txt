@@ -23,7 +23,7 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # Every third-party dependency is found here, once. MRPT comes in per module through its
 # imported targets, so its headers arrive as system includes and our -Wall -Wextra stays clean.
-foreach(_mrpt_module IN ITEMS mrpt-system mrpt-io mrpt-serialization mrpt-config mrpt-math
+foreach(_mrpt_module IN ITEMS mrpt-system mrpt-io mrpt-img mrpt-serialization mrpt-config mrpt-math
                               mrpt-poses mrpt-obs mrpt-maps mrpt-bayes)
   find_package(${_mrpt_module} REQUIRED)
 endforeach()

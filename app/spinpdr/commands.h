@@ -10,6 +10,7 @@ namespace spinpdr::app {
 using Action = std::function<int()>;
 
 Action add_info_command(CLI::App& app);
+Action add_map_command(CLI::App& app);
 Action add_fit_steps_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
 Action add_merge_command(CLI::App& app);

@@ -1,6 +1,7 @@
 spinpdr_add_module(mapmatch
   SOURCES
     src/grid.cpp
+    src/map_build.cpp
     src/map_file.cpp
     src/params.cpp
     src/particle_filter.cpp
@@ -9,5 +10,6 @@ spinpdr_add_module(mapmatch
     spinpdr::config
     mrpt::maps
   PRIVATE_DEPS
+    mrpt::img
     mrpt::serialization
     mrpt::io)

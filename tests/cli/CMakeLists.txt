@@ -151,3 +151,19 @@ spinpdr_cli_test(fit_steps_batch 0
 spinpdr_cli_test(merge_help 0 "Usage: spinpdr merge.*--out.*--move" merge --help)
 spinpdr_cli_test(merge_no_summary 1 "spinpdr merge: error: /no/such/out/summary.json: cannot be read"
                  merge /no/such/out -o ${_batch}/never)
+
+# spinpdr map: a floor plan built from MRPT's laser simplemap, and its usage errors.
+set(_maps ${CMAKE_CURRENT_BINARY_DIR}/maps)
+file(MAKE_DIRECTORY ${_maps})
+set(_building /usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz)
+spinpdr_cli_test(map_help 0 "Usage: spinpdr map .*SOURCE.*simplemap" map --help)
+spinpdr_cli_test(map_building 0 "building.yaml: 1080 x 1220 cells of 0.05 m, x -29 .. 25 m"
+                 map ${_building} -o ${_maps}/building.yaml)
+spinpdr_cli_test(map_missing_source 1 "spinpdr map: error: /no/such/plan.gridmap.gz: no such map file"
+                 map /no/such/plan.gridmap.gz -o ${_maps}/never.yaml)
+spinpdr_cli_test(map_resolution_of_a_grid 2 "--resolution applies to simplemaps only"
+                 map ${PROJECT_SOURCE_DIR}/share/maps/malaga-cs-fac-building.yaml --resolution 0.1
+                 -o ${_maps}/never.yaml)
+spinpdr_cli_test(map_over_its_source 1 "malaga-cs-fac-building.yaml: is the source map: not overwritten"
+                 map ${PROJECT_SOURCE_DIR}/share/maps/malaga-cs-fac-building.yaml
+                 -o ${PROJECT_SOURCE_DIR}/share/maps/malaga-cs-fac-building.yaml)

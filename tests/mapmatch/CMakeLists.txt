@@ -1,5 +1,6 @@
 add_executable(test_mapmatch
   test_grid.cpp
+  test_map_build.cpp
   test_map_file.cpp
   test_particle_filter.cpp
   test_particle_stage.cpp

@@ -72,7 +72,11 @@ mrpt::maps::COccupancyGridMap2D load_map(const std::string& path) {
     return grid;
   }
   if (ends_with(path, ".gridmap") || ends_with(path, ".gridmap.gz")) return load_serialised(path);
-  throw io::IoError(path, "unknown map format (.gridmap, .gridmap.gz, .yaml or .ini)");
+  if (ends_with(path, ".simplemap") || ends_with(path, ".simplemap.gz"))
+    return build_grid_from_simplemap(path, kSimplemapResolution_m);
+  throw io::IoError(path,
+                    "unknown map format (.gridmap, .gridmap.gz, .simplemap, .simplemap.gz, "
+                    ".yaml or .ini)");
 }
 
 }  // namespace spinpdr::mapmatch
