@@ -1,10 +1,13 @@
-// pf_study [--seeds N] [--particles N] [--uniform-particles N] [--set key=value]... [--keep DIR]
+// pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N]
+//          [--set key=value]... [--keep DIR]
 //
 // The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
 // simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
 // heading bias and 8 % long steps injected ([perturb]), the filter started at the route's
 // first stop and, separately, uniformly over the whole map. Prints the per-seed table and the
 // goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
+// --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
+// computer science building of share/maps).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.
 #include <cstdlib>
 #include <filesystem>
@@ -26,14 +29,17 @@ int main(int argc, char** argv) {
       o.particles_pose = std::atoi(argv[i + 1]);
     else if (a == "--uniform-particles")
       o.particles_uniform = std::atoi(argv[i + 1]);
+    else if (a == "--scenario")
+      o.scenario = argv[i + 1];
     else if (a == "--keep")
       keep = argv[i + 1];
     else if (a == "--set" && std::string(argv[i + 1]).find('=') != std::string::npos) {
       const std::string kv = argv[i + 1];
       o.filter_keys.emplace_back(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
     } else {
-      std::cerr << "usage: pf_study [--seeds N] [--particles N] [--uniform-particles N] "
-                   "[--set particle_filter_key=value]... [--keep DIR]\n";
+      std::cerr
+          << "usage: pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N] "
+             "[--set particle_filter_key=value]... [--keep DIR]\n";
       return 2;
     }
   }
@@ -43,7 +49,8 @@ int main(int argc, char** argv) {
                                 : std::filesystem::path(keep);
   if (keep.empty()) std::filesystem::remove_all(dir);
   const auto runs = spinpdr::mapmatch::run_office_study(o, dir.string());
-  std::cout << "particles: " << o.particles_pose << " (known start), " << o.particles_uniform
+  std::cout << "scenario: " << std::filesystem::path(o.scenario).filename().string()
+            << ", particles: " << o.particles_pose << " (known start), " << o.particles_uniform
             << " (uniform start)";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);

@@ -130,7 +130,7 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
   fs::create_directories(work_dir);
   std::vector<OfficeSeed> out;
   for (const auto seed : o.seeds) {
-    auto sc = sim::load_scenario_file(kSource + "/config_ini/scenarios/office_floorplan.ini");
+    auto sc = sim::load_scenario_file(o.scenario);
     sc.seed = seed;
     const std::string prefix = (fs::path(work_dir) / ("office" + std::to_string(seed))).string();
     const auto sim = sim::simulate(sc, prefix, {1, "IMU"});

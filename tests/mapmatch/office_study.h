@@ -14,6 +14,9 @@
 namespace spinpdr::mapmatch {
 
 struct OfficeStudyOptions {
+  /// The simulator scenario: a walk on a map, started at the route's first stop.
+  std::string scenario =
+      std::string(SPINPDR_SOURCE_DIR) + "/config_ini/scenarios/office_floorplan.ini";
   std::vector<std::uint64_t> seeds;
   int particles_pose = 2000;      ///< known start
   int particles_uniform = 20000;  ///< global localisation

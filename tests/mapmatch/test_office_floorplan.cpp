@@ -56,5 +56,35 @@ TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
   EXPECT_GE(converged, 1);
 }
 
+// The same study on the other real building, share/maps/malaga-cs-fac-building.yaml (built
+// from MRPT's laser simplemap): three laps around its courtyard (building_floorplan.ini). Its
+// free space is wide (a hall around the courtyard, rays through doors and windows), so the
+// walls hold the track less tightly than the campus corridors do: on 10 seeds the smoothed ATE
+// is 0.40-0.75 of the unconstrained one (README "Particle filter"). Seed 2 (0.53) is held to
+// beating the unconstrained track at all, with no wall crossed, and the uniform start, which
+// localises on it at step 70, to localising by the end.
+TEST(BuildingFloorplan, TheFilterKeepsAWalkOnTheLaserBuiltMapOffItsWalls) {
+  const std::string building = "/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz";
+  if (!std::filesystem::exists(building))
+    GTEST_SKIP() << building << " missing (Debian mrpt-common)";
+  test::TempDir dir;
+  OfficeStudyOptions o;
+  o.scenario = std::string(SPINPDR_SOURCE_DIR) + "/config_ini/scenarios/building_floorplan.ini";
+  o.seeds = {2};
+  o.particles_pose = 5000;
+  o.particles_uniform = 20000;
+  const auto runs = run_office_study(o, dir.path().string());
+  ASSERT_EQ(runs.size(), 1u);
+  std::cout << office_table(runs);
+  const auto& r = runs.front();
+  const auto map = make_bitmap(
+      load_map(std::string(SPINPDR_SOURCE_DIR) + "/share/maps/malaga-cs-fac-building.yaml"), 0.5);
+  EXPECT_LT(r.ate("spincal_pf_smooth"), r.ate("spincal"));
+  ASSERT_GT(r.pose_smooth.size(), 300u);
+  EXPECT_EQ(count_wall_crossings(map, r.pose_smooth), 0u);
+  EXPECT_GT(r.wall_crossings("spincal"), 0);
+  EXPECT_GE(r.converged_step, 0);
+}
+
 }  // namespace
 }  // namespace spinpdr::mapmatch
