@@ -6,8 +6,8 @@
 # cores, then runs the demo or the test suite. A second call with everything in place does no
 # apt work and rebuilds only what changed.
 #
-# test --full also builds the suite under AddressSanitizer and UndefinedBehaviorSanitizer in
-# build-asan/ and runs it, then runs every fuzzer (fuzz 60); CI=true runs the sanitizer suite.
+# test --full (implied by CI=true) also builds the suite under AddressSanitizer and
+# UndefinedBehaviorSanitizer in build-asan/ and runs it, then runs every fuzzer (fuzz 60).
 # fuzz builds the libFuzzer targets with clang in build-fuzz/ and runs each for SECONDS.
 set -euo pipefail
 
@@ -25,14 +25,14 @@ usage: ./spinpdr.sh COMMAND [ARGS...]
                  (outputs and out/report.html in out/)
   test [--full] [ARGS]
                  build, then run the test suite (ctest --output-on-failure ARGS); with --full
-                 also the suite under ASan+UBSan (build-asan/) and every fuzzer for 60 s
-                 (about half an hour more on 2 cores); CI=true adds the ASan+UBSan suite
+                 (or CI=true) also the suite under ASan+UBSan (build-asan/) and every fuzzer
+                 for 60 s (about 25 minutes more on 2 cores)
   fuzz [SECONDS] build the libFuzzer targets (clang, build-fuzz/) and run each SECONDS
                  (default 60); crashes are saved under build-fuzz/artifacts/
   help           this text
 
-Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors, test runs
-the ASan+UBSan suite too).
+Environment: SPINPDR_BUILD_DIR (default build/), CI=true (warnings are errors, test is
+--full).
 USAGE
 }
 
@@ -145,17 +145,18 @@ main() {
     build) install_packages 0; configure_and_build ;;
     demo) install_packages 0; configure_and_build; run_demo ;;
     test)
-      # CI runs the sanitizer suite too; a user's plain `test` stays quick. The fuzzers run
-      # with --full only: they still find new bugs, and a landing must not hang on a random
-      # finding (README "Hardening").
-      local full=0 asan=0
-      [[ "${CI:-}" == "true" ]] && asan=1
-      if [[ "${1:-}" == "--full" ]]; then full=1; asan=1; shift; fi
+      # CI runs everything (the sanitizer suite and the fuzzers); a user's plain `test`
+      # stays quick.
+      local full=0
+      [[ "${CI:-}" == "true" ]] && full=1
+      if [[ "${1:-}" == "--full" ]]; then full=1; shift; fi
       install_packages 1
       configure_and_build
       ctest --test-dir "$BUILD" --output-on-failure -j "$JOBS" "$@"
-      if ((asan)); then run_asan_tests "$@"; fi
-      if ((full)); then run_fuzzers 60; fi
+      if ((full)); then
+        run_asan_tests "$@"
+        run_fuzzers 60
+      fi
       ;;
     fuzz) install_packages 1; run_fuzzers "${1:-60}" ;;
     help | -h | --help) usage ;;
