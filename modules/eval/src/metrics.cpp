@@ -6,6 +6,19 @@
 
 namespace spinpdr::eval {
 
+io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad) {
+  io::Track out;
+  if (track.empty()) return out;
+  const mrpt::poses::CPose2D start = track.front().pose;
+  const double c = std::cos(offset_rad), s = std::sin(offset_rad);
+  for (const auto& p : track) {
+    const double dx = p.pose.x() - start.x(), dy = p.pose.y() - start.y();
+    out.push_back(
+        {p.t_s, {x0_m + c * dx - s * dy, y0_m + s * dx + c * dy, p.pose.phi() + offset_rad}});
+  }
+  return out;
+}
+
 double path_length_m(const io::Track& track) {
   double d = 0.0;
   for (std::size_t i = 1; i < track.size(); ++i)

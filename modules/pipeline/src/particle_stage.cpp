@@ -32,20 +32,6 @@ std::optional<double> heading_at(const io::Track& track, double t_s) {
   return it->pose.phi();
 }
 
-// The unconstrained track placed in the map: its start on (x0, y0), turned by offset_rad.
-io::Track placed(const io::Track& track, double x0_m, double y0_m, double offset_rad) {
-  io::Track out;
-  if (track.empty()) return out;
-  const mrpt::poses::CPose2D start = track.front().pose;
-  const double c = std::cos(offset_rad), s = std::sin(offset_rad);
-  for (const auto& p : track) {
-    const double dx = p.pose.x() - start.x(), dy = p.pose.y() - start.y();
-    out.push_back(
-        {p.t_s, {x0_m + c * dx - s * dy, y0_m + s * dx + c * dy, p.pose.phi() + offset_rad}});
-  }
-  return out;
-}
-
 std::vector<std::size_t> snapshot_steps(std::size_t steps, int count) {
   std::vector<std::size_t> at;
   for (int i = 0; i < count; ++i)
@@ -192,7 +178,8 @@ nlohmann::ordered_json run_particle_stage(
   for (const auto& [name, track] : tracks)
     if (start && track && algorithms.contains(name))
       algorithms[name]["wall_crossings"] = mapmatch::count_wall_crossings(
-          map, placed(*track, start->x(), start->y(), p.heading_offset_deg * pdr::kDegToRad));
+          map,
+          eval::place_track(*track, start->x(), start->y(), p.heading_offset_deg * pdr::kDegToRad));
   return top;
 }
 

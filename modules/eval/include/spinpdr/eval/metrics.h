@@ -10,6 +10,11 @@
 
 namespace spinpdr::eval {
 
+/// `track` placed in a map: moved so that it starts on (x0_m, y0_m) and turned about its start
+/// by offset_rad (a PDR track begins at its own origin; walls and floor plans need it where
+/// the walk began).
+io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad);
+
 /// Sum of the distances between consecutive poses [m].
 double path_length_m(const io::Track& track);
 
