@@ -165,5 +165,20 @@ TEST(Metrics, WaypointAccumulatorTakesWaypointsInTimeOrderAndInterpolates) {
   EXPECT_NEAR(*w.max_m, 0.0, 1e-12);
 }
 
+TEST(Metrics, PlaceTrackMovesTheStartAndTurnsAboutIt) {
+  // Two metres east from (1, 1), placed on (5, 5) and turned a quarter left: two metres north.
+  const io::Track t = {{0.0, {1.0, 1.0, 0.0}}, {1.0, {2.0, 1.0, 0.0}}, {2.0, {3.0, 1.0, 0.1}}};
+  const auto p = place_track(t, 5.0, 5.0, M_PI / 2);
+  ASSERT_EQ(p.size(), 3u);
+  EXPECT_NEAR(p[0].pose.x(), 5.0, 1e-12);
+  EXPECT_NEAR(p[0].pose.y(), 5.0, 1e-12);
+  EXPECT_NEAR(p[2].pose.x(), 5.0, 1e-12);
+  EXPECT_NEAR(p[2].pose.y(), 7.0, 1e-12);
+  EXPECT_NEAR(p[2].pose.phi(), M_PI / 2 + 0.1, 1e-12);
+  EXPECT_EQ(p[1].t_s, 1.0);
+  EXPECT_NEAR(path_length_m(p), path_length_m(t), 1e-12);
+  EXPECT_TRUE(place_track({}, 1.0, 2.0, 0.3).empty());
+}
+
 }  // namespace
 }  // namespace spinpdr::eval

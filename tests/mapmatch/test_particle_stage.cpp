@@ -48,6 +48,10 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
   EXPECT_EQ(m["map"], map);
   EXPECT_EQ(m["perturb"]["heading_bias_deg"], 5.0);
   EXPECT_EQ(m["perturb"]["step_scale"], 1.08);
+  // Where the unconstrained tracks were placed for their wall count (and the map figure).
+  EXPECT_EQ(m["map_start"]["x_m"], 0.0);
+  EXPECT_EQ(m["map_start"]["y_m"], 0.0);
+  EXPECT_EQ(m["map_start"]["heading_offset_deg"], 0.0);
   const auto& a = m["algorithms"];
   // The default algorithm is the heading reference (spincal); magnetic runs unconstrained.
   ASSERT_TRUE(a.contains("spincal_pf"));

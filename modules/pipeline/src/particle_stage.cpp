@@ -175,6 +175,11 @@ nlohmann::ordered_json run_particle_stage(
     }
     if (!start && !r.smooth.empty()) start = r.smooth.front().pose;
   }
+  // Where the unconstrained tracks were placed for their wall count, so that the map figure
+  // draws them there too.
+  if (start)
+    top["map_start"] = {
+        {"x_m", start->x()}, {"y_m", start->y()}, {"heading_offset_deg", p.heading_offset_deg}};
   for (const auto& [name, track] : tracks)
     if (start && track && algorithms.contains(name))
       algorithms[name]["wall_crossings"] = mapmatch::count_wall_crossings(

@@ -150,9 +150,11 @@ void RunFigures::map_figure() {
   f.title = run_.name + ": tracks";
   f.map = map_ ? &*map_ : nullptr;
   for (const auto& a : algorithms_)
-    if (a.ok && exists("track_" + a.name + ".txt"))
-      f.tracks.push_back(
-          {a.name, detail::read_track_thinned(path("track_" + a.name + ".txt"), kFigureRows)});
+    if (a.ok && exists("track_" + a.name + ".txt")) {
+      auto track = detail::read_track_thinned(path("track_" + a.name + ".txt"), kFigureRows);
+      if (f.map) track = detail::placed_for_map(run_.metrics, a.name, std::move(track));
+      f.tracks.push_back({a.name, std::move(track)});
+    }
   const std::string truth = string_or(run_.metrics, "ground_truth", "");
   if (!truth.empty()) {
     // The tracks start with the walk; so does the truth drawn beside them. At most 10 poses

@@ -1,10 +1,12 @@
 #include "run_files.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
 
+#include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/errors.h"
 #include "spinpdr/io/text_files.h"
 
@@ -112,6 +114,19 @@ std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics
   for (auto a = it->begin(); a != it->end(); ++a)
     out.push_back({a.key(), a->is_object() && a->value("status", "") == "ok"});
   return out;
+}
+
+io::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+                         io::Track track) {
+  const auto ends_with = [&](const std::string& tail) {
+    return algorithm.size() > tail.size() &&
+           algorithm.compare(algorithm.size() - tail.size(), tail.size(), tail) == 0;
+  };
+  const auto it = metrics.find("map_start");
+  if (it == metrics.end() || !it->is_object() || ends_with("_pf") || ends_with("_pf_smooth"))
+    return track;
+  return eval::place_track(track, it->value("x_m", 0.0), it->value("y_m", 0.0),
+                           it->value("heading_offset_deg", 0.0) * M_PI / 180.0);
 }
 
 }  // namespace spinpdr::report::detail

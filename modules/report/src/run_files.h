@@ -32,4 +32,11 @@ struct AlgorithmStatus {
 };
 std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics);
 
+/// An algorithm's track as the map figure draws it: a PDR track begins at its own origin, so
+/// it is placed where the particle stage placed it for its wall count (metrics.json
+/// "map_start": x_m, y_m, heading_offset_deg); the filter's own tracks (`*_pf`,
+/// `*_pf_smooth`), already in the map's frame, and runs without "map_start" stay as they are.
+io::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+                         io::Track track);
+
 }  // namespace spinpdr::report::detail
