@@ -2,37 +2,20 @@
 #include <unistd.h>
 
 #include <mrpt/img/CImage.h>
-#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/maps/CSimpleMap.h>
-#include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
 #include <charconv>
 #include <cmath>
 #include <filesystem>
 
+#include "serialised_file.h"
 #include "spinpdr/io/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/map_file.h"
 
 namespace spinpdr::mapmatch {
 namespace {
-
-mrpt::maps::CSimpleMap read_simplemap(const std::string& path) {
-  std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw io::IoError(path, "no such map file");
-  mrpt::maps::CSimpleMap map;
-  try {
-    mrpt::io::CFileGZInputStream in;  // reads plain files too
-    if (!in.open(path)) throw io::IoError(path, "cannot open");
-    mrpt::serialization::archiveFrom(in) >> map;
-  } catch (const io::IoError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw io::IoError(path, "not an MRPT simplemap: " + io::brief_message(e.what()));
-  }
-  return map;
-}
 
 // Probability of free space to a grey level. Rounding alone would put some cells at exactly
 // 0.5 on the wrong side of make_bitmap's `> 0.5` test; keeping 0.5 and below at <= 127 and
@@ -86,7 +69,7 @@ mrpt::maps::COccupancyGridMap2D build_grid_from_simplemap(const std::string& pat
   if (!(resolution_m >= 1e-3 && resolution_m <= 10.0))
     throw io::IoError(
         path, "grid resolution " + std::to_string(resolution_m) + " m is outside [0.001, 10]");
-  const auto simplemap = read_simplemap(path);
+  const auto simplemap = detail::read_serialised<mrpt::maps::CSimpleMap>(path, "an MRPT simplemap");
   // A small grid around the origin; inserting laser scans grows it to whatever they cover.
   const auto r = static_cast<float>(resolution_m);
   mrpt::maps::COccupancyGridMap2D grid(-1.0f, 1.0f, -1.0f, 1.0f, r);

@@ -1,10 +1,8 @@
 #include "spinpdr/mapmatch/map_file.h"
 
-#include <mrpt/io/CFileGZInputStream.h>
-#include <mrpt/serialization/CArchive.h>
-
 #include <filesystem>
 
+#include "serialised_file.h"
 #include "spinpdr/config/ini.h"
 #include "spinpdr/config/section.h"
 #include "spinpdr/io/errors.h"
@@ -15,21 +13,6 @@ namespace {
 bool ends_with(const std::string& s, const std::string& suffix) {
   return s.size() >= suffix.size() &&
          s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
-}
-
-mrpt::maps::COccupancyGridMap2D load_serialised(const std::string& path) {
-  mrpt::maps::COccupancyGridMap2D grid;
-  try {
-    // CFileGZInputStream reads plain files too.
-    mrpt::io::CFileGZInputStream in;
-    if (!in.open(path)) throw io::IoError(path, "cannot open");
-    mrpt::serialization::archiveFrom(in) >> grid;
-  } catch (const io::IoError&) {
-    throw;
-  } catch (const std::exception& e) {
-    throw io::IoError(path, "not an MRPT occupancy grid: " + io::brief_message(e.what()));
-  }
-  return grid;
 }
 
 mrpt::maps::COccupancyGridMap2D load_image_ini(const std::string& path) {
@@ -71,7 +54,8 @@ mrpt::maps::COccupancyGridMap2D load_map(const std::string& path) {
     if (!ok) throw io::IoError(path, why);
     return grid;
   }
-  if (ends_with(path, ".gridmap") || ends_with(path, ".gridmap.gz")) return load_serialised(path);
+  if (ends_with(path, ".gridmap") || ends_with(path, ".gridmap.gz"))
+    return detail::read_serialised<mrpt::maps::COccupancyGridMap2D>(path, "an MRPT occupancy grid");
   if (ends_with(path, ".simplemap") || ends_with(path, ".simplemap.gz"))
     return build_grid_from_simplemap(path, kSimplemapResolution_m);
   throw io::IoError(path,
