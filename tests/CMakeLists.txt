@@ -21,6 +21,12 @@ target_compile_definitions(test_io PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_
 spinpdr_warnings(test_io)
 gtest_discover_tests(test_io DISCOVERY_TIMEOUT 60)
 
+# Replaces the global operator new to count allocations: an executable of its own.
+add_executable(test_io_alloc io/test_partial_reads.cpp)
+target_link_libraries(test_io_alloc PRIVATE spinpdr_test_support GTest::gtest_main)
+spinpdr_warnings(test_io_alloc)
+gtest_discover_tests(test_io_alloc DISCOVERY_TIMEOUT 60)
+
 add_executable(test_config config/test_ini.cpp)
 target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_config)

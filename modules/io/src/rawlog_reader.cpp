@@ -40,7 +40,11 @@ class GzArchive : public mrpt::serialization::CArchive {
     }
     const size_t done = from_ahead + read_file(out + from_ahead, len - from_ahead);
     consumed_ += done;
-    return done;
+    // All or nothing: MRPT's CArchive throws only when nothing at all was read, and otherwise
+    // goes on with the rest of the field uninitialised. A count cut short by the end of the
+    // file then became whatever was on the stack (found by fuzz_rawlog: a deque of a billion
+    // actions from 3 bytes of a count).
+    return done == len ? done : 0;
   }
 
  public:
