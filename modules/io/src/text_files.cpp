@@ -188,9 +188,11 @@ TrackReader::TrackReader(const std::string& path) : path_(path) {
 
 bool TrackReader::next(TimedPose& pose) {
   if (!next_row(in_, path_, line_no_, line_, row_)) return false;
-  const std::string where = place(path_, line_no_);
-  check_count(row_, 4, false, where);
-  if (last_t_s_ && row_[0] <= *last_t_s_) throw IoError(where, "time does not increase");
+  // The place only for an error: building it for every row was a fifth of reading a 100 Hz
+  // ground truth.
+  if (row_.size() != 4) check_count(row_, 4, false, place(path_, line_no_));
+  if (last_t_s_ && row_[0] <= *last_t_s_)
+    throw IoError(place(path_, line_no_), "time does not increase");
   last_t_s_ = row_[0];
   pose = {row_[0], mrpt::poses::CPose2D(row_[1], row_[2], row_[3])};
   return true;
