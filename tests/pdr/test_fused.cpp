@@ -6,7 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <deque>
 #include <random>
 
 #include "spinpdr/config/ini.h"
@@ -169,6 +171,71 @@ TEST(FusedHeading, ASteadyTurnIsNotStillness) {
   d.reset();
   for (int i = 0; i <= 200; ++i) still = d.update(i * kDt, {0, 0, kG}, {0, 0, 5.0 * kDeg});
   EXPECT_TRUE(still);
+}
+
+TEST(SlidingExtremes, MatchesAScanOfTheWindow) {
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> value(-1.0, 1.0);
+  std::uniform_int_distribution<int> window(1, 40);
+  SlidingExtremes e;
+  std::vector<double> all;
+  std::uint64_t first = 0;
+  for (int i = 0; i < 5000; ++i) {
+    // Repeated values too: ties must keep the window's extremes.
+    const double v = i % 7 == 0 && !all.empty() ? all.back() : value(rng);
+    all.push_back(v);
+    e.push(v);
+    const auto keep = static_cast<std::size_t>(window(rng));
+    if (all.size() > keep) first = std::max<std::uint64_t>(first, all.size() - keep);
+    e.drop_before(first);
+    const auto begin = all.begin() + static_cast<std::ptrdiff_t>(first);
+    ASSERT_EQ(e.max(), *std::max_element(begin, all.end())) << i;
+    ASSERT_EQ(e.min(), *std::min_element(begin, all.end())) << i;
+  }
+}
+
+// The detector's range pre-check may only skip windows the exact test rejects: its answers
+// must be those of the two passes alone (written out here), sample for sample, on a signal
+// that hovers around every threshold.
+TEST(StillnessDetector, RangeCheckChangesNoAnswer) {
+  const double acc_std = 0.15, gyr_std = 3.0 * kDeg, max_rate = 10.0 * kDeg, window = 1.0;
+  StillnessDetector d(window, acc_std, gyr_std, max_rate);
+  std::deque<std::pair<double, Eigen::Matrix<double, 4, 1>>> w;  // t, (|a|, gyro)
+  auto exact = [&](double t) {
+    if (w.size() < 3 || t - w.front().first < 0.9 * window) return false;
+    Eigen::Matrix<double, 4, 1> mean = Eigen::Matrix<double, 4, 1>::Zero();
+    for (const auto& s : w) mean += s.second;
+    mean /= static_cast<double>(w.size());
+    Eigen::Matrix<double, 4, 1> var = Eigen::Matrix<double, 4, 1>::Zero(), dev = var;
+    for (const auto& s : w) {
+      var += (s.second - mean).cwiseAbs2();
+      dev = dev.cwiseMax((s.second - mean).cwiseAbs());
+    }
+    var /= static_cast<double>(w.size());
+    return var[0] <= acc_std * acc_std && var.tail<3>().maxCoeff() <= gyr_std * gyr_std &&
+           dev[0] <= 3.0 * acc_std && dev.tail<3>().maxCoeff() <= 3.0 * gyr_std &&
+           mean.tail<3>().norm() <= max_rate;
+  };
+  std::mt19937 rng(11);
+  std::normal_distribution<double> noise(0.0, 1.0);
+  int still = 0, moving = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const double t = i * kDt;
+    // The noise level drifts slowly across the thresholds; now and then a single outlier.
+    const double level = 0.6 + 0.5 * std::sin(t / 7.0);
+    const double outlier = i % 173 == 0 ? 4.0 : 1.0;
+    const Eigen::Vector3d acc(0.0, 0.0, kG + level * outlier * acc_std * noise(rng));
+    const Eigen::Vector3d gyr =
+        Eigen::Vector3d(noise(rng), noise(rng), noise(rng)) * level * gyr_std;
+    w.push_back({t, Eigen::Matrix<double, 4, 1>(acc.norm(), gyr.x(), gyr.y(), gyr.z())});
+    while (w.front().first < t - window) w.pop_front();
+    const bool expected = exact(t);
+    ASSERT_EQ(d.update(t, acc, gyr), expected) << "sample " << i;
+    (expected ? still : moving) += 1;
+  }
+  // Both answers occur often, so that the comparison means something.
+  EXPECT_GT(still, 1000);
+  EXPECT_GT(moving, 1000);
 }
 
 TEST(FusedHeading, ReacquiresAfterTheGyroWentWrong) {

@@ -35,6 +35,19 @@ bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref
   return norm_ok && dip_ok;
 }
 
+void SlidingExtremes::push(double value) {
+  while (!max_.empty() && max_.back().second <= value) max_.pop_back();
+  while (!min_.empty() && min_.back().second >= value) min_.pop_back();
+  max_.emplace_back(pushed_, value);
+  min_.emplace_back(pushed_, value);
+  ++pushed_;
+}
+
+void SlidingExtremes::drop_before(std::uint64_t first) {
+  while (!max_.empty() && max_.front().first < first) max_.pop_front();
+  while (!min_.empty() && min_.front().first < first) min_.pop_front();
+}
+
 StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps,
                                      double max_rate_radps)
     : window_s_(window_s),
@@ -42,23 +55,43 @@ StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, doubl
       gyr_std_radps_(gyr_std_radps),
       max_rate_radps_(max_rate_radps) {}
 
+bool StillnessDetector::may_be_still() const {
+  // Whatever the mean, the sample furthest from it lies at least half the range away; in
+  // floating point at least half the computed range times (1 - 2^-52), hence the margin. So
+  // a range above twice the allowed deviation proves the exact test below false, and the
+  // answer does not change. Each front is a value in the window, so a range can only come
+  // out too small (then the exact test decides).
+  constexpr double kMargin = 1.0 + 1e-12;
+  const auto& e = state_.extremes;
+  if (e[0].max() - e[0].min() > 2.0 * (3.0 * acc_std_mps2_) * kMargin) return false;
+  for (std::size_t k = 1; k < e.size(); ++k)
+    if (e[k].max() - e[k].min() > 2.0 * (3.0 * gyr_std_radps_) * kMargin) return false;
+  return true;
+}
+
 bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eigen::Vector3d& gyr) {
-  samples_.push_back({t_s, acc.norm(), gyr});
-  while (samples_.front().t_s < t_s - window_s_) samples_.pop_front();
-  if (samples_.size() < 3 || t_s - samples_.front().t_s < 0.9 * window_s_) return false;
+  auto& samples = state_.samples;
+  samples.push_back({t_s, acc.norm(), gyr});
+  state_.extremes[0].push(samples.back().acc_norm_mps2);
+  for (int k = 0; k < 3; ++k) state_.extremes[static_cast<std::size_t>(k) + 1].push(gyr[k]);
+  ++state_.pushed;
+  while (samples.front().t_s < t_s - window_s_) samples.pop_front();
+  for (auto& e : state_.extremes) e.drop_before(state_.pushed - samples.size());
+  if (samples.size() < 3 || t_s - samples.front().t_s < 0.9 * window_s_) return false;
+  if (!may_be_still()) return false;
   // Two passes over at most a window of samples: exact, and cheap at 100 Hz.
   double acc_mean = 0.0;
   Eigen::Vector3d gyr_mean = Eigen::Vector3d::Zero();
-  for (const auto& s : samples_) {
+  for (const auto& s : samples) {
     acc_mean += s.acc_norm_mps2;
     gyr_mean += s.gyr_radps;
   }
-  const double n = static_cast<double>(samples_.size());
+  const double n = static_cast<double>(samples.size());
   acc_mean /= n;
   gyr_mean /= n;
   double acc_var = 0.0, acc_dev = 0.0, gyr_dev = 0.0;
   Eigen::Vector3d gyr_var = Eigen::Vector3d::Zero();
-  for (const auto& s : samples_) {
+  for (const auto& s : samples) {
     acc_var += (s.acc_norm_mps2 - acc_mean) * (s.acc_norm_mps2 - acc_mean);
     gyr_var += (s.gyr_radps - gyr_mean).cwiseAbs2();
     acc_dev = std::max(acc_dev, std::abs(s.acc_norm_mps2 - acc_mean));

@@ -1,5 +1,7 @@
 #pragma once
 #include <Eigen/Core>
+#include <array>
+#include <cstdint>
 #include <deque>
 #include <optional>
 #include <utility>
@@ -49,12 +51,29 @@ struct FusedParams {
 bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& reference,
                        const FusedParams& params);
 
+/// The largest and the smallest of a sliding window of values (monotonic queues: O(1)
+/// amortised a value). Values are numbered from 0 in the order pushed.
+class SlidingExtremes {
+ public:
+  void push(double value);
+  /// Forgets the values numbered below `first`.
+  void drop_before(std::uint64_t first);
+  /// Of the values pushed and not dropped; the window must not be empty.
+  double max() const { return max_.front().second; }
+  double min() const { return min_.front().second; }
+  void clear() { *this = SlidingExtremes{}; }
+
+ private:
+  std::uint64_t pushed_ = 0;
+  std::deque<std::pair<std::uint64_t, double>> max_, min_;  ///< (number, value)
+};
+
 /// Stillness from the spread of |a| and of each gyro axis over a sliding window.
 class StillnessDetector {
  public:
   StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps,
                     double max_rate_radps);
-  void reset() { samples_.clear(); }
+  void reset() { state_ = State{}; }
   /// Adds a sample; true when the last window_s (at least 90% covered) was still.
   bool update(double t_s, const Eigen::Vector3d& acc_mps2, const Eigen::Vector3d& gyr_radps);
 
@@ -64,8 +83,17 @@ class StillnessDetector {
     double acc_norm_mps2;
     Eigen::Vector3d gyr_radps;
   };
+  struct State {
+    std::deque<Sample> samples;
+    std::uint64_t pushed = 0;  ///< samples added since the reset
+    /// The range of |a| and of each gyro axis over `samples`: most windows fail on it
+    /// without the two exact passes.
+    std::array<SlidingExtremes, 4> extremes;
+  };
+  /// False when the ranges alone show that some sample lies beyond 3 allowed deviations.
+  bool may_be_still() const;
   double window_s_, acc_std_mps2_, gyr_std_radps_, max_rate_radps_;
-  std::deque<Sample> samples_;
+  State state_;
 };
 
 /// A one-state Kalman filter on the heading: predict with a rate, correct with a measured
