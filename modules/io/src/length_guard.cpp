@@ -9,6 +9,7 @@
 #include <mrpt/serialization/CArchive.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <optional>
 
@@ -76,6 +77,27 @@ const Layout& layout() {
   return l;
 }
 
+// MRPT's registry lookup (a string made, a lock, a map search) for a class name in a rawlog's
+// bytes. Nearly every object names the same two classes (CObservationIMU and its CPose3D),
+// and looking them up afresh each time was a twentieth of a run: the last few names found are
+// remembered. Only names found: an unknown name might still be registered later.
+const mrpt::rtti::TRuntimeClassId* find_class(std::string_view name) {
+  struct Known {
+    std::string name;
+    const mrpt::rtti::TRuntimeClassId* cls = nullptr;
+  };
+  thread_local std::array<Known, 4> known;
+  thread_local std::size_t next = 0;
+  for (const auto& k : known)
+    if (k.cls && k.name == name) return k.cls;
+  const auto* cls = mrpt::rtti::findRegisteredClass(std::string(name));
+  if (cls) {
+    known[next] = {std::string(name), cls};
+    next = (next + 1) % known.size();
+  }
+  return cls;
+}
+
 std::optional<std::uint32_t> u32_at(std::string_view bytes, std::size_t at) {
   if (bytes.size() < at + 4) return std::nullopt;
   std::uint32_t v = 0;
@@ -97,7 +119,7 @@ std::optional<Header> header_at(std::string_view bytes, std::size_t at) {
   const std::size_t n = first & 0x7F;
   if ((first & 0x80) == 0 || bytes.size() < at + 2 + n) return std::nullopt;
   Header h;
-  h.cls = mrpt::rtti::findRegisteredClass(std::string(bytes.substr(at + 1, n)));
+  h.cls = find_class(bytes.substr(at + 1, n));
   h.version = static_cast<std::uint8_t>(bytes[at + 1 + n]);
   h.size = 2 + n;
   return h;
@@ -159,8 +181,8 @@ std::string check_class_name(std::string_view ahead) {
   if ((first & 0x80) == 0) return {};  // MRPT's pre-2008 header: left to MRPT
   const std::size_t n = first & 0x7F;
   if (ahead.size() < 1 + n) return {};
-  const std::string name(ahead.substr(1, n));
-  if (name == "nullptr" || mrpt::rtti::findRegisteredClass(name) != nullptr) return {};
+  const std::string_view name = ahead.substr(1, n);
+  if (name == "nullptr" || find_class(name) != nullptr) return {};
   std::string shown;
   for (const char c : name) shown += (c >= 0x20 && c < 0x7F) ? c : '?';
   return "an object of unknown class '" + shown + "' (a damaged object)";
