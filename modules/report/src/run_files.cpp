@@ -1,6 +1,7 @@
 #include "run_files.h"
 
 #include <algorithm>
+#include <charconv>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -18,9 +19,19 @@ bool parse_numbers(const std::string& line, char separator, std::vector<double>&
   while (true) {
     while (*p == ' ' || *p == '\t' || *p == '\r' || (separator != ' ' && *p == separator)) ++p;
     if (*p == '\0') return true;
-    char* end = nullptr;
-    const double v = std::strtod(p, &end);
-    if (end == p) return false;
+    // from_chars (several times faster) where it reads the whole word; strtod, as before, for
+    // whatever it does not take (a leading '+', hexadecimal, out of range): both round
+    // correctly, so the numbers are the same.
+    double v = 0.0;
+    const char* end = p;
+    while (*end != '\0' && *end != ' ' && *end != '\t' && *end != '\r' && *end != separator) ++end;
+    const auto r = std::from_chars(p, end, v);
+    if (r.ec != std::errc() || r.ptr != end) {
+      char* e = nullptr;
+      v = std::strtod(p, &e);
+      if (e == p) return false;
+      end = e;
+    }
     out.push_back(v);
     p = end;
   }
