@@ -138,6 +138,7 @@ MargHeading::MargHeading(Kind kind, double gain1, double gain2, bool levelled,
       gain2_(gain2),
       levelled_(levelled),
       sensor_from_body_(body_from_sensor.transpose()),
+      forward_sensor_(sensor_from_body_ * Eigen::Vector3d::UnitX()),
       declination_rad_(declination_rad) {}
 
 void MargHeading::update(const BodySample& s) {
@@ -163,7 +164,7 @@ void MargHeading::update(const BodySample& s) {
 
 std::optional<double> MargHeading::heading_rad() const {
   if (!state_.initialised) return std::nullopt;
-  return marg_heading_rad(state_.q, sensor_from_body_ * Eigen::Vector3d::UnitX(), declination_rad_);
+  return marg_heading_rad(state_.q, forward_sensor_, declination_rad_);
 }
 
 std::optional<Eigen::Quaterniond> MargHeading::attitude() const {

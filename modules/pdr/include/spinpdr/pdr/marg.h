@@ -74,6 +74,7 @@ class MargHeading : public HeadingEstimator {
   double gain1_, gain2_;
   bool levelled_;
   Eigen::Matrix3d sensor_from_body_;
+  Eigen::Vector3d forward_sensor_;  ///< the body's forward axis in sensor axes
   double declination_rad_;
   State state_;
 };
