@@ -16,9 +16,12 @@ std::string encode_png(const Image& image) {
   cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
   std::vector<uchar> buf;
   // Compression set explicitly: OpenCV's default could change between versions. libpng
-  // writes no tIME chunk unless asked, so the bytes depend on the pixels alone.
-  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 6, cv::IMWRITE_PNG_STRATEGY,
-                                   cv::IMWRITE_PNG_STRATEGY_DEFAULT};
+  // writes no tIME chunk unless asked, so the bytes depend on the pixels alone. Run-length
+  // matches only (zlib's Z_RLE, which ignores the level): a quarter to a third less time than level
+  // 6's full search (most of what remains is libpng's row filters), for files between 3 % smaller
+  // and 27 % larger (the step figure) than with it.
+  const std::vector<int> params = {cv::IMWRITE_PNG_COMPRESSION, 1, cv::IMWRITE_PNG_STRATEGY,
+                                   cv::IMWRITE_PNG_STRATEGY_RLE};
   if (!cv::imencode(".png", bgr, buf, params)) throw std::runtime_error("PNG encoding failed");
   return std::string(buf.begin(), buf.end());
 }
