@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 spinpdr_add_module(pipeline
   SOURCES
     src/algorithms.cpp
@@ -9,6 +10,7 @@ spinpdr_add_module(pipeline
     src/run.cpp
     src/run_config.cpp
     src/sample_checks.cpp
+    src/sample_feed.cpp
     src/step_fit.cpp
     src/track_output.cpp
     src/truth_stream.cpp
@@ -21,4 +23,5 @@ spinpdr_add_module(pipeline
     spinpdr::config
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
-    spinpdr::magcal)
+    spinpdr::magcal
+    Threads::Threads)

@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <memory>
 
+#include "sample_feed.h"
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/errors.h"
 #include "spinpdr/io/import.h"
@@ -116,14 +117,12 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   const FirstPass fp = first_pass(cfg, r);
 
   RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
-  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
-  SampleChecks checks(cfg.input.rawlog);
-  io::ImuSample s;
-  while (reader.next(s)) {
-    if (checks.accept(s)) writer.add(pdr::to_body(s, r));
-  }
-  for (auto& w : checks.warnings()) outcome.warnings.push_back(w);
-  if (reader.damage()) outcome.warnings.push_back(*reader.damage());
+  // The second pass reads on a thread of its own (decoding the rawlog was a quarter of a
+  // run); the writer sees the same samples in the same order as from a plain loop.
+  SampleFeed feed(cfg.input.rawlog, cfg.input.sensor_label, r);
+  for (std::vector<pdr::BodySample> batch; feed.next_batch(batch);)
+    for (const auto& b : batch) writer.add(b);
+  for (const auto& w : feed.warnings()) outcome.warnings.push_back(w);
   outcome.metrics = writer.finish(fp.t0_s, outcome.warnings);
   outcome.steps = writer.step_events();
   return outcome;
