@@ -1,3 +1,4 @@
+find_package(Threads REQUIRED)
 spinpdr_add_module(report
   SOURCES
     src/html.cpp
@@ -10,4 +11,5 @@ spinpdr_add_module(report
   PRIVATE_DEPS
     spinpdr::io
     spinpdr::eval
-    mrpt::system)
+    mrpt::system
+    Threads::Threads)

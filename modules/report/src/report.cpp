@@ -1,9 +1,13 @@
 #include "spinpdr/report/report.h"
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <sstream>
+#include <thread>
 
 #include <Eigen/Eigenvalues>
 
@@ -85,23 +89,31 @@ class RunFigures {
   void render_all();
 
  private:
+  /// What one figure task makes: its figures and its notes, merged into run_ in task order.
+  struct Made {
+    std::vector<detail::FigureFile> figures;
+    std::vector<std::string> notes;
+  };
   std::string path(const std::string& file) const { return (fs::path(dir_) / file).string(); }
   bool exists(const std::string& file) const { return fs::exists(path(file)); }
-  void add(const std::string& file, const std::string& caption, const render::Image& image);
+  void add(Made& made, const std::string& file, const std::string& caption,
+           const render::Image& image) const;
   /// Runs one figure; a missing or malformed input becomes a note, not a failed report.
   template <typename F>
-  void guarded(const char* what, F&& f) {
+  static void guarded(std::vector<std::string>& notes, const char* what, F&& f) {
     try {
       f();
     } catch (const std::exception& e) {
-      run_.notes.push_back(std::string(what) + ": " + e.what());
+      notes.push_back(std::string(what) + ": " + e.what());
     }
   }
-  void map_figure();
-  void heading_figure();
-  void steps_figure();
-  void spin_figure();
-  void particle_figures();
+  // Each reads the run's files and the members below, and changes nothing but `made`: the
+  // figures are drawn at the same time.
+  void map_figure(Made& made) const;
+  void heading_figure(Made& made) const;
+  void steps_figure(Made& made) const;
+  void spin_figure(Made& made) const;
+  void particle_figures(Made& made) const;
 
   RunEntry& run_;
   std::string out_, dir_;
@@ -111,8 +123,8 @@ class RunFigures {
   double t0_s_ = 0.0, walk_start_s_ = 0.0;
 };
 
-void RunFigures::add(const std::string& file, const std::string& caption,
-                     const render::Image& image) {
+void RunFigures::add(Made& made, const std::string& file, const std::string& caption,
+                     const render::Image& image) const {
   detail::FigureFile f;
   f.file = (fs::path(run_.dir) / file).generic_string();
   f.caption = caption;
@@ -121,7 +133,32 @@ void RunFigures::add(const std::string& file, const std::string& caption,
   f.width_px = image.width_px;
   f.height_px = image.height_px;
   io::write_file_atomically(path(file), f.png);
-  run_.figures.push_back(std::move(f));
+  made.figures.push_back(std::move(f));
+}
+
+// Runs every task, up to one a core at a time; what each makes goes to its own slot, so the
+// result does not depend on which thread ran what, or when.
+template <typename Task, typename Slot>
+void run_tasks(const std::vector<Task>& tasks, std::vector<Slot>& slots) {
+  std::atomic<std::size_t> next{0};
+  std::vector<std::exception_ptr> errors(tasks.size());
+  const auto work = [&] {
+    for (std::size_t i; (i = next++) < tasks.size();) {
+      try {
+        tasks[i](slots[i]);
+      } catch (...) {
+        errors[i] = std::current_exception();
+      }
+    }
+  };
+  const std::size_t threads =
+      std::min<std::size_t>(tasks.size(), std::max(1u, std::thread::hardware_concurrency()));
+  std::vector<std::thread> pool;
+  for (std::size_t k = 1; k < threads; ++k) pool.emplace_back(work);
+  work();
+  for (auto& t : pool) t.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
 }
 
 void RunFigures::render_all() {
@@ -132,20 +169,35 @@ void RunFigures::render_all() {
   algorithms_ = detail::algorithms_of(m);
   const std::string map_path = string_or(m, "map", "");
   if (!map_path.empty() && options_.map_loader) {
-    guarded("map", [&] {
+    guarded(run_.notes, "map", [&] {
       map_ = options_.map_loader(map_path);
       if (!map_) run_.notes.push_back(map_path + ": the map could not be loaded");
     });
   }
-  const auto& r = options_.render;
-  if (r.enabled("map")) guarded("map figure", [&] { map_figure(); });
-  if (r.enabled("heading")) guarded("heading figure", [&] { heading_figure(); });
-  if (r.enabled("steps")) guarded("step figure", [&] { steps_figure(); });
-  if (r.enabled("spin")) guarded("spin figure", [&] { spin_figure(); });
-  if (r.enabled("particles")) guarded("particle figure", [&] { particle_figures(); });
+  // In the order of the report; the map, the largest, starts first.
+  using Task = std::function<void(Made&)>;
+  std::vector<Task> tasks;
+  const auto figure = [&](const char* name, const char* what,
+                          void (RunFigures::*draw)(Made&) const) {
+    if (options_.render.enabled(name))
+      tasks.push_back([this, what, draw](Made& made) {
+        guarded(made.notes, what, [&] { (this->*draw)(made); });
+      });
+  };
+  figure("map", "map figure", &RunFigures::map_figure);
+  figure("heading", "heading figure", &RunFigures::heading_figure);
+  figure("steps", "step figure", &RunFigures::steps_figure);
+  figure("spin", "spin figure", &RunFigures::spin_figure);
+  figure("particles", "particle figure", &RunFigures::particle_figures);
+  std::vector<Made> made(tasks.size());
+  run_tasks(tasks, made);
+  for (auto& one : made) {
+    for (auto& f : one.figures) run_.figures.push_back(std::move(f));
+    for (auto& n : one.notes) run_.notes.push_back(std::move(n));
+  }
 }
 
-void RunFigures::map_figure() {
+void RunFigures::map_figure(Made& made) const {
   render::MapFigure f;
   f.title = run_.name + ": tracks";
   f.map = map_ ? &*map_ : nullptr;
@@ -166,14 +218,14 @@ void RunFigures::map_figure() {
   }
   const std::string waypoints = string_or(run_.metrics, "waypoints", "");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
-  add("fig_map.png",
+  add(made, "fig_map.png",
       "Tracks of every algorithm" + std::string(truth.empty() ? "" : ", ground truth in black") +
           (f.waypoints.empty() ? "" : ", waypoints with each track's error") + " (" +
           (f.map ? "on the map" : "metric grid") + ")",
       render::render_map(f, options_.render));
 }
 
-void RunFigures::heading_figure() {
+void RunFigures::heading_figure(Made& made) const {
   render::HeadingFigure f;
   f.title = run_.name + ": heading";
   f.t0_s = t0_s_;
@@ -182,11 +234,11 @@ void RunFigures::heading_figure() {
     auto c = detail::read_columns_thinned(path("heading_" + a.name + ".txt"), 2, kFigureRows);
     f.headings_rad.push_back({a.name, std::move(c[0]), std::move(c[1])});
   }
-  add("fig_heading.png", "Heading against time of every algorithm (the paper's Fig. 10)",
+  add(made, "fig_heading.png", "Heading against time of every algorithm (the paper's Fig. 10)",
       render::render_heading(f, options_.render));
 }
 
-void RunFigures::steps_figure() {
+void RunFigures::steps_figure(Made& made) const {
   render::StepSignalFigure f;
   f.title = run_.name + ": step detection";
   auto s = detail::read_columns(path("step_signal.txt"), 3);
@@ -202,7 +254,7 @@ void RunFigures::steps_figure() {
     f.from_s = walk_start_s_;
     f.to_s = walk_start_s_ + window;
   }
-  add("fig_steps.png",
+  add(made, "fig_steps.png",
       "Low-passed |a| with the detected steps and the threshold (the paper's Fig. 8)" +
           std::string(window > 0.0 ? ", the first " + std::to_string(static_cast<int>(window)) +
                                          " s of walking"
@@ -217,7 +269,7 @@ Eigen::Matrix2d matrix_of(const Json& j) {
   return m;
 }
 
-void RunFigures::spin_figure() {
+void RunFigures::spin_figure(Made& made) const {
   const Json& cal = run_.metrics.at("calibration");
   if (!exists("spin_field.txt")) throw io::IoError(path("spin_field.txt"), "not found");
   render::SpinFieldFigure f;
@@ -230,10 +282,10 @@ void RunFigures::spin_figure() {
     f.A_per_uT2 = matrix_of(cal["A"]);
     f.radius_uT = cal.at("radius").get<double>();
     const Json* soft = nullptr;
-    if (run_.metrics.contains("diagnostics") &&
-        run_.metrics["diagnostics"].contains("spin_soft_iron") &&
-        run_.metrics["diagnostics"]["spin_soft_iron"].is_array())
-      soft = &run_.metrics["diagnostics"]["spin_soft_iron"];
+    const Json& m = run_.metrics;  // const: the other figures read it at the same time
+    if (m.contains("diagnostics") && m["diagnostics"].contains("spin_soft_iron") &&
+        m["diagnostics"]["spin_soft_iron"].is_array())
+      soft = &m["diagnostics"]["spin_soft_iron"];
     // soft_iron = radius A^(1/2) (magcal's EllipseFit) where an older run did not record it.
     f.soft_iron =
         soft ? matrix_of(*soft)
@@ -242,7 +294,7 @@ void RunFigures::spin_figure() {
                    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d>(f.A_per_uT2).operatorSqrt());
   }
   if (f.raw_uT.empty() && !f.fitted) return;  // no spin in this recording: nothing to show
-  add("fig_spin.png",
+  add(made, "fig_spin.png",
       f.fitted ? "Horizontal field of the spin before calibration with the fitted ellipse, and "
                  "after with the calibrated circle (the paper's Fig. 9)"
                : "Horizontal field of the spin (the ellipse fit failed: " +
@@ -250,7 +302,7 @@ void RunFigures::spin_figure() {
       render::render_spin_field(f, options_.render));
 }
 
-void RunFigures::particle_figures() {
+void RunFigures::particle_figures(Made& made) const {
   std::vector<std::string> files;
   for (const auto& e : fs::directory_iterator(dir_)) {
     const std::string n = e.path().filename().string();
@@ -259,7 +311,7 @@ void RunFigures::particle_figures() {
   std::sort(files.begin(), files.end());
   for (const auto& file : files) {
     const std::string algo = file.substr(10, file.size() - 14);
-    guarded(file.c_str(), [&] {
+    guarded(made.notes, file.c_str(), [&] {
       render::ParticleFigure f;
       f.title = run_.name + ": particle filter on " + algo;
       f.t0_s = t0_s_;
@@ -270,7 +322,7 @@ void RunFigures::particle_figures() {
       for (const char* suffix : {"_pf.txt", ".txt"})
         if (f.track.empty() && exists("track_" + algo + suffix))
           f.track = io::read_track(path("track_" + algo + suffix));
-      add("fig_particles_" + algo + ".png",
+      add(made, "fig_particles_" + algo + ".png",
           "Particle clouds of the particle filter on " + algo + " at " +
               std::to_string(f.snapshots.size()) + " moments",
           render::render_particles(f, options_.render));
