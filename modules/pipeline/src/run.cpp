@@ -114,12 +114,13 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   if (!cfg.input.source.empty()) import_source(cfg, outcome.out_dir, outcome.warnings);
 
   const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  // The second pass reads on a thread of its own (decoding the rawlog was a quarter of a
+  // run), from now on, while the first pass reads the start again; the writer sees the same
+  // samples in the same order as from a plain loop.
+  SampleFeed feed(cfg.input.rawlog, cfg.input.sensor_label, r);
   const FirstPass fp = first_pass(cfg, r);
 
   RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
-  // The second pass reads on a thread of its own (decoding the rawlog was a quarter of a
-  // run); the writer sees the same samples in the same order as from a plain loop.
-  SampleFeed feed(cfg.input.rawlog, cfg.input.sensor_label, r);
   for (std::vector<pdr::BodySample> batch; feed.next_batch(batch);)
     for (const auto& b : batch) writer.add(b);
   for (const auto& w : feed.warnings()) outcome.warnings.push_back(w);

@@ -1,18 +1,35 @@
 #include "spinpdr/pipeline/truth_stream.h"
 
 #include <cmath>
+#include <memory>
 #include <stdexcept>
 
 #include "spinpdr/eval/metrics.h"
 
 namespace spinpdr::pipeline {
 
+namespace {
+
+// The poses of an opened track file, one after another (a shared_ptr: std::function copies).
+std::function<void(const Prefetch<io::TimedPose>::Emit&)> poses_of(
+    std::shared_ptr<io::TrackReader> reader) {
+  return [reader](const Prefetch<io::TimedPose>::Emit& emit) {
+    for (io::TimedPose p; reader->next(p);)
+      if (!emit(std::move(p))) return;
+  };
+}
+
+}  // namespace
+
+// The file is opened here, so that a missing one throws from the constructor as before.
 TruthStream::TruthStream(const std::string& path, double walk_start_s, double history_s)
-    : reader_(path), walk_start_s_(walk_start_s), history_s_(history_s) {}
+    : walk_start_s_(walk_start_s),
+      history_s_(history_s),
+      poses_(poses_of(std::make_shared<io::TrackReader>(path)), 256) {}
 
 bool TruthStream::read_one() {
   io::TimedPose p;
-  if (state_.at_end || !reader_.next(p)) {
+  if (state_.at_end || !poses_.next(p)) {
     state_.at_end = true;
     return false;
   }

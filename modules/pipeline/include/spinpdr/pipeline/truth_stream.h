@@ -6,6 +6,7 @@
 #include <string>
 
 #include "spinpdr/io/text_files.h"
+#include "spinpdr/pipeline/prefetch.h"
 
 namespace spinpdr::pipeline {
 
@@ -33,9 +34,10 @@ class TruthStream {
     std::optional<io::TimedPose> last_read;
     double walking_length_m = 0.0;
   };
-  io::TrackReader reader_;
   double walk_start_s_, history_s_;
   State state_;
+  /// The file's poses, parsed on a thread of its own (a tenth of a run with a 100 Hz truth).
+  Prefetch<io::TimedPose> poses_;
 };
 
 }  // namespace spinpdr::pipeline
