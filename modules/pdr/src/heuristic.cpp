@@ -38,6 +38,7 @@ void HeuristicHeading::reset() {
 void HeuristicHeading::update(const BodySample& s) {
   State& st = state_;
   st.gyro.update(s);
+  st.gyro_heading_rad = st.gyro.heading_rad();
   if (st.have_t) st.correction_rad += st.drift_rate_radps * (s.t_s - st.last_t_s);
   st.last_t_s = s.t_s;
   if (!st.have_t) st.block_start_s = s.t_s;
@@ -67,13 +68,14 @@ void HeuristicHeading::end_block(double t_s) {
 }
 
 std::optional<double> HeuristicHeading::heading_rad() const {
-  const auto g = state_.gyro.heading_rad();
+  const auto& g = state_.gyro_heading_rad;
   if (!g) return std::nullopt;
   return wrap_pi(*g - state_.correction_rad);
 }
 
 void HeuristicHeading::align_heading(double psi_rad) {
   state_.gyro.align_heading(psi_rad + state_.correction_rad);
+  state_.gyro_heading_rad = state_.gyro.heading_rad();
   state_.previous_block_rad.reset();
   state_.block.clear();
 }

@@ -38,6 +38,8 @@ class HeuristicHeading : public HeadingEstimator {
   void end_block(double t_s);
   struct State {
     RotationVectorHeading gyro;
+    /// gyro.heading_rad() as of its last change: asked for twice a sample otherwise.
+    std::optional<double> gyro_heading_rad;
     double correction_rad = 0.0;    ///< subtracted from the gyro heading
     double drift_rate_radps = 0.0;  ///< added to the correction every second
     double last_t_s = 0.0;
