@@ -25,7 +25,7 @@ std::function<void(const Prefetch<io::TimedPose>::Emit&)> poses_of(
 TruthStream::TruthStream(const std::string& path, double walk_start_s, double history_s)
     : walk_start_s_(walk_start_s),
       history_s_(history_s),
-      poses_(poses_of(std::make_shared<io::TrackReader>(path)), 256) {}
+      poses_(poses_of(std::make_shared<io::TrackReader>(path))) {}
 
 bool TruthStream::read_one() {
   io::TimedPose p;
