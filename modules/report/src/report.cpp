@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <atomic>
+#include <deque>
 #include <exception>
 #include <filesystem>
 #include <fstream>
@@ -209,12 +210,13 @@ void RunFigures::map_figure(Made& made) const {
   if (!truth.empty()) {
     // The tracks start with the walk; so does the truth drawn beside them. At most 10 poses
     // a second: a 100 Hz truth of a long walk is not read into memory whole for a drawing.
+    // Gathered in a deque, copied once: a growing vector was a tenth of this figure's time.
     io::TrackReader reader(truth);
-    io::Track walking;
+    std::deque<io::TimedPose> walking;
     for (io::TimedPose p; reader.next(p);)
       if (p.t_s >= walk_start_s_ && (walking.empty() || p.t_s >= walking.back().t_s + 0.1))
         walking.push_back(p);
-    f.ground_truth = std::move(walking);
+    f.ground_truth = io::Track(walking.begin(), walking.end());
   }
   const std::string waypoints = string_or(run_.metrics, "waypoints", "");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
