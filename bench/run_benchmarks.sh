@@ -5,7 +5,8 @@
 #   - IMU samples/s of each heading algorithm's update() (bench_heading, Google Benchmark);
 #   - `spinpdr run` with all eight algorithms on the simulated 1-hour rawlog
 #     (config_ini/scenarios/long_1h.ini) against a bare MRPT deserialisation loop over the same
-#     file (bare_read_loop), median of N rounds taken in turns (default 3);
+#     file (bare_read_loop), median of N rounds taken in turns (default 3); the loop both by
+#     its own clock and as a whole process, timed as the run is (/usr/bin/time);
 #   - peak RSS of `spinpdr run` on the 1-hour and on a 10-hour rawlog (the same scenario with
 #     160 laps, generated into a temporary folder and deleted afterwards), each without the
 #     simulator's ground-truth track beside it (the rawlog streamed alone), and the 1-hour one
@@ -51,15 +52,22 @@ log "simulating the 1-hour walk"
 run_ini long_1h "$TMP/long_1h.rawlog"
 samples_1h=""
 : >"$TMP/bare.txt"
+: >"$TMP/bare_process.txt"
 : >"$TMP/run.txt"
 for ((r = 1; r <= ROUNDS; ++r)); do
   log "round $r of $ROUNDS: bare MRPT loop, spinpdr run"
-  read -r n s < <("$BIN/bare_read_loop" "$TMP/long_1h.rawlog")
+  # The loop's own clock (after its process has loaded MRPT), and the whole process timed as
+  # the run is: the run's figure includes loading its shared libraries, the loop's does not.
+  /usr/bin/time -f '%e' -o "$TMP/bare_time.txt" "$BIN/bare_read_loop" "$TMP/long_1h.rawlog" \
+    >"$TMP/bare_out.txt"
+  read -r n s <"$TMP/bare_out.txt"
   samples_1h="$n"
   echo "$s" >>"$TMP/bare.txt"
+  cat "$TMP/bare_time.txt" >>"$TMP/bare_process.txt"
   timed_run long_1h >>"$TMP/run.txt"
 done
 bare_s="$(median <"$TMP/bare.txt")"
+bare_process_s="$(median <"$TMP/bare_process.txt")"
 run_s="$(awk '{print $1}' "$TMP/run.txt" | median)"
 rss_1h_gt_kB="$(awk '{print $2}' "$TMP/run.txt" | sort -g | tail -1)"
 mb_1h="$(du -m "$TMP/long_1h.rawlog" | cut -f1)"
@@ -90,10 +98,13 @@ echo "|---|---:|---|"
 awk -F, '{gsub(/"/, "", $1); sub(/^heading\//, "", $1);
   printf "| %s heading update() | %.0f samples/s (%.0f ns/sample) | |\n", $1, $7, $4}' \
   "$TMP/heading.csv"
-awk -v b="$bare_s" -v r="$run_s" -v n="$samples_1h" -v mb="$mb_1h" -v k="$ROUNDS" 'BEGIN {
-  printf "| bare MRPT read loop, 1-hour rawlog (%d IMU objects, %d MB) | %.2f s | |\n", n, mb, b
-  printf "| `spinpdr run`, all 8 algorithms, same file | %.2f s | |\n", r
-  printf "| run / bare loop (median of %d rounds) | %.2f | <= 1.5 |\n", k, r / b }'
+awk -v b="$bare_s" -v p="$bare_process_s" -v r="$run_s" -v n="$samples_1h" -v mb="$mb_1h" \
+  -v k="$ROUNDS" 'BEGIN {
+  printf "| bare MRPT read loop, 1-hour rawlog (%d IMU objects, %d MB): the loop | %.2f s | |\n", n, mb, b
+  printf "| the same loop as a whole process (loading MRPT included) | %.2f s | |\n", p
+  printf "| `spinpdr run`, all 8 algorithms, same file, whole process | %.2f s | |\n", r
+  printf "| run / the loop (median of %d rounds) | %.2f | <= 1.5 |\n", k, r / b
+  printf "| run / the loop'"'"'s process, both timed alike (median of %d rounds) | %.2f | <= 1.5 |\n", k, r / p }'
 awk -v a="$rss_1h_kB" -v g="$rss_1h_gt_kB" 'BEGIN {
   printf "| peak RSS, 1-hour rawlog | %.1f MB | <= 150 MB |\n", a / 1024
   printf "| peak RSS, 1-hour rawlog with its ground-truth track | %.1f MB | |\n", g / 1024 }'
