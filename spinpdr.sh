@@ -118,8 +118,8 @@ run_fuzzers() {
     # -malloc_limit_mb: a single allocation above 256 MB is a finding (a damaged length field
     # that reached an allocation); -rss_limit_mb: the whole process stays under 1 GB. A fixed
     # -seed: from the committed seeds alone (a fresh build-fuzz/, as in CI) every run tries the
-    # same inputs in the same order, as
-    # far as its SECONDS reach, so that CI does not pass or fail by the draw.
+    # same inputs in the same order, as far as its SECONDS reach, so that CI does not pass or
+    # fail by the draw.
     if ! ASAN_OPTIONS="halt_on_error=1:detect_leaks=1" UBSAN_OPTIONS="halt_on_error=1:print_stacktrace=1" \
       "$dir/bin/fuzz_$target" -seed=1 -max_total_time="$seconds" -timeout=10 -rss_limit_mb=1024 \
       -malloc_limit_mb=256 -print_final_stats=1 -artifact_prefix="$dir/artifacts/$target-" \
