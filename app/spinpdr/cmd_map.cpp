@@ -16,30 +16,21 @@ struct MapArgs {
   bool resolution_given = false;
 };
 
-bool is_simplemap(const std::string& path) {
-  for (const std::string tail : {".simplemap", ".simplemap.gz"})
-    if (path.size() >= tail.size() &&
-        path.compare(path.size() - tail.size(), tail.size(), tail) == 0)
-      return true;
-  return false;
-}
-
 int map_command(const MapArgs& args) {
   try {
-    if (args.resolution_given && !is_simplemap(args.source)) {
+    if (args.resolution_given && !mapmatch::is_simplemap(args.source)) {
       std::cerr << "spinpdr map: error: --resolution applies to simplemaps only; " << args.source
                 << " keeps its own cells\n";
       return 2;
     }
-    const auto grid = is_simplemap(args.source)
+    const auto grid = mapmatch::is_simplemap(args.source)
                           ? mapmatch::build_grid_from_simplemap(args.source, args.resolution_m)
                           : mapmatch::load_map(args.source);
     mapmatch::save_map_yaml(grid, args.out, args.source);
-    const auto bitmap = mapmatch::make_bitmap(grid, 0.5);
     std::cout << args.out << ": " << grid.getSizeX() << " x " << grid.getSizeY() << " cells of "
               << grid.getResolution() << " m, x " << grid.getXMin() << " .. " << grid.getXMax()
               << " m, y " << grid.getYMin() << " .. " << grid.getYMax() << " m, "
-              << bitmap.free_cells() << " free\n";
+              << mapmatch::count_free_cells(grid, 0.5) << " free\n";
     return 0;
   } catch (const std::exception& e) {
     std::cerr << "spinpdr map: error: " << e.what() << "\n";

@@ -154,5 +154,15 @@ TEST(MakeBitmap, FreeIsAboveTheThresholdAndUnknownIsBlocked) {
   EXPECT_FALSE(m.blocked_at(g.idx2x(1), g.idx2y(2)));
 }
 
+TEST(CountFreeCells, AgreesWithTheBitmapAtEveryThreshold) {
+  mrpt::maps::COccupancyGridMap2D g(0.0f, 2.0f, 0.0f, 1.0f, 0.25f);  // 8 x 4, all unknown
+  for (unsigned c = 0; c < 8; ++c) g.setCell(c, c % 4, static_cast<float>(c) / 7.0f);
+  for (const double threshold : {0.0, 0.3, 0.5, 0.9, 1.0}) {
+    SCOPED_TRACE(threshold);
+    EXPECT_EQ(count_free_cells(g, threshold), make_bitmap(g, threshold).free_cells());
+  }
+  EXPECT_EQ(count_free_cells(g, 0.5), 4u);  // 4/7 .. 7/7; unknown (0.5) is not above 0.5
+}
+
 }  // namespace
 }  // namespace spinpdr::mapmatch

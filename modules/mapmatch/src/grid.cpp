@@ -17,6 +17,14 @@ std::size_t OccupancyBitmap::free_cells() const {
   return n;
 }
 
+namespace {
+
+bool cell_free(const mrpt::maps::COccupancyGridMap2D& grid, int cx, int cy, double free_threshold) {
+  return grid.getCell(static_cast<unsigned>(cx), static_cast<unsigned>(cy)) > free_threshold;
+}
+
+}  // namespace
+
 OccupancyBitmap make_bitmap(const mrpt::maps::COccupancyGridMap2D& grid, double free_threshold) {
   OccupancyBitmap m;
   m.width = static_cast<int>(grid.getSizeX());
@@ -28,10 +36,16 @@ OccupancyBitmap make_bitmap(const mrpt::maps::COccupancyGridMap2D& grid, double 
   for (int cy = 0; cy < m.height; ++cy)
     for (int cx = 0; cx < m.width; ++cx)
       m.blocked[static_cast<std::size_t>(cy) * static_cast<std::size_t>(m.width) +
-                static_cast<std::size_t>(cx)] =
-          grid.getCell(static_cast<unsigned>(cx), static_cast<unsigned>(cy)) > free_threshold ? 0
-                                                                                              : 1;
+                static_cast<std::size_t>(cx)] = cell_free(grid, cx, cy, free_threshold) ? 0 : 1;
   return m;
+}
+
+std::size_t count_free_cells(const mrpt::maps::COccupancyGridMap2D& grid, double free_threshold) {
+  std::size_t n = 0;
+  const int width = static_cast<int>(grid.getSizeX()), height = static_cast<int>(grid.getSizeY());
+  for (int cy = 0; cy < height; ++cy)
+    for (int cx = 0; cx < width; ++cx) n += cell_free(grid, cx, cy, free_threshold);
+  return n;
 }
 
 bool segment_blocked(const OccupancyBitmap& map, double x0_m, double y0_m, double x1_m,

@@ -56,11 +56,14 @@ mrpt::maps::COccupancyGridMap2D load_map(const std::string& path) {
   }
   if (ends_with(path, ".gridmap") || ends_with(path, ".gridmap.gz"))
     return detail::read_serialised<mrpt::maps::COccupancyGridMap2D>(path, "an MRPT occupancy grid");
-  if (ends_with(path, ".simplemap") || ends_with(path, ".simplemap.gz"))
-    return build_grid_from_simplemap(path, kSimplemapResolution_m);
+  if (is_simplemap(path)) return build_grid_from_simplemap(path, kSimplemapResolution_m);
   throw io::IoError(path,
                     "unknown map format (.gridmap, .gridmap.gz, .simplemap, .simplemap.gz, "
                     ".yaml or .ini)");
+}
+
+bool is_simplemap(const std::string& path) {
+  return ends_with(path, ".simplemap") || ends_with(path, ".simplemap.gz");
 }
 
 }  // namespace spinpdr::mapmatch

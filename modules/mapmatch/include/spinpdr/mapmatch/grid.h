@@ -30,6 +30,8 @@ struct OccupancyBitmap {
 /// A cell is free when MRPT's probability of free space is above `free_threshold` (0.5 makes
 /// unknown cells, which MRPT stores as 0.5, walls too).
 OccupancyBitmap make_bitmap(const mrpt::maps::COccupancyGridMap2D& grid, double free_threshold);
+/// make_bitmap(grid, free_threshold).free_cells() without building the bitmap.
+std::size_t count_free_cells(const mrpt::maps::COccupancyGridMap2D& grid, double free_threshold);
 
 /// True when the segment from (x0, y0) to (x1, y1) touches a blocked cell, the cells of both
 /// end points included. Exact grid traversal (Amanatides & Woo 1987): every cell the segment

@@ -16,6 +16,9 @@ namespace spinpdr::mapmatch {
 /// Throws io::IoError naming the file (config::ConfigError for a bad `.ini` key).
 mrpt::maps::COccupancyGridMap2D load_map(const std::string& path);
 
+/// True for the names load_map builds from a CSimpleMap (`.simplemap`, `.simplemap.gz`).
+bool is_simplemap(const std::string& path);
+
 /// MRPT's default grid cell for maps built from a simplemap: 5 cm, finer than a door frame.
 inline constexpr double kSimplemapResolution_m = 0.05;
 
