@@ -180,5 +180,13 @@ TEST(Metrics, PlaceTrackMovesTheStartAndTurnsAboutIt) {
   EXPECT_TRUE(place_track({}, 1.0, 2.0, 0.3).empty());
 }
 
+TEST(Metrics, IsMapFilteredKnowsTheParticleFiltersTrackNames) {
+  EXPECT_TRUE(is_map_filtered("spincal_pf"));
+  EXPECT_TRUE(is_map_filtered("fused_pf_smooth"));
+  EXPECT_FALSE(is_map_filtered("spincal"));
+  EXPECT_FALSE(is_map_filtered("_pf"));  // a suffix with no algorithm before it
+  EXPECT_FALSE(is_map_filtered("spincal_pf_smoothed"));
+}
+
 }  // namespace
 }  // namespace spinpdr::eval

@@ -19,6 +19,14 @@ io::Track place_track(const io::Track& track, double x0_m, double y0_m, double o
   return out;
 }
 
+bool is_map_filtered(const std::string& algorithm) {
+  for (const std::string tail : {kMapMeanSuffix, kMapSmoothSuffix})
+    if (algorithm.size() > tail.size() &&
+        algorithm.compare(algorithm.size() - tail.size(), tail.size(), tail) == 0)
+      return true;
+  return false;
+}
+
 double path_length_m(const io::Track& track) {
   double d = 0.0;
   for (std::size_t i = 1; i < track.size(); ++i)

@@ -163,15 +163,17 @@ nlohmann::ordered_json run_particle_stage(
     const auto r = filter_track(config, map, *track, mag, out_dir + "/particles_" + name + ".txt");
     const std::string header =
         "spinpdr " + name + " particle filter on " + p.map + ", run " + config.name;
-    io::write_track(out_dir + "/track_" + name + "_pf.txt", r.mean, header + " (weighted mean)");
-    io::write_track(out_dir + "/track_" + name + "_pf_smooth.txt", r.smooth,
+    const std::string mean_name = name + eval::kMapMeanSuffix,
+                      smooth_name = name + eval::kMapSmoothSuffix;
+    io::write_track(out_dir + "/track_" + mean_name + ".txt", r.mean, header + " (weighted mean)");
+    io::write_track(out_dir + "/track_" + smooth_name + ".txt", r.smooth,
                     header + " (ancestry smoother)");
-    for (const auto& [suffix, t] :
-         {std::pair{"_pf", &r.mean}, std::pair{"_pf_smooth", &r.smooth}}) {
+    for (const auto& [key, t] :
+         {std::pair{mean_name, &r.mean}, std::pair{smooth_name, &r.smooth}}) {
       auto m = track_metrics(*t, ref);
       m["wall_crossings"] = mapmatch::count_wall_crossings(map, *t);
       m["reseeds"] = r.reseeds;
-      algorithms[name + suffix] = m;
+      algorithms[key] = m;
     }
     if (!start && !r.smooth.empty()) start = r.smooth.front().pose;
   }

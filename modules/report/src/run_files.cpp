@@ -129,13 +129,8 @@ std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics
 
 io::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
                          io::Track track) {
-  const auto ends_with = [&](const std::string& tail) {
-    return algorithm.size() > tail.size() &&
-           algorithm.compare(algorithm.size() - tail.size(), tail.size(), tail) == 0;
-  };
   const auto it = metrics.find("map_start");
-  if (it == metrics.end() || !it->is_object() || ends_with("_pf") || ends_with("_pf_smooth"))
-    return track;
+  if (it == metrics.end() || !it->is_object() || eval::is_map_filtered(algorithm)) return track;
   return eval::place_track(track, it->value("x_m", 0.0), it->value("y_m", 0.0),
                            it->value("heading_offset_deg", 0.0) * M_PI / 180.0);
 }

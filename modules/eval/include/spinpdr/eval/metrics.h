@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "spinpdr/io/text_files.h"
@@ -14,6 +15,13 @@ namespace spinpdr::eval {
 /// by offset_rad (a PDR track begins at its own origin; walls and floor plans need it where
 /// the walk began).
 io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad);
+
+/// The particle filter's tracks of an algorithm `a` are named `a` + kMapMeanSuffix (weighted
+/// mean) and `a` + kMapSmoothSuffix (ancestry smoother); they are in the map frame already.
+inline constexpr const char* kMapMeanSuffix = "_pf";
+inline constexpr const char* kMapSmoothSuffix = "_pf_smooth";
+/// True for such a name (`spincal_pf`, `spincal_pf_smooth`), false for `_pf` alone.
+bool is_map_filtered(const std::string& algorithm);
 
 /// Sum of the distances between consecutive poses [m].
 double path_length_m(const io::Track& track);
