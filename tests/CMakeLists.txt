@@ -41,7 +41,8 @@ add_executable(test_pdr
   pdr/test_mounting.cpp
   pdr/test_step_detector.cpp
   pdr/test_spincal3d.cpp
-  pdr/test_fused.cpp)
+  pdr/test_fused.cpp
+  pdr/test_turn_check.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_pdr)
 gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)

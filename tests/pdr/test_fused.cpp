@@ -107,12 +107,14 @@ TEST(FusedHeading, GateRejectsAnAnomalyAndTheGyroCarriesTheHeading) {
   EXPECT_EQ(rejected_inside, inside);  // every anomalous sample gated off
   // ... and the diagnostics count them: the anomaly holds 1000 of the 4001 samples.
   const auto d = fused.diagnostics();
-  ASSERT_EQ(d.size(), 5u);
+  ASSERT_EQ(d.size(), 6u);
   EXPECT_EQ(d[0].first, "mag_samples");
   EXPECT_EQ(d[0].second, 4001.0);
   EXPECT_EQ(d[1].first, "mag_undisturbed_pct");
   EXPECT_NEAR(d[1].second, 100.0 * 3001.0 / 4001.0, 1e-9);
-  EXPECT_LE(d[2].second, d[1].second);     // used <= undisturbed
+  EXPECT_EQ(d[2].first, "mag_turn_ok_pct");
+  EXPECT_EQ(d[3].first, "mag_used_pct");
+  EXPECT_LE(d[3].second, d[1].second);     // used <= undisturbed
   EXPECT_GT(worst_magnetic, 30.0 * kDeg);  // the magnetometer alone follows the anomaly
   // The gyro is exact here (rectangle rule on a constant rate): only the filter's small
   // corrections before the anomaly remain.

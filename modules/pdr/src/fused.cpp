@@ -18,6 +18,10 @@ FusedParams FusedParams::load(const config::Ini& ini) {
   s.get("rate_noise_pct", p.rate_noise_pct, 0.0, 100.0);
   s.get("innovation_gate_sigma", p.innovation_gate_sigma, 0.0, 100.0);
   s.get("reacquire_s", p.reacquire_s, 0.0, 3600.0);
+  s.get("turn_window_s", p.turn_window_s, 0.0, 60.0);
+  s.get("max_turn_mismatch_deg", p.max_turn_mismatch_deg, 0.0, 180.0);
+  s.get("turn_smoothing_s", p.turn_smoothing_s, 0.0, 60.0);
+  s.get("turn_holdoff_s", p.turn_holdoff_s, 0.0, 60.0);
   s.get("still_window_s", p.still_window_s, 0.05, 60.0);
   s.get("still_acc_std_mps2", p.still_acc_std_mps2, 0.0, 10.0);
   s.get("still_gyr_std_dps", p.still_gyr_std_dps, 0.0, 100.0);
@@ -33,19 +37,6 @@ bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref
   const bool norm_ok = std::abs(norm_uT / ref.norm_uT - 1.0) * 100.0 <= p.max_norm_deviation_pct;
   const bool dip_ok = std::abs(dip_rad - ref.dip_rad) <= p.max_dip_deviation_deg * kDegToRad;
   return norm_ok && dip_ok;
-}
-
-void SlidingExtremes::push(double value) {
-  while (!max_.empty() && max_.back().second <= value) max_.pop_back();
-  while (!min_.empty() && min_.back().second >= value) min_.pop_back();
-  max_.emplace_back(pushed_, value);
-  min_.emplace_back(pushed_, value);
-  ++pushed_;
-}
-
-void SlidingExtremes::drop_before(std::uint64_t first) {
-  while (!max_.empty() && max_.front().first < first) max_.pop_front();
-  while (!min_.empty() && min_.front().first < first) min_.pop_front();
 }
 
 StillnessDetector::StillnessDetector(double window_s, double acc_std_mps2, double gyr_std_radps,
@@ -111,10 +102,16 @@ void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, doub
   s.variance_rad2 += q * dt_s;
 }
 
+bool within_gate(const HeadingFilterState& s, double measured_rad, double r, double gate_sigma) {
+  const double innovation = wrap_pi(measured_rad - s.psi_rad);
+  return gate_sigma <= 0.0 ||
+         innovation * innovation <= gate_sigma * gate_sigma * (s.variance_rad2 + r);
+}
+
 bool correct_heading(HeadingFilterState& s, double measured_rad, double r, double gate_sigma) {
+  if (!within_gate(s, measured_rad, r, gate_sigma)) return false;
   const double innovation = wrap_pi(measured_rad - s.psi_rad);
   const double total = s.variance_rad2 + r;
-  if (gate_sigma > 0.0 && innovation * innovation > gate_sigma * gate_sigma * total) return false;
   const double gain = s.variance_rad2 / total;
   s.psi_rad = wrap_pi(s.psi_rad + gain * innovation);
   s.variance_rad2 *= 1.0 - gain;
@@ -134,7 +131,8 @@ FusedHeading::State FusedHeading::initial_state() const {
   return State(GravityFilter(params_.gravity_tau_s),
                StillnessDetector(params_.still_window_s, params_.still_acc_std_mps2,
                                  params_.still_gyr_std_dps * kDegToRad,
-                                 params_.still_max_rate_dps * kDegToRad));
+                                 params_.still_max_rate_dps * kDegToRad),
+               TurnConsistency(params_.turn_window_s, params_.turn_smoothing_s));
 }
 
 void FusedHeading::reset() {
@@ -156,12 +154,15 @@ void FusedHeading::update(const BodySample& s) {
       st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (s.gyr_radps - st.bias_radps);
       st.still_s += dt;
     }
-    if (st.filter && up) {
+    if (up) {
       const Eigen::Vector3d w = s.gyr_radps - st.bias_radps;
       const double rate = still ? 0.0 : w.dot(*up);
-      const double sigma_rw = params_.heading_noise_deg_per_sqrt_s * kDegToRad;
-      const double sigma_rate = params_.rate_noise_pct / 100.0 * w.norm();
-      predict_heading(*st.filter, rate, dt, sigma_rw * sigma_rw + sigma_rate * sigma_rate);
+      st.gyro_psi_rad += rate * dt;  // the turn gate's reference, filter or not
+      if (st.filter) {
+        const double sigma_rw = params_.heading_noise_deg_per_sqrt_s * kDegToRad;
+        const double sigma_rate = params_.rate_noise_pct / 100.0 * w.norm();
+        predict_heading(*st.filter, rate, dt, sigma_rw * sigma_rw + sigma_rate * sigma_rate);
+      }
     }
   }
   if (s.has_mag && up) correct(s, *up);
@@ -171,25 +172,46 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   State& st = state_;
   const Eigen::Vector3d h = calibration_.apply(s.mag_uT);
   const auto psi = calibrated_heading_rad(calibration_, h, up, declination_rad_);
-  const double dt = st.last_mag_t_s > 0.0 ? s.t_s - st.last_mag_t_s : 0.0;
-  st.last_mag_t_s = s.t_s;
   st.last_used = false;
   st.last_undisturbed = field_undisturbed(h.norm(), dip_angle_rad(h, up), reference_, params_);
   if (!psi) return;
   ++st.mag_samples;
   if (!st.filter) st.filter = HeadingFilterState{*psi, M_PI * M_PI};
-  if (!st.last_undisturbed) return;
-  ++st.mag_undisturbed;
+  st.mag_undisturbed += st.last_undisturbed;
+  if (params_.turn_window_s > 0.0 &&
+      st.turn.update(s.t_s, *psi, st.gyro_psi_rad) > params_.max_turn_mismatch_deg * kDegToRad)
+    st.last_mismatch_t_s = s.t_s;
+  else
+    ++st.mag_turn_ok;
+  st.pending.push_back({s.t_s, *psi, st.gyro_psi_rad, st.last_undisturbed});
+  while (!st.pending.empty() && st.pending.front().t_s <= s.t_s - params_.turn_holdoff_s) {
+    process(st.pending.front());
+    st.pending.pop_front();
+  }
+}
+
+void FusedHeading::process(const Pending& p) {
+  State& st = state_;
+  const double dt = st.last_processed_t_s > 0.0 ? p.t_s - st.last_processed_t_s : 0.0;
+  st.last_processed_t_s = p.t_s;
+  if (!p.undisturbed) return;
+  // No mismatch from turn_holdoff_s before this field to now, turn_holdoff_s after it.
+  const bool turn_ok = st.last_mismatch_t_s < p.t_s - params_.turn_holdoff_s;
+  // The field of then, turned on by what the gyro turned since: a heading of now.
+  const double psi = wrap_pi(p.psi_rad + (st.gyro_psi_rad - p.gyro_psi_rad));
   const double r = params_.mag_noise_deg * kDegToRad;
-  st.last_used = correct_heading(*st.filter, *psi, r * r, params_.innovation_gate_sigma);
-  if (st.last_used) {
+  const double gate = params_.innovation_gate_sigma;
+  if (turn_ok && correct_heading(*st.filter, psi, r * r, gate)) {
+    st.last_used = true;
     ++st.mag_used;
     st.rejected_s = 0.0;
     return;
   }
+  if (within_gate(*st.filter, psi, r * r, gate)) return;  // agrees, but its turn did not
+  // The filter and a steady field disagree: if it lasts, the gyro heading went wrong.
   st.rejected_s += dt;
-  if (st.rejected_s >= params_.reacquire_s) {
-    st.filter = HeadingFilterState{*psi, r * r};
+  if (turn_ok && st.rejected_s >= params_.reacquire_s) {
+    st.filter = HeadingFilterState{psi, r * r};
     st.rejected_s = 0.0;
     st.last_used = true;
     ++st.mag_used;
@@ -214,6 +236,7 @@ std::vector<std::pair<std::string, double>> FusedHeading::diagnostics() const {
   const double n = static_cast<double>(std::max<std::uint64_t>(st.mag_samples, 1));
   return {{"mag_samples", static_cast<double>(st.mag_samples)},
           {"mag_undisturbed_pct", 100.0 * static_cast<double>(st.mag_undisturbed) / n},
+          {"mag_turn_ok_pct", 100.0 * static_cast<double>(st.mag_turn_ok) / n},
           {"mag_used_pct", 100.0 * static_cast<double>(st.mag_used) / n},
           {"still_s", st.still_s},
           {"gyro_bias_dps", st.bias_radps.norm() / kDegToRad}};

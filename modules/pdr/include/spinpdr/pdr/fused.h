@@ -1,6 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -9,6 +10,7 @@
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/spincal3d.h"
+#include "spinpdr/pdr/turn_check.h"
 
 namespace spinpdr::pdr {
 
@@ -26,8 +28,9 @@ struct FusedParams {
   double heading_noise_deg_per_sqrt_s = 0.3;
   /// Further heading variance per rotation: gyro scale, axis and tilt errors make the
   /// integrated angle wrong by this share of the rotation rate [%] (variance rate
-  /// (pct/100 |w|)^2 [rad^2/s]).
-  double rate_noise_pct = 10.0;
+  /// (pct/100 |w|)^2 [rad^2/s]). |w| counts the sway of every step: at 10 % the filter
+  /// followed the magnetometer within half a second while walking, anomalies included.
+  double rate_noise_pct = 2.0;
   /// An accepted field also has to agree with the prediction: innovation within this many
   /// standard deviations (sqrt(P + R)) [-]. 0: no innovation gate.
   double innovation_gate_sigma = 3.0;
@@ -36,6 +39,16 @@ struct FusedParams {
   /// wrong (through a tumble, or while the field was disturbed) and the magnetometer is
   /// right again [s].
   double reacquire_s = 5.0;
+  /// The turn gate (TurnConsistency): the magnetic heading's turn is compared with the
+  /// gyro's over this window [s]; 0: no turn gate ...
+  double turn_window_s = 2.0;
+  /// ... and the field is disturbed where the two differ by more than this [deg] ...
+  double max_turn_mismatch_deg = 6.0;
+  double turn_smoothing_s = 0.25;  ///< ... after a low-pass of this time constant [s].
+  /// A field corrects the heading only if no mismatch was seen within this long before or
+  /// after it: anomalies turn the field gradually, and their flanks pass the window. So the
+  /// corrections come this late, carried forward by the gyro's turn since [s].
+  double turn_holdoff_s = 1.0;
   double still_window_s = 1.0;       ///< stillness is judged over this long [s] ...
   double still_acc_std_mps2 = 0.15;  ///< ... from the standard deviation of |a| [m/s^2]
   double still_gyr_std_dps = 3.0;    ///< ... and of every gyro axis [deg/s] ...
@@ -50,23 +63,6 @@ struct FusedParams {
 /// The gate: norm and dip within the allowed deviations of the reference.
 bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& reference,
                        const FusedParams& params);
-
-/// The largest and the smallest of a sliding window of values (monotonic queues: O(1)
-/// amortised a value). Values are numbered from 0 in the order pushed.
-class SlidingExtremes {
- public:
-  void push(double value);
-  /// Forgets the values numbered below `first`.
-  void drop_before(std::uint64_t first);
-  /// Of the values pushed and not dropped; the window must not be empty.
-  double max() const { return max_.front().second; }
-  double min() const { return min_.front().second; }
-  void clear() { *this = SlidingExtremes{}; }
-
- private:
-  std::uint64_t pushed_ = 0;
-  std::deque<std::pair<std::uint64_t, double>> max_, min_;  ///< (number, value)
-};
 
 /// Stillness from the spread of |a| and of each gyro axis over a sliding window.
 class StillnessDetector {
@@ -106,6 +102,9 @@ void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, doub
 /// Returns false (and leaves s alone) when the innovation exceeds gate_sigma standard
 /// deviations; gate_sigma 0 accepts every measurement.
 bool correct_heading(HeadingFilterState& s, double measured_rad, double r_rad2, double gate_sigma);
+/// Whether correct_heading would accept the measurement.
+bool within_gate(const HeadingFilterState& s, double measured_rad, double r_rad2,
+                 double gate_sigma);
 
 /// `fused`: see FusedParams. Before the first magnetic heading there is no estimate; the first
 /// one starts the filter with an unknown heading (variance pi^2), so that the first accepted
@@ -120,31 +119,46 @@ class FusedHeading : public HeadingEstimator {
 
   /// The gyro bias learnt while still, body frame [rad/s].
   const Eigen::Vector3d& gyro_bias_radps() const { return state_.bias_radps; }
-  /// Whether the last magnetometer sample passed the disturbance gate / corrected the heading.
+  /// Whether the last magnetometer sample passed the norm and dip gate / whether the last one
+  /// processed (turn_holdoff_s late) corrected the heading.
   bool last_field_undisturbed() const { return state_.last_undisturbed; }
   bool last_field_used() const { return state_.last_used; }
   double heading_std_rad() const;
-  /// mag_samples, mag_undisturbed_pct (passed the norm and dip gate), mag_used_pct (corrected
-  /// the heading), still_s (time spent learning the gyro bias) and the bias learnt [deg/s].
+  /// mag_samples, mag_undisturbed_pct (passed the norm and dip gate), mag_turn_ok_pct (passed
+  /// the turn gate), mag_used_pct (corrected the heading), still_s (time spent learning the gyro
+  /// bias) and the bias learnt [deg/s].
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
  private:
+  /// A magnetic heading waiting out turn_holdoff_s.
+  struct Pending {
+    double t_s;
+    double psi_rad;
+    double gyro_psi_rad;  ///< State::gyro_psi_rad at t_s
+    bool undisturbed;     ///< passed the norm and dip gate
+  };
   struct State {
-    State(GravityFilter g, StillnessDetector d) : gravity(g), stillness(std::move(d)) {}
+    State(GravityFilter g, StillnessDetector d, TurnConsistency c)
+        : gravity(g), stillness(std::move(d)), turn(std::move(c)) {}
     GravityFilter gravity;
     StillnessDetector stillness;
+    TurnConsistency turn;
     std::optional<HeadingFilterState> filter;
+    double gyro_psi_rad = 0.0;  ///< the gyro's heading change since the start, unwrapped
+    std::deque<Pending> pending;
+    double last_mismatch_t_s = -HUGE_VAL;  ///< the last field that failed the turn gate
     Eigen::Vector3d bias_radps = Eigen::Vector3d::Zero();
     bool have_t = false;
     double last_t_s = 0.0;
-    double last_mag_t_s = 0.0;
+    double last_processed_t_s = 0.0;
     double rejected_s = 0.0;  ///< undisturbed but innovation-rejected time since an acceptance
     bool last_undisturbed = false, last_used = false;
-    std::uint64_t mag_samples = 0, mag_undisturbed = 0, mag_used = 0;
+    std::uint64_t mag_samples = 0, mag_undisturbed = 0, mag_turn_ok = 0, mag_used = 0;
     double still_s = 0.0;
   };
   State initial_state() const;
   void correct(const BodySample& s, const Eigen::Vector3d& up);
+  void process(const Pending& p);
 
   FusedParams params_;
   FieldCalibration calibration_;
