@@ -208,7 +208,8 @@ void FusedHeading::process(const Pending& p) {
     return;
   }
   if (within_gate(*st.filter, psi, r * r, gate)) return;  // agrees, but its turn did not
-  // The filter and a steady field disagree: if it lasts, the gyro heading went wrong.
+  // The filter and a field of the right norm and dip disagree: if that lasts (and the field
+  // turns with the gyro when it ends), the gyro heading went wrong.
   st.rejected_s += dt;
   if (turn_ok && st.rejected_s >= params_.reacquire_s) {
     st.filter = HeadingFilterState{psi, r * r};
