@@ -262,16 +262,26 @@ TEST(FusedParams, LoadsAndRejects) {
   auto load = [](const std::string& body) {
     return FusedParams::load(config::Ini::parse(body, "t.ini", "."));
   };
+  const auto d = load("");
+  EXPECT_EQ(d.mag_noise_deg, 20.0);
+  EXPECT_EQ(d.turn_window_s, 2.0);
+  EXPECT_EQ(d.max_turn_mismatch_deg, 6.0);
+  EXPECT_EQ(d.turn_smoothing_s, 0.25);
+  EXPECT_EQ(d.turn_holdoff_s, 1.0);
   const auto p = load(
-      "[fused]\nmax_norm_deviation_pct = 15\nmax_dip_deviation_deg = 8\n"
-      "bias_tau_s = 4\n");
+      "[fused]\nmax_norm_deviation_pct = 15\nmax_dip_deviation_deg = 8\nbias_tau_s = 4\n"
+      "turn_window_s = 0\nmax_turn_mismatch_deg = 9\nturn_smoothing_s = 0.5\n"
+      "turn_holdoff_s = 2\n");
   EXPECT_EQ(p.max_norm_deviation_pct, 15.0);
   EXPECT_EQ(p.max_dip_deviation_deg, 8.0);
   EXPECT_EQ(p.bias_tau_s, 4.0);
-  EXPECT_EQ(load("").mag_noise_deg, 20.0);
-  EXPECT_THROW(load("[fused]\nmag_noise_deg = 0\n"), config::ConfigError);
-  EXPECT_THROW(load("[fused]\nmax_norm_deviation = 15\n"), config::ConfigError);
-  EXPECT_THROW(load("[fused]\nbias_tau_s = abc\n"), config::ConfigError);
+  EXPECT_EQ(p.turn_window_s, 0.0);
+  EXPECT_EQ(p.max_turn_mismatch_deg, 9.0);
+  EXPECT_EQ(p.turn_smoothing_s, 0.5);
+  EXPECT_EQ(p.turn_holdoff_s, 2.0);
+  for (const char* bad : {"mag_noise_deg = 0", "max_norm_deviation = 15", "bias_tau_s = abc",
+                          "turn_window_s = -1", "max_turn_mismatch_deg = 200", "turn_holdof_s = 1"})
+    EXPECT_THROW(load(std::string("[fused]\n") + bad + "\n"), config::ConfigError) << bad;
 }
 
 TEST(WalkStart, FirstLongBoutOfSteps) {

@@ -120,26 +120,5 @@ TEST(FusedHeading, TurnGateRejectsAnAnomalyThatKeepsTheNormAndDip) {
   EXPECT_GT(ungated.worst_in_bump_rad, 2.0 * kDeg);
 }
 
-TEST(FusedParams, LoadsAndRejectsTheTurnGate) {
-  auto load = [](const std::string& body) {
-    return FusedParams::load(config::Ini::parse(body, "t.ini", "."));
-  };
-  const auto d = load("");
-  EXPECT_EQ(d.turn_window_s, 2.0);
-  EXPECT_EQ(d.max_turn_mismatch_deg, 6.0);
-  EXPECT_EQ(d.turn_smoothing_s, 0.25);
-  EXPECT_EQ(d.turn_holdoff_s, 1.0);
-  const auto p = load(
-      "[fused]\nturn_window_s = 0\nmax_turn_mismatch_deg = 9\nturn_smoothing_s = 0.5\n"
-      "turn_holdoff_s = 2\n");
-  EXPECT_EQ(p.turn_window_s, 0.0);
-  EXPECT_EQ(p.max_turn_mismatch_deg, 9.0);
-  EXPECT_EQ(p.turn_smoothing_s, 0.5);
-  EXPECT_EQ(p.turn_holdoff_s, 2.0);
-  EXPECT_THROW(load("[fused]\nturn_window_s = -1\n"), config::ConfigError);
-  EXPECT_THROW(load("[fused]\nmax_turn_mismatch_deg = 200\n"), config::ConfigError);
-  EXPECT_THROW(load("[fused]\nturn_holdof_s = 1\n"), config::ConfigError);
-}
-
 }  // namespace
 }  // namespace spinpdr::pdr
