@@ -3,7 +3,9 @@
 // The paper's step detector (5 Hz low-pass of |a|, peaks above 11 m/s^2, 0.4 s apart) on the
 // shared real recordings: the Oxford phone walks in six placements (true step counts) and the
 // Xsens chest walks (28 steps each for k_calibration_test*), and the Oxford walks again with
-// the adaptive detector. Prints Markdown tables.
+// the adaptive detector; then, on the Xsens walks, how much of their disturbed magnetometer
+// fused's gates let through (the field as the Xsens calibrated it: [spincal3d] fallback =
+// factory, as config_ini/real/xsens_chest.ini). Prints Markdown tables.
 #include <unistd.h>
 #include <filesystem>
 
@@ -34,14 +36,17 @@ int main(int argc, char** argv) try {
   for (const auto& f : spinpdr::study::files_in(data + "/xsens-chest", ".txt"))
     xsens.push_back(spinpdr::study::import_and_run(
         spinpdr::io::ImportFormat::kXsens, f,
-        "[sensor]\nup_axis = +x\nforward_axis = +z\n[heading]\nalgorithms =\n",
+        "[sensor]\nup_axis = +x\nforward_axis = +z\n[spincal3d]\nfallback = factory\n"
+        "[heading]\nalgorithms = fused\n",
         (work / "xsens").string()));
   std::cout << "Oxford step-counter walks (phone, six placements), paper detector:\n\n"
             << spinpdr::study::step_count_table(oxford)
             << "\nThe same walks with [step_detection] method = adaptive:\n\n"
             << spinpdr::study::step_count_table(oxford_adaptive)
             << "\nXsens chest walks (k_calibration_test*: 28 steps each; the others unknown):\n\n"
-            << spinpdr::study::step_count_table(xsens);
+            << spinpdr::study::step_count_table(xsens)
+            << "\nfused's gates on the Xsens walks (share of the magnetometer samples):\n\n"
+            << spinpdr::study::fused_gate_table(xsens);
   fs::remove_all(work);
   return 0;
 } catch (const std::exception& e) {

@@ -10,6 +10,19 @@
 namespace spinpdr::study {
 namespace {
 
+TEST(StudyTables, FusedGateTableShowsTheSharesAndDashesWhereFusedDidNotRun) {
+  RecordingRun ran{"walk", nlohmann::ordered_json::parse(R"({"algorithms": {"fused": {
+      "status": "ok", "diagnostics": {"mag_samples": 10, "mag_undisturbed_pct": 49.14,
+      "mag_turn_ok_pct": 3.38, "mag_used_pct": 0}}}})")};
+  RecordingRun failed{
+      "flat", nlohmann::ordered_json::parse(R"({"algorithms": {"fused": {"status": "error"}}})")};
+  RecordingRun absent{"none", nlohmann::ordered_json::parse(R"({"algorithms": {}})")};
+  const std::string t = fused_gate_table({ran, failed, absent});
+  EXPECT_NE(t.find("| walk | 49.1 | 3.4 | 0.0 |\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("| flat | - | - | - |\n"), std::string::npos) << t;
+  EXPECT_NE(t.find("| none | - | - | - |\n"), std::string::npos) << t;
+}
+
 TEST(RealSteps, OxfordPlacementsWithin2PercentOfTheTruth) {
   const auto data = test::shared_datasets_dir();
   if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";

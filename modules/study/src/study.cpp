@@ -59,6 +59,26 @@ std::string step_count_table(const std::vector<RecordingRun>& runs) {
   return o.str();
 }
 
+std::string fused_gate_table(const std::vector<RecordingRun>& runs) {
+  std::ostringstream o;
+  o << "| recording | norm and dip pass % | turn agrees % | used % |\n|---|---:|---:|---:|\n"
+    << std::fixed << std::setprecision(1);
+  for (const auto& r : runs) {
+    o << "| " << r.name;
+    const auto& a = r.metrics["algorithms"];
+    const bool ran = a.contains("fused") && a["fused"].value("status", "") == "ok" &&
+                     a["fused"].contains("diagnostics");
+    for (const char* key : {"mag_undisturbed_pct", "mag_turn_ok_pct", "mag_used_pct"}) {
+      if (ran && a["fused"]["diagnostics"].contains(key))
+        o << " | " << a["fused"]["diagnostics"][key].get<double>();
+      else
+        o << " | -";
+    }
+    o << " |\n";
+  }
+  return o.str();
+}
+
 std::string ipin_run_ini(const std::string& extra) {
   return "[sensor]\nup_axis = +z\nforward_axis = +y\n"
          "[step_detection]\nmin_peak_mps2 = 10.3\n"

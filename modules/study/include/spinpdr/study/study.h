@@ -30,6 +30,12 @@ std::vector<std::string> files_in(const std::string& dir, const std::string& suf
 /// steps and percent ("-" where the truth is unknown).
 std::string step_count_table(const std::vector<RecordingRun>& runs);
 
+/// A Markdown table of what fused's disturbance gates let through, one row per run, from
+/// metrics.json's fused diagnostics: the share of magnetometer samples whose norm and dip
+/// passed, whose turn agreed with the gyro's, and that corrected the heading ("-" where fused
+/// did not run).
+std::string fused_gate_table(const std::vector<RecordingRun>& runs);
+
 /// The run INI body (after [input]) for the IPIN 2023 Track 3 phones held in front of the body
 /// (z up when flat, y forward) with every heading algorithm, the step threshold lowered to
 /// 10.3 m/s^2 (the paper's 11 misses many hand-held steps) and `extra` appended.
