@@ -164,6 +164,62 @@ TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
   EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
 }
 
+// A turn in place that starts smoothly from rest, as people and the simulator's spin do
+// (smootherstep ramp to 200 deg/s in 1 s, the rate 2000 t^3 deg/s at first), then slows down
+// to rest the same way. Its first 0.17 s stay within the detector's 9 deg/s (3 allowed
+// deviations) of the window's mean, so the window ending there is still: a bias learnt from
+// the newest sample would take in about 0.4 deg of turn over tau 2 s, 0.2 deg/s, on the
+// axis of the turn. Learnt from the window's middle it is the gyro bias to the noise.
+TEST(FusedHeading, ATurnStartingAndEndingSmoothlyLeavesNoBias) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  body.bias_radps = Eigen::Vector3d(0.3, -0.2, 0.5) * kDeg;
+  std::mt19937 rng(3);
+  std::normal_distribution<double> gyro_noise(0.0, 0.2 * kDeg), acc_noise(0.0, 0.02);
+  const double sustained = 200.0 * kDeg;
+  const auto smootherstep = [](double u) {
+    u = std::clamp(u, 0.0, 1.0);
+    return u * u * u * (10.0 + u * (-15.0 + 6.0 * u));
+  };
+  // Still 10 s, up 1 s, 2 s at the rate, down 1 s, still 5 s, then up again.
+  const auto rate_at = [&](double t) {
+    if (t < 15.0) return sustained * smootherstep(t - 10.0) * (1.0 - smootherstep(t - 13.0));
+    return sustained * smootherstep(t - 19.0);
+  };
+  double worst_radps = 0.0;
+  for (int i = 0; i <= 2000; ++i) {
+    const double t = i * kDt, rate = rate_at(t);
+    body.psi = wrap_pi(body.psi + rate * kDt);
+    auto s = body.sample(t, rate, kField);
+    for (int k = 0; k < 3; ++k) {
+      s.gyr_radps[k] += gyro_noise(rng);
+      s.acc_mps2[k] += acc_noise(rng);
+    }
+    fused.update(s);
+    if (t >= 10.0)
+      worst_radps = std::max(worst_radps, (fused.gyro_bias_radps() - body.bias_radps).norm());
+  }
+  // From t = 10 s on, after 9 s of averaging from zero over tau 2 s (e^-4.5 of the 0.6 deg/s
+  // left, 0.007 deg/s) with 0.2 deg/s noise averaged to about 0.01 deg/s
+  // (0.2 / sqrt(2 tau 100 Hz)) on each axis: 0.05 deg/s is 3 deviations of the norm and a
+  // quarter of what either start of the turn would add.
+  EXPECT_LT(worst_radps, 0.05 * kDeg);
+}
+
+// The reading half a window back, whatever the sample times: here the gyro's x reads the
+// time, so the answer is the first sample at or after t - window/2.
+TEST(StillnessDetector, CentreIsHalfAWindowBack) {
+  StillnessDetector d(1.0, 0.15, 3.0 * kDeg, 10.0 * kDeg);
+  for (int i = 0; i <= 300; ++i) {
+    const double t = i * 0.013;  // not a divisor of the half window
+    d.update(t, {0, 0, kG}, {t, 0, 0});
+    if (t < 0.5) continue;
+    const double expected = std::ceil((t - 0.5) / 0.013 - 1e-9) * 0.013;
+    ASSERT_NEAR(d.centre_gyr_radps().x(), expected, 1e-9) << i;
+  }
+}
+
 TEST(FusedHeading, ASteadyTurnIsNotStillness) {
   StillnessDetector d(1.0, 0.15, 3.0 * kDeg, 10.0 * kDeg);
   bool still = false;

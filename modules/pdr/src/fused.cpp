@@ -97,6 +97,14 @@ bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eig
          gyr_mean.norm() <= max_rate_radps_;
 }
 
+const Eigen::Vector3d& StillnessDetector::centre_gyr_radps() const {
+  const auto& samples = state_.samples;
+  const double t_centre_s = samples.back().t_s - 0.5 * window_s_;
+  const auto it = std::lower_bound(samples.begin(), samples.end(), t_centre_s,
+                                   [](const Sample& s, double t_s) { return s.t_s < t_s; });
+  return it->gyr_radps;  // the newest sample at the latest: it lies at t_centre_s or after
+}
+
 void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, double q) {
   s.psi_rad = wrap_pi(s.psi_rad + rate_radps * dt_s);
   s.variance_rad2 += q * dt_s;
@@ -151,7 +159,9 @@ void FusedHeading::update(const BodySample& s) {
     // Standing still the true rate is zero: what the gyro reads is its bias, and the heading
     // does not change (a zero-rate update).
     if (still) {
-      st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (s.gyr_radps - st.bias_radps);
+      // From the window's middle, not this sample: see centre_gyr_radps.
+      const Eigen::Vector3d& g = st.stillness.centre_gyr_radps();
+      st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (g - st.bias_radps);
       st.still_s += dt;
     }
     if (up) {

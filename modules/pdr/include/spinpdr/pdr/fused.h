@@ -72,6 +72,11 @@ class StillnessDetector {
   void reset() { state_ = State{}; }
   /// Adds a sample; true when the last window_s (at least 90% covered) was still.
   bool update(double t_s, const Eigen::Vector3d& acc_mps2, const Eigen::Vector3d& gyr_radps);
+  /// The gyro reading half a window before the newest sample (the window must not be empty).
+  /// The newest sample of a still window can be the first of a smooth start (its rate still
+  /// within the allowed spread); once a window is still, the one in its middle has stillness
+  /// half a window on both sides, so the bias is learnt from it.
+  const Eigen::Vector3d& centre_gyr_radps() const;
 
  private:
   struct Sample {
