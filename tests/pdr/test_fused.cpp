@@ -250,6 +250,14 @@ TEST(SlidingExtremes, MatchesAScanOfTheWindow) {
     ASSERT_EQ(e.max(), *std::max_element(begin, all.end())) << i;
     ASSERT_EQ(e.min(), *std::min_element(begin, all.end())) << i;
   }
+  // keep_last(n): the window of the newest n values.
+  for (const double v : {0.9, -0.25, 0.125, 0.75}) {  // 0.9 must go
+    all.push_back(v);
+    e.push(v);
+  }
+  e.keep_last(3);
+  EXPECT_EQ(e.max(), *std::max_element(all.end() - 3, all.end()));
+  EXPECT_EQ(e.min(), *std::min_element(all.end() - 3, all.end()));
 }
 
 // The detector's range pre-check may only skip windows the exact test rejects: its answers

@@ -65,9 +65,8 @@ bool StillnessDetector::update(double t_s, const Eigen::Vector3d& acc, const Eig
   samples.push_back({t_s, acc.norm(), gyr});
   state_.extremes[0].push(samples.back().acc_norm_mps2);
   for (int k = 0; k < 3; ++k) state_.extremes[static_cast<std::size_t>(k) + 1].push(gyr[k]);
-  ++state_.pushed;
   while (samples.front().t_s < t_s - window_s_) samples.pop_front();
-  for (auto& e : state_.extremes) e.drop_before(state_.pushed - samples.size());
+  for (auto& e : state_.extremes) e.keep_last(samples.size());
   if (samples.size() < 3 || t_s - samples.front().t_s < 0.9 * window_s_) return false;
   if (!may_be_still()) return false;
   // Two passes over at most a window of samples: exact, and cheap at 100 Hz.

@@ -21,15 +21,10 @@ void SlidingExtremes::drop_before(std::uint64_t first) {
 TurnConsistency::TurnConsistency(double window_s, double smoothing_s)
     : window_s_(window_s), smoothing_s_(smoothing_s) {}
 
-void TurnConsistency::reset() {
-  state_ = State{};
-}
-
 double TurnConsistency::update(double t_s, double magnetic_rad, double gyro_rad) {
   State& st = state_;
   const double raw = wrap_pi(magnetic_rad - gyro_rad);
   if (!st.started) {
-    st = State{};
     st.started = true;
     st.smoothed_rad = st.unwrapped_rad = raw;
   } else {
@@ -42,9 +37,8 @@ double TurnConsistency::update(double t_s, double magnetic_rad, double gyro_rad)
   st.last_raw_rad = raw;
   st.offset.push(st.smoothed_rad);
   st.times_s.push_back(t_s);
-  ++st.pushed;
   while (st.times_s.front() < t_s - window_s_) st.times_s.pop_front();
-  st.offset.drop_before(st.pushed - st.times_s.size());
+  st.offset.keep_last(st.times_s.size());
   return st.offset.max() - st.offset.min();
 }
 

@@ -86,7 +86,6 @@ class StillnessDetector {
   };
   struct State {
     std::deque<Sample> samples;
-    std::uint64_t pushed = 0;  ///< samples added since the reset
     /// The range of |a| and of each gyro axis over `samples`: most windows fail on it
     /// without the two exact passes.
     std::array<SlidingExtremes, 4> extremes;

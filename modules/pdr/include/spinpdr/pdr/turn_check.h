@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <cstdint>
 #include <deque>
 #include <utility>
@@ -12,6 +13,8 @@ class SlidingExtremes {
   void push(double value);
   /// Forgets the values numbered below `first`.
   void drop_before(std::uint64_t first);
+  /// Forgets all but the newest `n` values pushed (a window of the last n).
+  void keep_last(std::size_t n) { drop_before(pushed_ > n ? pushed_ - n : 0); }
   /// Of the values pushed and not dropped; the window must not be empty.
   double max() const { return max_.front().second; }
   double min() const { return min_.front().second; }
@@ -32,7 +35,6 @@ class TurnConsistency {
   /// window_s: the span over which the turns are compared [s]; smoothing_s: time constant of
   /// the offset's low-pass [s] (0: none).
   TurnConsistency(double window_s, double smoothing_s);
-  void reset();
   /// Adds a magnetic heading and the gyro's integrated heading at the same time (any origin,
   /// wrapped or not: the offset is unwrapped here). Returns the mismatch: how far the smoothed
   /// offset ranged over the last window_s, this sample included [rad] (0 for the first).
@@ -46,7 +48,6 @@ class TurnConsistency {
     double unwrapped_rad = 0.0;  ///< the offset, unwrapped
     double smoothed_rad = 0.0;   ///< ... low-passed
     std::deque<double> times_s;  ///< of the smoothed offsets in `offset`
-    std::uint64_t pushed = 0;
     SlidingExtremes offset;
   };
   double window_s_, smoothing_s_;
