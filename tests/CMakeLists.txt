@@ -42,6 +42,7 @@ add_executable(test_pdr
   pdr/test_step_detector.cpp
   pdr/test_spincal3d.cpp
   pdr/test_fused.cpp
+  pdr/test_smoothed.cpp
   pdr/test_turn_check.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_pdr)

@@ -12,6 +12,7 @@ spinpdr_add_module(pdr
     src/step_length.cpp
     src/spincal3d.cpp
     src/fused.cpp
+    src/smoothed.cpp
     src/turn_check.cpp
     src/walk_start.cpp
   PUBLIC_DEPS

@@ -185,6 +185,7 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   st.last_undisturbed = field_undisturbed(h.norm(), dip_angle_rad(h, up), reference_, params_);
   if (!psi) return;
   ++st.mag_samples;
+  st.last_magnetic_rad = *psi;
   if (!st.filter) st.filter = HeadingFilterState{*psi, M_PI * M_PI};
   st.mag_undisturbed += st.last_undisturbed;
   if (params_.turn_window_s > 0.0 &&

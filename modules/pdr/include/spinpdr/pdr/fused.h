@@ -128,6 +128,11 @@ class FusedHeading : public HeadingEstimator {
   bool last_field_undisturbed() const { return state_.last_undisturbed; }
   bool last_field_used() const { return state_.last_used; }
   double heading_std_rad() const;
+  /// The bias-corrected gyro's heading change since the first sample, unwrapped [rad].
+  double gyro_psi_rad() const { return state_.gyro_psi_rad; }
+  /// How many magnetometer samples gave a heading, and the last of those headings [rad].
+  std::uint64_t magnetic_samples() const { return state_.mag_samples; }
+  double last_magnetic_rad() const { return state_.last_magnetic_rad; }
   /// mag_samples, mag_undisturbed_pct (passed the norm and dip gate), mag_turn_ok_pct (passed
   /// the turn gate), mag_used_pct (corrected the heading), still_s (time spent learning the gyro
   /// bias) and the bias learnt [deg/s].
@@ -159,6 +164,7 @@ class FusedHeading : public HeadingEstimator {
     bool last_undisturbed = false, last_used = false;
     std::uint64_t mag_samples = 0, mag_undisturbed = 0, mag_turn_ok = 0, mag_used = 0;
     double still_s = 0.0;
+    double last_magnetic_rad = 0.0;
   };
   State initial_state() const;
   void correct(const BodySample& s, const Eigen::Vector3d& up);

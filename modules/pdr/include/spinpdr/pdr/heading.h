@@ -29,6 +29,12 @@ class HeadingEstimator {
   /// What the estimator counted that a user should see (metrics.json "diagnostics"), as
   /// name and value pairs; empty for most.
   virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }
+  /// True for batch estimators, which know their heading only once they have seen the whole
+  /// walk: heading_rad() is then provisional, and after finish() the heading at t_s is the
+  /// provisional one of then plus correction_rad(t_s).
+  virtual bool batch() const { return false; }
+  virtual void finish(double /*walk_start_s*/) {}
+  virtual double correction_rad(double /*t_s*/) const { return 0.0; }
 };
 
 /// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees

@@ -1,0 +1,86 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/heading.h"
+
+namespace spinpdr::pdr {
+
+/// [smoothed]: the offline heading. The gyro part (gravity, gyro bias learnt while still) is
+/// fused's, from [fused].
+struct SmoothedParams {
+  /// Residuals beyond this get Huber weights (the field's share of the fit falls as 1/r):
+  /// disturbed stretches pull the line less than they would in least squares [deg].
+  double huber_deg = 10.0;
+  bool drift = true;  ///< fit a constant drift rate too (the gyro bias left after standing)
+  /// Magnetic headings are kept at most this often for the fit: the fit's memory grows with
+  /// the walk at this rate (16 bytes a sample) [Hz].
+  double max_rate_hz = 10.0;
+
+  static SmoothedParams load(const config::Ini& ini);  ///< [smoothed]
+};
+
+/// The magnetic heading minus the gyro heading at one time.
+struct OffsetSample {
+  double t_s = 0.0;
+  double offset_rad = 0.0;
+};
+
+/// offset(t) = offset_rad + drift_radps (t - t_ref_s).
+struct OffsetLine {
+  double offset_rad = 0.0;
+  double drift_radps = 0.0;
+  double t_ref_s = 0.0;
+  double at(double t_s) const { return offset_rad + drift_radps * (t_s - t_ref_s); }
+};
+
+/// Fits the line to angle differences (any branch: residuals are wrapped) by iteratively
+/// reweighted least squares with Huber weights at huber_rad, started from their circular mean.
+/// Without `drift`, or when all samples share one time, the drift stays 0. nullopt for no
+/// samples.
+std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
+                                          double huber_rad, bool drift);
+
+/// `smoothed`: fused's gyro heading (bias learnt while still) plus an offset line fitted to
+/// the calibrated magnetometer's headings over the whole walk. A batch method: it needs the
+/// end of the walk before it knows its heading. While the samples stream in, heading_rad() is
+/// the gyro heading started at the first magnetic heading; after finish(), the heading at t
+/// is that plus correction_rad(t). Fields of every place walked pull on one line, so a
+/// disturbed start or stretch cannot steer the whole track the way it steers a filter that
+/// trusts it at the time.
+class SmoothedHeading : public HeadingEstimator {
+ public:
+  SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
+                  const FieldCalibration& calibration, const FieldReference& reference,
+                  double declination_rad);
+  void reset() override;
+  void update(const BodySample& sample) override;
+  std::optional<double> heading_rad() const override;
+  bool batch() const override { return true; }
+  /// Fits the line to the magnetic headings from walk_start_s on (to all of them when none
+  /// comes after it).
+  void finish(double walk_start_s) override;
+  double correction_rad(double t_s) const override;
+  /// magnetic_samples (kept for the fit), offset_deg and drift_dps of the line.
+  std::vector<std::pair<std::string, double>> diagnostics() const override;
+
+ private:
+  struct State {
+    explicit State(FusedHeading f) : fused(std::move(f)) {}
+    FusedHeading fused;  ///< for its gyro heading and its magnetic headings
+    std::uint64_t fused_mag_samples = 0;
+    std::optional<double> start_rad;  ///< the first magnetic heading
+    std::vector<OffsetSample> offsets;
+    double last_kept_t_s = -HUGE_VAL;
+    std::optional<OffsetLine> line;
+  };
+  SmoothedParams params_;
+  FusedHeading prototype_;
+  State state_;
+};
+
+}  // namespace spinpdr::pdr

@@ -1,0 +1,112 @@
+#include "spinpdr/pdr/smoothed.h"
+
+#include <cmath>
+
+#include "spinpdr/config/section.h"
+#include "spinpdr/pdr/angles.h"
+
+namespace spinpdr::pdr {
+
+SmoothedParams SmoothedParams::load(const config::Ini& ini) {
+  SmoothedParams p;
+  config::Section s(ini, "smoothed");
+  s.get("huber_deg", p.huber_deg, 0.01, 180.0);
+  s.get("drift", p.drift);
+  s.get("max_rate_hz", p.max_rate_hz, 0.01, 1e6);
+  s.finish();
+  return p;
+}
+
+std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
+                                          double huber_rad, bool drift) {
+  if (samples.empty()) return std::nullopt;
+  OffsetLine line;
+  double sin_sum = 0.0, cos_sum = 0.0, t_sum = 0.0;
+  for (const auto& s : samples) {
+    sin_sum += std::sin(s.offset_rad);
+    cos_sum += std::cos(s.offset_rad);
+    t_sum += s.t_s;
+  }
+  line.offset_rad = std::atan2(sin_sum, cos_sum);
+  // Times about their mean: the normal equations stay well conditioned on UNIX clocks.
+  line.t_ref_s = t_sum / static_cast<double>(samples.size());
+  // Each pass solves for a correction to the line from the wrapped residuals, so that offsets
+  // on either side of +-pi are one cluster. 30 passes: Huber's IRLS settles within a few.
+  for (int pass = 0; pass < 30; ++pass) {
+    double s0 = 0.0, s1 = 0.0, s2 = 0.0, y0 = 0.0, y1 = 0.0;
+    for (const auto& s : samples) {
+      const double r = wrap_pi(s.offset_rad - line.at(s.t_s));
+      const double w = std::abs(r) <= huber_rad ? 1.0 : huber_rad / std::abs(r);
+      const double dt = s.t_s - line.t_ref_s;
+      s0 += w;
+      s1 += w * dt;
+      s2 += w * dt * dt;
+      y0 += w * r;
+      y1 += w * dt * r;
+    }
+    const double det = s0 * s2 - s1 * s1;
+    if (drift && det > 1e-12 * s0 * s2) {
+      line.offset_rad += (s2 * y0 - s1 * y1) / det;
+      line.drift_radps += (s0 * y1 - s1 * y0) / det;
+    } else {
+      line.offset_rad += y0 / s0;
+    }
+  }
+  line.offset_rad = wrap_pi(line.offset_rad);
+  return line;
+}
+
+SmoothedHeading::SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
+                                 const FieldCalibration& calibration,
+                                 const FieldReference& reference, double declination_rad)
+    : params_(params),
+      prototype_(gyro, calibration, reference, declination_rad),
+      state_(prototype_) {}
+
+void SmoothedHeading::reset() {
+  state_ = State(prototype_);
+}
+
+void SmoothedHeading::update(const BodySample& sample) {
+  State& st = state_;
+  st.fused.update(sample);
+  if (st.fused.magnetic_samples() == st.fused_mag_samples) return;
+  st.fused_mag_samples = st.fused.magnetic_samples();
+  const double psi = st.fused.last_magnetic_rad();
+  if (!st.start_rad) st.start_rad = psi;
+  // 0.999: samples a period apart are often a rounding under it.
+  if (sample.t_s - st.last_kept_t_s < 0.999 / params_.max_rate_hz) return;
+  st.last_kept_t_s = sample.t_s;
+  st.offsets.push_back({sample.t_s, wrap_pi(psi - *heading_rad())});
+}
+
+std::optional<double> SmoothedHeading::heading_rad() const {
+  if (!state_.start_rad) return std::nullopt;
+  return *state_.start_rad + state_.fused.gyro_psi_rad();
+}
+
+void SmoothedHeading::finish(double walk_start_s) {
+  std::vector<OffsetSample> walking;
+  for (const auto& s : state_.offsets)
+    if (s.t_s >= walk_start_s) walking.push_back(s);
+  state_.line = fit_offset_line(walking.empty() ? state_.offsets : walking,
+                                params_.huber_deg * kDegToRad, params_.drift);
+}
+
+double SmoothedHeading::correction_rad(double t_s) const {
+  return state_.line ? state_.line->at(t_s) : 0.0;
+}
+
+std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const {
+  std::vector<std::pair<std::string, double>> d = {
+      {"magnetic_samples", static_cast<double>(state_.offsets.size())}};
+  if (state_.line) {
+    d.emplace_back("offset_deg", state_.line->offset_rad / kDegToRad);
+    d.emplace_back("drift_dps", state_.line->drift_radps / kDegToRad);
+  }
+  for (const auto& kv : state_.fused.diagnostics())
+    if (kv.first == "still_s" || kv.first == "gyro_bias_dps") d.push_back(kv);
+  return d;
+}
+
+}  // namespace spinpdr::pdr
