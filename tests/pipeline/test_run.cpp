@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
@@ -84,6 +86,58 @@ TEST(Run, Spincal3dAndFusedSectionsAreValidatedAtLoad) {
                config::ConfigError);
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[walk_start]\nmax_gap_s = -1\n"),
                config::ConfigError);
+}
+
+TEST(Run, SmoothedIsValidatedAtLoadAndCannotBeTheReference) {
+  test::TempDir dir;
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[smoothed]\nhuber = 8\n"),
+               config::ConfigError);
+  // The reference is compared with sample by sample; smoothed knows its heading at the end.
+  try {
+    config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = smoothed\n");
+    ADD_FAILURE() << "reference = smoothed was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.ini:4: [heading] reference: smoothed is a batch"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
+  // The committed simulated loop: smoothed's track has fused's steps (the same count and
+  // lengths) and its heading file the corrected heading, which the track's poses carry.
+  test::TempDir dir;
+  const std::string src = SPINPDR_SOURCE_DIR;
+  const auto cfg =
+      config_for(dir, "[input]\nrawlog = " + src +
+                          "/rawlogs/paper_loop150.rawlog\n[sensor]\nup_axis = +x\n"
+                          "forward_axis = +z\n[heading]\nalgorithms = fused, smoothed\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics["algorithms"];
+  ASSERT_EQ(m["smoothed"]["status"], "ok");
+  EXPECT_EQ(m["smoothed"]["steps"], m["fused"]["steps"]);
+  EXPECT_NEAR(m["smoothed"]["distance_m"].get<double>(), m["fused"]["distance_m"].get<double>(),
+              1e-9);
+  EXPECT_TRUE(m["smoothed"]["diagnostics"].contains("offset_deg"));
+  EXPECT_TRUE(m["smoothed"]["heading_rmse_rad"].is_number());  // against the loop's truth
+  const auto track = io::read_track(out.out_dir + "/track_smoothed.txt");
+  ASSERT_EQ(track.size(), m["smoothed"]["steps"].get<std::size_t>() + 1);
+  // Each step's pose faces the corrected heading of its samples: within a few degrees of the
+  // heading file's row nearest its time (the pose takes the step's mean heading; rows are 10 Hz).
+  std::ifstream rows(out.out_dir + "/heading_smoothed.txt");
+  std::string header;
+  std::getline(rows, header);
+  std::vector<std::pair<double, double>> psi;
+  for (double t, p; rows >> t >> p;) psi.emplace_back(t, p);
+  ASSERT_FALSE(psi.empty());
+  double worst = 0.0;
+  for (std::size_t k = 1; k < track.size(); ++k) {
+    const double mid = 0.5 * (track[k - 1].t_s + track[k].t_s);
+    const auto row = std::lower_bound(psi.begin(), psi.end(), std::make_pair(mid, -10.0));
+    if (row == psi.end()) continue;
+    worst = std::max(worst, std::abs(std::remainder(track[k].pose.phi() - row->second, 2 * M_PI)));
+  }
+  EXPECT_LT(worst, 10.0 * M_PI / 180.0);  // a chest sensor's sway within a step: a few degrees
 }
 
 TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {

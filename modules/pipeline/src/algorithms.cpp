@@ -7,6 +7,7 @@
 #include "spinpdr/pdr/gyro_heading.h"
 #include "spinpdr/pdr/heuristic.h"
 #include "spinpdr/pdr/marg.h"
+#include "spinpdr/pdr/smoothed.h"
 #include "spinpdr/pdr/spincal3d.h"
 #include "spinpdr/pipeline/truth_heading.h"
 
@@ -48,14 +49,19 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
     }
     b.estimator =
         std::make_unique<pdr::TiltCompensatedHeading>(p, field.calibration, declination_rad);
-  } else if (name == "fused") {
-    const auto p = pdr::FusedParams::load(cfg.ini);
+  } else if (name == "fused" || name == "smoothed") {
     if (!field.fitted || !field.reference) {
       b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
       return b;
     }
-    b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
-                                                      declination_rad);
+    const auto p = pdr::FusedParams::load(cfg.ini);
+    if (name == "fused")
+      b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
+                                                        declination_rad);
+    else
+      b.estimator = std::make_unique<pdr::SmoothedHeading>(pdr::SmoothedParams::load(cfg.ini), p,
+                                                           field.calibration, *field.reference,
+                                                           declination_rad);
   } else if (name == "truth") {
     if (cfg.input.ground_truth.empty()) {
       b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";

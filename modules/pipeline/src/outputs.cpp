@@ -87,8 +87,8 @@ void RunWriter::add(const pdr::BodySample& s) {
   const bool walking = s.t_s >= walk_start_s_;
   if (walking && !aligned_) align_relative_estimators();
   for (auto& a : algorithms_) a.psi_rad = a.estimator ? a.estimator->heading_rad() : std::nullopt;
-  if (walking) compare_headings(s.t_s);
   const bool row = (samples_ - 1) % row_stride_ == 0;  // [output] sample_rate_hz
+  if (walking) compare_headings(s.t_s, row);
   for (auto& a : algorithms_) {
     if (!a.estimator) continue;
     if (a.attitude_file && row) {
@@ -97,11 +97,14 @@ void RunWriter::add(const pdr::BodySample& s) {
     }
     const auto& psi = a.psi_rad;
     if (!psi) continue;
-    if (row) io::write_numbers(a.heading_file->stream(), {s.t_s, *psi}, 15);
+    if (row && a.estimator->batch())
+      a.deferred_rows.emplace_back(s.t_s, *psi);
+    else if (row)
+      io::write_numbers(a.heading_file->stream(), {s.t_s, *psi}, 15);
     if (!walking) continue;
     const double bias = config_.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
     if (!a.dr.started()) {
-      a.track->add(a.dr.start(s.t_s, *psi + bias), truth_at(s.t_s));
+      add_pose(a, a.dr.start(s.t_s, *psi + bias), truth_at(s.t_s));
     } else {
       a.dr.add_heading(*psi + bias);
     }
@@ -109,7 +112,7 @@ void RunWriter::add(const pdr::BodySample& s) {
   if (step) on_step(*step);
 }
 
-void RunWriter::compare_headings(double t_s) {
+void RunWriter::compare_headings(double t_s, bool row) {
   // Plain values: GCC 12 warns falsely about a maybe-uninitialised std::optional here.
   const bool have_ref =
       reference_ >= 0 && algorithms_[static_cast<std::size_t>(reference_)].psi_rad.has_value();
@@ -117,6 +120,12 @@ void RunWriter::compare_headings(double t_s) {
   const auto truth = truth_at(t_s);
   for (auto& a : algorithms_) {
     if (!a.psi_rad) continue;
+    if (a.estimator->batch()) {
+      if (row)
+        a.deferred_diffs.push_back({t_s, have_ref ? pdr::wrap_pi(*a.psi_rad - ref) : NAN,
+                                    truth ? pdr::wrap_pi(*a.psi_rad - truth->phi()) : NAN});
+      continue;
+    }
     if (have_ref) {
       a.reference_diff_sum_rad += pdr::wrap_pi(*a.psi_rad - ref);
       ++a.reference_diff_n;
@@ -156,7 +165,52 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   const auto truth = truth_at(e.t_s);
   for (auto& a : algorithms_)
     if (a.dr.started())
-      a.track->add(a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
+      add_pose(a, a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
+}
+
+void RunWriter::add_pose(Algorithm& a, const io::TimedPose& pose,
+                         const std::optional<mrpt::poses::CPose2D>& truth) {
+  if (a.estimator->batch())
+    a.deferred_poses.emplace_back(pose, truth);
+  else
+    a.track->add(pose, truth);
+}
+
+void RunWriter::resolve_batch(Algorithm& a) {
+  pdr::HeadingEstimator& e = *a.estimator;
+  e.finish(walk_start_s_);
+  for (const auto& [t, psi] : a.deferred_rows)
+    io::write_numbers(a.heading_file->stream(), {t, pdr::wrap_pi(psi + e.correction_rad(t))}, 15);
+  for (const auto& [t, ref_diff, truth_diff] : a.deferred_diffs) {
+    const double c = e.correction_rad(t);
+    if (!std::isnan(ref_diff)) {
+      a.reference_diff_sum_rad += pdr::wrap_pi(ref_diff + c);
+      ++a.reference_diff_n;
+    }
+    if (!std::isnan(truth_diff)) {
+      const double err = pdr::wrap_pi(truth_diff + c);
+      a.truth_sq_sum_rad2 += err * err;
+      ++a.truth_n;
+    }
+  }
+  // The same steps along the corrected headings: each provisional pose carries its step's
+  // heading, and the step's length is its distance from the one before.
+  io::TimedPose out;
+  for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
+    const auto& [p, truth] = a.deferred_poses[k];
+    const double psi = p.pose.phi() + e.correction_rad(p.t_s);
+    if (k == 0) {
+      out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), pdr::wrap_pi(psi))};
+    } else {
+      const auto& q = a.deferred_poses[k - 1].first.pose;
+      out = {p.t_s,
+             pdr::advance(out.pose, std::hypot(p.pose.x() - q.x(), p.pose.y() - q.y()), psi)};
+    }
+    a.track->add(out, truth);
+  }
+  a.deferred_rows = {};
+  a.deferred_poses = {};
+  a.deferred_diffs = {};
 }
 
 nlohmann::ordered_json RunWriter::steps_metrics() const {
@@ -276,6 +330,7 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
   const Reference ref = make_reference();
   nlohmann::ordered_json algos = nlohmann::ordered_json::object();
   for (auto& a : algorithms_) {
+    if (a.estimator && a.estimator->batch()) resolve_batch(a);
     algos[a.name] = algorithm_metrics(a, ref);
     if (!a.error.empty())
       warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);

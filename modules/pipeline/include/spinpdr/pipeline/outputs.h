@@ -1,6 +1,7 @@
 #pragma once
 #include <nlohmann/json.hpp>
 
+#include <array>
 #include <memory>
 #include <string>
 #include <vector>
@@ -20,7 +21,8 @@ namespace spinpdr::pipeline {
 /// The second pass: feeds every sample to the step detector and to every algorithm, streams
 /// the heading files and the tracks, and at the end writes steps.csv and metrics.json. Its
 /// memory does not grow with the walk unless the particle stage runs (it needs whole tracks
-/// and the whole ground truth).
+/// and the whole ground truth) or a batch algorithm (`smoothed`) does: its heading rows and
+/// track wait for the end of the walk.
 class RunWriter {
  public:
   RunWriter(const RunConfig& config, std::string out_dir, const Calibrations& calibrations,
@@ -48,6 +50,13 @@ class RunWriter {
     std::uint64_t reference_diff_n = 0;
     double truth_sq_sum_rad2 = 0.0;
     std::uint64_t truth_n = 0;
+    /// Batch estimators (HeadingEstimator::batch): what waits for finish() to know the
+    /// heading correction. The heading rows (t, provisional psi), the track's poses with the
+    /// ground truth at each, and at every heading row while walking the provisional heading's
+    /// difference from the reference and from the truth (NaN where there is none).
+    std::vector<std::pair<double, double>> deferred_rows;
+    std::vector<std::pair<io::TimedPose, std::optional<mrpt::poses::CPose2D>>> deferred_poses;
+    std::vector<std::array<double, 3>> deferred_diffs;
   };
   struct Step {
     pdr::StepEvent event;
@@ -62,11 +71,14 @@ class RunWriter {
     std::string length_source;  ///< "ground_truth" or "waypoints"
   };
   void on_step(const pdr::StepEvent& event);
+  void add_pose(Algorithm& a, const io::TimedPose& pose,
+                const std::optional<mrpt::poses::CPose2D>& truth);
+  void resolve_batch(Algorithm& a);
   std::optional<mrpt::poses::CPose2D> truth_at(double t_s);
   Reference make_reference();
   void write_steps_csv() const;
   void align_relative_estimators();
-  void compare_headings(double t_s);
+  void compare_headings(double t_s, bool row);
   nlohmann::ordered_json algorithm_metrics(Algorithm& a, const Reference& ref);
   nlohmann::ordered_json steps_metrics() const;
 
