@@ -3,7 +3,8 @@
 // Every heading algorithm on the six IPIN 2023 Track 3 training trials (closed loops, phone
 // held in front of the body): imports each logfile, runs it with the same INI body
 // (study::ipin_run_ini) and prints closure % per trial and algorithm as a Markdown table, with
-// how many trials spincal3d or fused wins.
+// how many trials the methods beyond the paper win (spincal3d, fused, smoothed), and how many
+// spincal3d or fused win among the eight of issue 5 (smoothed left out).
 #include <unistd.h>
 #include <filesystem>
 
@@ -27,9 +28,11 @@ int main(int argc, char** argv) try {
                                                   spinpdr::study::ipin_run_ini(), work.string()));
   const auto table = spinpdr::study::closure_table(runs);
   std::cout << "IPIN 2023 Track 3 training trials: closure % of the distance walked\n\n"
-            << spinpdr::study::to_markdown(table) << "\nspincal3d or fused best on "
-            << table.best_count({"spincal3d", "fused"}) << " of " << table.runs.size()
-            << " trials\n";
+            << spinpdr::study::to_markdown(table) << "\nspincal3d, fused or smoothed best on "
+            << table.best_count({"spincal3d", "fused", "smoothed"}) << " of " << table.runs.size()
+            << " trials; without smoothed, spincal3d or fused best on "
+            << spinpdr::study::closure_table(runs, {"smoothed"}).best_count({"spincal3d", "fused"})
+            << "\n";
   fs::remove_all(work);
   return 0;
 } catch (const std::exception& e) {

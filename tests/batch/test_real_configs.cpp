@@ -69,7 +69,7 @@ TEST(RealConfigs, IpinRunsUseThePhoneAxesAndAFittedStepLength) {
     // for a chest sensor: a value near 0.052 would mean the fitted line was lost.
     EXPECT_GT(cfg.step_length.k, 0.15) << run.name;
     EXPECT_LT(cfg.step_length.k, 0.25) << run.name;
-    EXPECT_EQ(cfg.heading.algorithms.size(), 8u);
+    EXPECT_EQ(cfg.heading.algorithms.size(), 9u);
   }
 }
 

@@ -17,8 +17,12 @@ TEST(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   std::vector<RecordingRun> runs;
   for (const auto& f : files)
     runs.push_back(import_and_run(io::ImportFormat::kIpin, f, ipin_run_ini(), dir.file("w")));
-  const auto table = closure_table(runs);
-  EXPECT_GE(table.best_count({"spincal3d", "fused"}), 4) << to_markdown(table);
+  // Among the eight algorithms of the issue (smoothed came later and is left out) ...
+  const auto eight = closure_table(runs, {"smoothed"});
+  EXPECT_GE(eight.best_count({"spincal3d", "fused"}), 4) << to_markdown(eight);
+  // ... and among all, with smoothed one of the methods beyond the paper.
+  const auto all = closure_table(runs);
+  EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed"}), 4) << to_markdown(all);
   for (const auto& r : runs) {
     const auto& c = r.metrics["calibration_3d"];
     // Every trial starts with the phone tumbled in the hand: the 3-D fit uses that motion.

@@ -58,5 +58,20 @@ TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
   EXPECT_GE(spincal, 2.0 * truth);
 }
 
+// Beyond the goal: smoothed (fused's gyro and one offset line fitted to the field of
+// the whole walk) on the same steel walk. Each anomaly pulls on the line for the few metres
+// it lasts instead of steering the heading there, so the line should do no worse than fused's
+// gates: measured closure 0.32 % against 0.54 %, ATE 0.14 m against 0.23 m (README).
+TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
+  test::TempDir dir;
+  const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
+                              "config_ini/sim/indoor_disturbed.ini");
+  ASSERT_EQ(runs.size(), 10u);
+  EXPECT_LE(median_over_seeds(runs, "smoothed", "closure_pct"),
+            median_over_seeds(runs, "fused", "closure_pct"));
+  EXPECT_LE(median_over_seeds(runs, "smoothed", "ate_rmse_m"),
+            median_over_seeds(runs, "fused", "ate_rmse_m"));
+}
+
 }  // namespace
 }  // namespace spinpdr::study

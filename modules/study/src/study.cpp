@@ -84,7 +84,7 @@ std::string ipin_run_ini(const std::string& extra) {
          "[step_detection]\nmin_peak_mps2 = 10.3\n"
          "[step_length]\nmodel = weinberg\n"
          "[heading]\nalgorithms = spincal, magnetic, rotvec, heuristic, madgwick, mahony, "
-         "spincal3d, fused\n" +
+         "spincal3d, fused, smoothed\n" +
          extra;
 }
 
@@ -94,11 +94,13 @@ int ClosureTable::best_count(const std::vector<std::string>& names) const {
   }));
 }
 
-ClosureTable closure_table(const std::vector<RecordingRun>& runs) {
+ClosureTable closure_table(const std::vector<RecordingRun>& runs,
+                           const std::vector<std::string>& except) {
   ClosureTable t;
   for (const auto& r : runs)
     for (const auto& [name, m] : r.metrics["algorithms"].items())
-      if (std::find(t.algorithms.begin(), t.algorithms.end(), name) == t.algorithms.end())
+      if (std::find(t.algorithms.begin(), t.algorithms.end(), name) == t.algorithms.end() &&
+          std::find(except.begin(), except.end(), name) == except.end())
         t.algorithms.push_back(name);
   for (const auto& r : runs) {
     t.runs.push_back(r.name);

@@ -60,7 +60,9 @@ struct ClosureTable {
   /// Runs on which one of `names` has the best closure of all.
   int best_count(const std::vector<std::string>& names) const;
 };
-ClosureTable closure_table(const std::vector<RecordingRun>& runs);
+/// `except`: algorithms left out of the table (as if they had not run).
+ClosureTable closure_table(const std::vector<RecordingRun>& runs,
+                           const std::vector<std::string>& except = {});
 /// The table in Markdown, best per row in bold, with a last column naming it.
 std::string to_markdown(const ClosureTable& table);
 
