@@ -1,10 +1,11 @@
 // ipin_closure [DATASETS_DIR]
 //
 // Every heading algorithm on the six IPIN 2023 Track 3 training trials (closed loops, phone
-// held in front of the body): imports each logfile, runs it with the same INI body
-// (study::ipin_run_ini) and prints closure % per trial and algorithm as a Markdown table, with
-// how many trials the methods beyond the paper win (spincal3d, fused, smoothed), and how many
-// spincal3d or fused win among the eight of issue 5 (smoothed left out).
+// held in front of the body): imports each logfile, runs it with the settings of
+// config_ini/real/ipin2023.ini (study::shared_run_sections) and prints closure % per trial and
+// algorithm as a Markdown table, with how many trials the methods beyond the paper win (spincal3d,
+// fused, smoothed), and how many spincal3d or fused win among the eight of issue 5 (smoothed left
+// out).
 #include <unistd.h>
 #include <filesystem>
 
@@ -24,8 +25,11 @@ int main(int argc, char** argv) try {
       fs::temp_directory_path() / ("spinpdr-ipin-closure-" + std::to_string(::getpid()));
   std::vector<spinpdr::study::RecordingRun> runs;
   for (const auto& f : spinpdr::study::files_in(data + "/ipin2023-t3", ".txt"))
-    runs.push_back(spinpdr::study::import_and_run(spinpdr::io::ImportFormat::kIpin, f,
-                                                  spinpdr::study::ipin_run_ini(), work.string()));
+    runs.push_back(spinpdr::study::import_and_run(
+        spinpdr::io::ImportFormat::kIpin, f,
+        spinpdr::study::shared_run_sections(std::string(SPINPDR_SOURCE_DIR) +
+                                            "/config_ini/real/ipin2023.ini"),
+        work.string()));
   const auto table = spinpdr::study::closure_table(runs);
   std::cout << "IPIN 2023 Track 3 training trials: closure % of the distance walked\n\n"
             << spinpdr::study::to_markdown(table) << "\nspincal3d, fused or smoothed best on "

@@ -21,8 +21,11 @@ int main(int argc, char** argv) try {
     return 1;
   }
   const auto work = fs::temp_directory_path() / ("spinpdr-ipin-loo-" + std::to_string(::getpid()));
-  const auto loo =
-      spinpdr::study::ipin_leave_one_out(trials, spinpdr::study::ipin_run_ini(), work.string());
+  const auto loo = spinpdr::study::ipin_leave_one_out(
+      trials,
+      spinpdr::study::shared_run_sections(std::string(SPINPDR_SOURCE_DIR) +
+                                          "/config_ini/real/ipin2023.ini"),
+      work.string());
   std::cout << "IPIN 2023 Track 3 training trials, k fitted on the other trials:\n\n"
             << spinpdr::study::leave_one_out_table(loo) << "\n"
             << spinpdr::study::leave_one_out_per_run(loo);

@@ -16,7 +16,10 @@ TEST(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   test::TempDir dir;
   std::vector<RecordingRun> runs;
   for (const auto& f : files)
-    runs.push_back(import_and_run(io::ImportFormat::kIpin, f, ipin_run_ini(), dir.file("w")));
+    runs.push_back(import_and_run(
+        io::ImportFormat::kIpin, f,
+        shared_run_sections(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"),
+        dir.file("w")));
   // Among the eight algorithms of the issue (smoothed came later and is left out) ...
   const auto eight = closure_table(runs, {"smoothed"});
   EXPECT_GE(eight.best_count({"spincal3d", "fused"}), 4) << to_markdown(eight);

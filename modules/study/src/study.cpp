@@ -79,13 +79,20 @@ std::string fused_gate_table(const std::vector<RecordingRun>& runs) {
   return o.str();
 }
 
-std::string ipin_run_ini(const std::string& extra) {
-  return "[sensor]\nup_axis = +z\nforward_axis = +y\n"
-         "[step_detection]\nmin_peak_mps2 = 10.3\n"
-         "[step_length]\nmodel = weinberg\n"
-         "[heading]\nalgorithms = spincal, magnetic, rotvec, heuristic, madgwick, mahony, "
-         "spincal3d, fused, smoothed\n" +
-         extra;
+std::string shared_run_sections(const std::string& batch_ini) {
+  const auto ini = config::Ini::load(batch_ini);
+  std::ostringstream o;
+  for (const auto& section : ini.sections()) {
+    if (section == "batch" || section == "input" || section.rfind("run.", 0) == 0) continue;
+    o << '[' << section << "]\n";
+    for (const auto& key : ini.keys(section)) {
+      const std::string& v = ini.find(section, key)->text;
+      // Quoted where a ';' or '#' would otherwise start a comment when parsed again.
+      const bool quote = v.find_first_of(";#") != std::string::npos;
+      o << key << " = " << (quote ? "\"" + v + "\"" : v) << '\n';
+    }
+  }
+  return o.str();
 }
 
 int ClosureTable::best_count(const std::vector<std::string>& names) const {

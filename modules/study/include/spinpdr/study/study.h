@@ -43,12 +43,11 @@ std::string fused_gate_table(const std::vector<RecordingRun>& runs);
 std::string waypoint_table(const std::vector<RecordingRun>& runs, const std::string& run_column,
                            bool median_row);
 
-/// The run INI body (after [input]) for the IPIN 2023 Track 3 phones held in front of the body
-/// (z up when flat, y forward) with every heading algorithm, the step threshold lowered to
-/// 10.3 m/s^2 (the paper's 11 misses many hand-held steps), Weinberg's step length model (the
-/// range of a hand-held phone's |a| follows walking speed far more than the step length does;
-/// see config_ini/real/ipin2023.ini) and `extra` appended.
-std::string ipin_run_ini(const std::string& extra = "");
+/// The run INI body (the sections after [input]) that the runs of `batch_ini` share: every
+/// section but [batch], [input] and [run.*], as written there. So that the studies of the IPIN
+/// trials (config_ini/real/ipin2023.ini) run them exactly as `spinpdr run` does. Relative
+/// paths in those sections would move to the new INI's folder; ipin2023.ini has none.
+std::string shared_run_sections(const std::string& batch_ini);
 
 /// closure_pct per run and algorithm (null where an algorithm could not run).
 struct ClosureTable {
