@@ -198,9 +198,9 @@ void RunWriter::resolve_batch(Algorithm& a) {
   io::TimedPose out;
   for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
     const auto& [p, truth] = a.deferred_poses[k];
-    const double psi = p.pose.phi() + e.correction_rad(p.t_s);
+    const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
-      out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), pdr::wrap_pi(psi))};
+      out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
     } else {
       const auto& q = a.deferred_poses[k - 1].first.pose;
       out = {p.t_s,
