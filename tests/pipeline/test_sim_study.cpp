@@ -61,7 +61,7 @@ TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
 // Beyond the goal: smoothed (fused's gyro and one offset line fitted to the field of
 // the whole walk) on the same steel walk. Each anomaly pulls on the line for the few metres
 // it lasts instead of steering the heading there, so the line should do no worse than fused's
-// gates: measured closure 0.32 % against 0.54 %, ATE 0.14 m against 0.23 m (README).
+// gates: measured closure 0.33 % against 0.54 %, ATE 0.14 m against 0.23 m (README).
 TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
   test::TempDir dir;
   const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
