@@ -2,7 +2,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <vector>
 
 #include "spinpdr/pdr/step_length.h"
@@ -64,6 +66,53 @@ TEST(StepDetector, AdaptiveIgnoresRipplesBelowTheProminence) {
   adaptive.method = "adaptive";
   EXPECT_TRUE(detect(0.3, 1.8, 10.0, adaptive).empty());    // 0.6 m/s^2 peak-to-valley < 1.0
   EXPECT_EQ(detect(3.0, 3.0, 10.0, adaptive).size(), 15u);  // and keeps the 0.4 s rule
+}
+
+// Steps of peak-to-valley `range` every `period_s` from t0_s for `count` steps.
+void add_steps(std::vector<StepEvent>& v, double t0_s, double period_s, int count,
+               std::initializer_list<double> ranges) {
+  const std::vector<double> r(ranges);
+  for (int k = 0; k < count; ++k) {
+    const double range = r[static_cast<std::size_t>(k) % r.size()];
+    v.push_back({t0_s + period_s * k, 9.0 + range, 9.0});
+  }
+}
+
+TEST(StandingSteps, TheWeakPeaksOfAStandAndNoWalkingStep) {
+  // 40 walking steps (ranges 2.5-3.5 m/s^2, median 3), a 30 s stand with 8 weak peaks
+  // (0.7-1.2, under 0.4 x 3 = 1.2) 3 s apart, and 40 more walking steps. The stand's first and
+  // last peaks are 3 s from the walking ones, beyond the 2 s window.
+  std::vector<StepEvent> steps;
+  add_steps(steps, 0.0, 0.5, 40, {2.5, 3.0, 3.5});
+  add_steps(steps, 22.5, 3.0, 8, {0.7, 1.1, 0.9});
+  add_steps(steps, 46.5, 0.5, 40, {3.5, 2.5, 3.0});
+  const auto standing = standing_steps(steps, 2.0, 0.4);
+  ASSERT_EQ(standing.size(), steps.size());
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    EXPECT_EQ(standing[i], i >= 40 && i < 48) << "step " << i << " at " << steps[i].t_s << " s";
+}
+
+TEST(StandingSteps, OneStrongPeakAmongWeakOnesIsStillStanding) {
+  // A median, not a mean: a 4 m/s^2 jolt within 2 s of two weak peaks is part of the stand.
+  std::vector<StepEvent> steps;
+  add_steps(steps, 0.0, 0.5, 40, {3.0});
+  add_steps(steps, 25.0, 1.0, 3, {0.8, 4.0, 0.8});
+  add_steps(steps, 35.0, 0.5, 40, {3.0});
+  const auto standing = standing_steps(steps, 2.0, 0.4);
+  EXPECT_TRUE(standing[40] && standing[41] && standing[42]);
+  EXPECT_EQ(std::count(standing.begin(), standing.end(), true), 3);
+}
+
+TEST(StandingSteps, AGentleWalkerLosesNothingAndRatioZeroKeepsAll) {
+  // The limit follows the walk's own median: uniformly weak steps are walking.
+  std::vector<StepEvent> steps;
+  add_steps(steps, 0.0, 0.6, 100, {0.8, 1.0, 0.9});
+  const auto gentle = standing_steps(steps, 2.0, 0.4);
+  EXPECT_EQ(std::count(gentle.begin(), gentle.end(), true), 0);
+  add_steps(steps, 70.0, 3.0, 5, {0.1});
+  const auto none = standing_steps(steps, 2.0, 0.0);
+  EXPECT_EQ(std::count(none.begin(), none.end(), true), 0);
+  EXPECT_TRUE(standing_steps({}, 2.0, 0.4).empty());
 }
 
 TEST(StepLength, LinearAndWeinbergModels) {

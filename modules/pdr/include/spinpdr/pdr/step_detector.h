@@ -3,6 +3,7 @@
 #include <optional>
 #include <string>
 #include <utility>
+#include <vector>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pdr/biquad.h"
@@ -18,10 +19,10 @@ namespace spinpdr::pdr {
 /// before it. A phone held in front of the body peaks at 11-11.6 m/s^2, where the paper's
 /// fixed 11 m/s^2 misses steps.
 struct StepDetectionParams {
-  std::string method = "paper";  ///< paper | adaptive
-  double lowpass_hz = 5.0;       ///< [Hz]
-  double min_peak_mps2 = 11.0;   ///< paper: the fixed threshold [m/s^2]
-  double min_interval_s = 0.4;   ///< [s]
+  std::string method = "paper";      ///< paper | adaptive
+  double lowpass_hz = 5.0;           ///< [Hz]
+  double min_peak_mps2 = 11.0;       ///< paper: the fixed threshold [m/s^2]
+  double min_interval_s = 0.4;       ///< [s]
   double adaptive_window_s = 2.0;    ///< adaptive: time constant of the running level [s]
   double adaptive_sigmas = 0.5;      ///< adaptive: threshold above the running mean [sd]
   double min_prominence_mps2 = 1.0;  ///< adaptive: peak minus preceding valley [m/s^2]
@@ -65,5 +66,14 @@ class StepDetector {
   Biquad lowpass_;
   State state_;
 };
+
+/// Which steps were found while the person stood: those where the median peak-to-valley range
+/// of the steps within window_s of it (itself included) is under `ratio` times the median range
+/// of all `steps`. Swaying and handling a phone while standing make peaks above the threshold
+/// too, but weaker than walking's (a hand-held phone at the IPIN trials' turnaround stands:
+/// 0.7-2 m/s^2, against 2-4 walking). It looks window_s ahead, so only a method that waits
+/// for the end of the walk can use it; ratio 0 finds none.
+std::vector<bool> standing_steps(const std::vector<StepEvent>& steps, double window_s,
+                                 double ratio);
 
 }  // namespace spinpdr::pdr
