@@ -1,32 +1,71 @@
-// spincal3d and fused on the IPIN 2023 Track 3 training trials (../shared/datasets): issue 5's
-// goal, and what the first pass finds on them.
+// spincal3d, fused and smoothed on the IPIN 2023 Track 3 training trials (../shared/datasets):
+// issue 5's goal, what the first pass finds on them, and which steps smoothed leaves out.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/study/study.h"
 #include "test_support.h"
 
 namespace spinpdr::study {
 namespace {
 
-TEST(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
-  const auto data = test::shared_datasets_dir();
-  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
-  const auto files = files_in(data + "/ipin2023-t3", ".txt");
-  ASSERT_EQ(files.size(), 6u) << data + "/ipin2023-t3";
-  test::TempDir dir;
-  std::vector<RecordingRun> runs;
-  for (const auto& f : files)
-    runs.push_back(import_and_run(
-        io::ImportFormat::kIpin, f,
-        shared_run_sections(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"),
-        dir.file("w")));
+// The first column of a run's steps.csv (every step detected while walking).
+std::vector<double> step_times(const std::string& csv) {
+  std::ifstream in(csv);
+  EXPECT_TRUE(in) << csv;
+  std::string line;
+  std::getline(in, line);  // the header
+  std::vector<double> t;
+  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
+  return t;
+}
+
+// The six trials, imported and run once for every test here (about 10 s).
+class RealIpin : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    const auto data = test::shared_datasets_dir();
+    if (data.empty()) return;
+    files_ = files_in(data + "/ipin2023-t3", ".txt");
+    if (files_.size() != 6u) return;
+    dir_ = std::make_unique<test::TempDir>();
+    for (const auto& f : files_)
+      runs_.push_back(import_and_run(
+          io::ImportFormat::kIpin, f,
+          shared_run_sections(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"),
+          dir_->file("w")));
+  }
+  static void TearDownTestSuite() {
+    runs_.clear();
+    dir_.reset();
+  }
+  void SetUp() override {
+    if (test::shared_datasets_dir().empty())
+      GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+    ASSERT_EQ(files_.size(), 6u) << test::shared_datasets_dir() + "/ipin2023-t3";
+  }
+  static std::vector<std::string> files_;
+  static std::unique_ptr<test::TempDir> dir_;
+  static std::vector<RecordingRun> runs_;
+};
+std::vector<std::string> RealIpin::files_;
+std::unique_ptr<test::TempDir> RealIpin::dir_;
+std::vector<RecordingRun> RealIpin::runs_;
+
+TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   // Among the eight algorithms of the issue (smoothed came later and is left out) ...
-  const auto eight = closure_table(runs, {"smoothed"});
+  const auto eight = closure_table(runs_, {"smoothed"});
   EXPECT_GE(eight.best_count({"spincal3d", "fused"}), 4) << to_markdown(eight);
   // ... and among all, with smoothed one of the methods beyond the paper.
-  const auto all = closure_table(runs);
+  const auto all = closure_table(runs_);
   EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed"}), 4) << to_markdown(all);
-  for (const auto& r : runs) {
+  for (const auto& r : runs_) {
     const auto& c = r.metrics["calibration_3d"];
     // Every trial starts with the phone tumbled in the hand: the 3-D fit uses that motion.
     EXPECT_EQ(c["source"], "motion") << r.name;
@@ -39,10 +78,45 @@ TEST(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   }
   // Trial 01/1 re-calibrates its magnetometer 7 s in (|h| drops from 50 to 20 uT): the fit
   // starts after it.
-  const auto& first = runs.front().metrics["calibration_3d"];
+  const auto& first = runs_.front().metrics["calibration_3d"];
   ASSERT_TRUE(first["jump_s"].is_number());
   EXPECT_NEAR(first["jump_s"].get<double>(), 7.0, 0.5);
   EXPECT_GT(first["window_s"][0].get<double>(), first["jump_s"].get<double>());
+}
+
+TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
+  // Every trial stands 30-43 s at its turnaround, where two successive waypoints are the same
+  // surveyed point; the detector finds 48 steps there in all. smoothed's track must leave out
+  // steps only there (within 1 s: the points are clicked by hand), and a fair share of them.
+  std::size_t dropped_in_all = 0;
+  for (const auto& r : runs_) {
+    const auto& m = r.metrics["algorithms"]["smoothed"];
+    ASSERT_EQ(m["status"], "ok") << r.name;
+    const auto waypoints = io::read_waypoints(r.metrics["waypoints"].get<std::string>());
+    std::vector<std::pair<double, double>> stands;
+    for (std::size_t k = 1; k < waypoints.size(); ++k)
+      if (waypoints[k].x_m == waypoints[k - 1].x_m && waypoints[k].y_m == waypoints[k - 1].y_m)
+        stands.emplace_back(waypoints[k - 1].t_s - 1.0, waypoints[k].t_s + 1.0);
+    EXPECT_FALSE(stands.empty()) << r.name;
+    const std::string out_dir = dir_->file("w") + "/out/" + r.name;  // import_and_run's
+    const auto track = io::read_track(out_dir + "/track_smoothed.txt");
+    std::size_t next = 1, dropped = 0;  // track[0] is the walk's start, not a step
+    for (const double t_s : step_times(out_dir + "/steps.csv")) {
+      if (next < track.size() && std::abs(track[next].t_s - t_s) < 1e-6) {
+        ++next;
+        continue;
+      }
+      ++dropped;
+      bool standing = false;
+      for (const auto& [from, to] : stands) standing = standing || (t_s >= from && t_s <= to);
+      EXPECT_TRUE(standing) << r.name << ": the step at " << t_s << " s was left out";
+    }
+    EXPECT_EQ(next, track.size()) << r.name << ": the track has a pose at no step";
+    EXPECT_EQ(m["standing_steps_dropped"].get<std::size_t>(), dropped) << r.name;
+    dropped_in_all += dropped;
+  }
+  // [smoothed] standing_ratio = 0.4 drops 18 of the 48; a quarter is the least we accept.
+  EXPECT_GE(dropped_in_all, 12u);
 }
 
 }  // namespace

@@ -92,6 +92,8 @@ TEST(Run, SmoothedIsValidatedAtLoadAndCannotBeTheReference) {
   test::TempDir dir;
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[smoothed]\nhuber = 8\n"),
                config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[smoothed]\nstanding_ratio = 1.5\n"),
+               config::ConfigError);
   // The reference is compared with sample by sample; smoothed knows its heading at the end.
   try {
     config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = smoothed\n");
@@ -105,7 +107,8 @@ TEST(Run, SmoothedIsValidatedAtLoadAndCannotBeTheReference) {
 
 TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   // The committed simulated loop: smoothed's track has fused's steps (the same count and
-  // lengths) and its heading file the corrected heading, which the track's poses carry.
+  // lengths: the loop never stands, so no step is left out as standing) and its heading file
+  // the corrected heading, which the track's poses carry.
   test::TempDir dir;
   const std::string src = SPINPDR_SOURCE_DIR;
   const auto cfg =
@@ -116,6 +119,7 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   const auto& m = out.metrics["algorithms"];
   ASSERT_EQ(m["smoothed"]["status"], "ok");
   EXPECT_EQ(m["smoothed"]["steps"], m["fused"]["steps"]);
+  EXPECT_EQ(m["smoothed"]["standing_steps_dropped"], 0);
   EXPECT_NEAR(m["smoothed"]["distance_m"].get<double>(), m["fused"]["distance_m"].get<double>(),
               1e-9);
   EXPECT_TRUE(m["smoothed"]["diagnostics"].contains("offset_deg"));

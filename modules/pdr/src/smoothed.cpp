@@ -13,6 +13,8 @@ SmoothedParams SmoothedParams::load(const config::Ini& ini) {
   s.get("huber_deg", p.huber_deg, 0.01, 180.0);
   s.get("drift", p.drift);
   s.get("max_rate_hz", p.max_rate_hz, 0.01, 1e6);
+  s.get("standing_ratio", p.standing_ratio, 0.0, 1.0);
+  s.get("standing_window_s", p.standing_window_s, 0.01, 60.0);
   s.finish();
   return p;
 }

@@ -7,6 +7,7 @@
 
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/pdr/angles.h"
+#include "spinpdr/pdr/smoothed.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/particle_stage.h"
@@ -193,18 +194,28 @@ void RunWriter::resolve_batch(Algorithm& a) {
       ++a.truth_n;
     }
   }
-  // The same steps along the corrected headings: each provisional pose carries its step's
-  // heading, and the step's length is its distance from the one before.
+  // The same steps along the corrected headings, less those found while standing (which only
+  // the end of the walk can tell): each provisional pose carries its step's heading, and the
+  // step's length is its distance from the one before.
+  const auto smoothed = pdr::SmoothedParams::load(config_.ini);
+  const auto standing =
+      pdr::standing_steps(step_events(), smoothed.standing_window_s, smoothed.standing_ratio);
+  // The poses after the first are the last steps (the track can start after the first step).
+  const std::size_t first_step = steps_.size() + 1 - a.deferred_poses.size();
   io::TimedPose out;
   for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
     const auto& [p, truth] = a.deferred_poses[k];
     const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
       out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
+    } else if (standing[first_step + k - 1]) {
+      ++a.standing_steps_dropped;
+      continue;
     } else {
       const auto& q = a.deferred_poses[k - 1].first.pose;
-      out = {p.t_s,
-             pdr::advance(out.pose, std::hypot(p.pose.x() - q.x(), p.pose.y() - q.y()), psi)};
+      const double length = std::hypot(p.pose.x() - q.x(), p.pose.y() - q.y());
+      out = {p.t_s, pdr::advance(out.pose, length, psi)};
+      a.rebuilt_distance_m += length;
     }
     a.track->add(out, truth);
   }
@@ -256,8 +267,14 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
     m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
   const double closure = track.closure_error_m();
   const bool known = ref.length_m > 0.0;
-  const double distance = known ? ref.length_m : a.dr.distance_m();
-  m["distance_m"] = a.dr.distance_m();
+  const double distance =
+      known ? ref.length_m : (a.estimator->batch() ? a.rebuilt_distance_m : a.dr.distance_m());
+  const bool rebuilt = a.estimator->batch();
+  if (rebuilt) {
+    m["steps"] = steps_.size() - a.standing_steps_dropped;
+    m["standing_steps_dropped"] = a.standing_steps_dropped;
+  }
+  m["distance_m"] = rebuilt ? a.rebuilt_distance_m : a.dr.distance_m();
   m["closure_error_m"] = closure;
   m["distance_source"] = known ? ref.length_source : "estimated";
   m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;

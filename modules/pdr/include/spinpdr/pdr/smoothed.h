@@ -20,6 +20,11 @@ struct SmoothedParams {
   /// Magnetic headings are kept at most this often for the fit: the fit's memory grows with
   /// the walk at this rate (16 bytes a sample) [Hz].
   double max_rate_hz = 10.0;
+  /// smoothed's track leaves out the steps found while standing (standing_steps): those where
+  /// the median peak-to-valley range of the steps within standing_window_s is under
+  /// standing_ratio times the walk's median; 0 keeps every step [-] ...
+  double standing_ratio = 0.4;
+  double standing_window_s = 2.0;  ///< ... [s]
 
   static SmoothedParams load(const config::Ini& ini);  ///< [smoothed]
 };
