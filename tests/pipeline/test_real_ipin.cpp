@@ -86,8 +86,9 @@ TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
 
 TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
   // Every trial stands 30-43 s at its turnaround, where two successive waypoints are the same
-  // surveyed point; the detector finds 48 steps there in all. smoothed's track must leave out
-  // steps only there (within 1 s: the points are clicked by hand), and a fair share of them.
+  // surveyed point; the detector finds 48 steps more than 1 s inside them. smoothed's track must
+  // leave out steps only there (within 1 s: the points are clicked by hand), and a fair share of
+  // them.
   std::size_t dropped_in_all = 0;
   for (const auto& r : runs_) {
     const auto& m = r.metrics["algorithms"]["smoothed"];
