@@ -83,23 +83,29 @@ struct WalkErrors {
 // A level sensor at 100 Hz: still for 20 s with a 0.5 deg/s gyro bias (learnt to within
 // 1e-4 of it), then walking (|a| swings) and turning for 115 s with a gyro bias of
 // `walking_bias_dps`. The first 10 s of walking the field is turned by `turned_deg` (its norm
-// and dip unchanged).
-WalkErrors level_walk(const SmoothedParams& params, double walking_bias_dps, double turned_deg) {
-  SmoothedHeading smoothed(params, FusedParams{}, FieldCalibration{},
-                           FieldReference{kField.norm(), 60.0 * kDeg}, 0.0);
+// and dip unchanged). From 60 s to 80 s the walker stands (|a| steady), turning at
+// `stand_turn_dps`: slowly enough to pass for still.
+WalkErrors level_walk(const SmoothedParams& params, double walking_bias_dps, double turned_deg,
+                      double stand_turn_dps = 0.0) {
   const double dt = 0.01, walk_start = 20.0;
+  SmoothedHeading smoothed(params, FusedParams{}, FieldCalibration{},
+                           FieldReference{kField.norm(), 60.0 * kDeg}, 0.0, kT0 + walk_start);
   double psi = 0.4;
   std::vector<std::array<double, 3>> walked;  // t, provisional, truth
   for (int i = 0; i <= 13500; ++i) {
     const double since = i * dt;
     const bool walking = since >= walk_start;
-    const double rate = walking ? 0.3 * std::sin(0.2 * since) : 0.0;
+    const bool standing = since >= 60.0 && since < 80.0;
+    const double rate = standing  ? stand_turn_dps * kDeg
+                        : walking ? 0.3 * std::sin(0.2 * since)
+                                  : 0.0;
     const double turn = since >= 20.0 && since < 30.0 ? turned_deg * kDeg : 0.0;
     const Eigen::AngleAxisd body_to_world(psi, Eigen::Vector3d::UnitZ());
     BodySample s;
     s.t_s = kT0 + since;
     s.has_acc = s.has_gyr = s.has_mag = true;
-    s.acc_mps2 = {0.0, 0.0, 9.81 + (walking ? 1.5 * std::sin(2.0 * M_PI * 2.0 * since) : 0.0)};
+    const double swing = walking && !standing ? 1.5 * std::sin(2.0 * M_PI * 2.0 * since) : 0.0;
+    s.acc_mps2 = {0.0, 0.0, 9.81 + swing};
     s.gyr_radps = {0.0, 0.0, rate + (walking ? walking_bias_dps : 0.5) * kDeg};
     s.mag_uT =
         body_to_world.inverse() * (Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * kField);
@@ -131,6 +137,19 @@ TEST(SmoothedHeading, FitsTheGyroDriftLeftAfterStanding) {
   EXPECT_GT(level_walk(no_drift, 0.65, 0.0).corrected_rad, 5.0 * kDeg);
 }
 
+TEST(SmoothedHeading, AStandWhileWalkingTeachesTheGyroNoNewBias) {
+  // 20 s standing mid-walk, turning at 0.8 deg/s (16 deg): still by fused's criteria. Held
+  // (the default), the bias learnt before walking stays and the gyro is integrated through
+  // the stand: exact here, as the gyro otherwise is.
+  EXPECT_LT(level_walk(SmoothedParams{}, 0.5, 0.0, 0.8).corrected_rad, 0.3 * kDeg);
+  // Learnt again, the turn is taken for bias (1.3 deg/s) and the stand's zero-rate update
+  // loses it: 16 deg at once, then 0.8 deg/s the other way for the 55 s left, which the
+  // line, one slope, cannot follow.
+  SmoothedParams relearn;
+  relearn.learn_bias_while_walking = true;
+  EXPECT_GT(level_walk(relearn, 0.5, 0.0, 0.8).corrected_rad, 10.0 * kDeg);
+}
+
 TEST(SmoothedHeading, ADisturbedStartMovesTheOffsetByHubersBoundOnly) {
   // The field is 40 deg off for the first 10 s of the 115 s walk (8.7 %), and the gyro keeps
   // its learnt bias. The offset fitted moves by at most 0.087 / 0.913 x huber_deg = 0.95 deg,
@@ -147,10 +166,11 @@ TEST(SmoothedHeading, ADisturbedStartMovesTheOffsetByHubersBoundOnly) {
 }
 
 TEST(SmoothedParams, LoadsAndRejects) {
-  const auto p = SmoothedParams::load(
-      config::Ini::parse("[smoothed]\nhuber_deg = 5\ndrift = false\n", "t.ini", "."));
+  const auto p = SmoothedParams::load(config::Ini::parse(
+      "[smoothed]\nhuber_deg = 5\ndrift = false\nlearn_bias_while_walking = true\n", "t.ini", "."));
   EXPECT_EQ(p.huber_deg, 5.0);
   EXPECT_FALSE(p.drift);
+  EXPECT_TRUE(p.learn_bias_while_walking);
   EXPECT_THROW(SmoothedParams::load(config::Ini::parse("[smoothed]\nhuber = 5\n", "t.ini", ".")),
                config::ConfigError);
   EXPECT_THROW(

@@ -154,7 +154,8 @@ void FusedHeading::update(const BodySample& s) {
     const double dt = st.have_t ? s.t_s - st.last_t_s : 0.0;
     st.last_t_s = s.t_s;
     st.have_t = true;
-    const bool still = s.has_acc && st.stillness.update(s.t_s, s.acc_mps2, s.gyr_radps);
+    const bool still =
+        s.has_acc && st.stillness.update(s.t_s, s.acc_mps2, s.gyr_radps) && !st.bias_held;
     // Standing still the true rate is zero: what the gyro reads is its bias, and the heading
     // does not change (a zero-rate update).
     if (still) {

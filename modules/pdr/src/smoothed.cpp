@@ -15,6 +15,7 @@ SmoothedParams SmoothedParams::load(const config::Ini& ini) {
   s.get("max_rate_hz", p.max_rate_hz, 0.01, 1e6);
   s.get("standing_ratio", p.standing_ratio, 0.0, 1.0);
   s.get("standing_window_s", p.standing_window_s, 0.01, 60.0);
+  s.get("learn_bias_while_walking", p.learn_bias_while_walking);
   s.finish();
   return p;
 }
@@ -60,8 +61,10 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 
 SmoothedHeading::SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
                                  const FieldCalibration& calibration,
-                                 const FieldReference& reference, double declination_rad)
+                                 const FieldReference& reference, double declination_rad,
+                                 double walk_start_s)
     : params_(params),
+      walk_start_s_(walk_start_s),
       prototype_(gyro, calibration, reference, declination_rad),
       state_(prototype_) {}
 
@@ -71,6 +74,7 @@ void SmoothedHeading::reset() {
 
 void SmoothedHeading::update(const BodySample& sample) {
   State& st = state_;
+  if (!params_.learn_bias_while_walking && sample.t_s >= walk_start_s_) st.fused.hold_bias();
   st.fused.update(sample);
   if (st.fused.magnetic_samples() == st.fused_mag_samples) return;
   st.fused_mag_samples = st.fused.magnetic_samples();

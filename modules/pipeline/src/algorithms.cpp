@@ -59,9 +59,9 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
       b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
                                                         declination_rad);
     else
-      b.estimator = std::make_unique<pdr::SmoothedHeading>(pdr::SmoothedParams::load(cfg.ini), p,
-                                                           field.calibration, *field.reference,
-                                                           declination_rad);
+      b.estimator = std::make_unique<pdr::SmoothedHeading>(
+          pdr::SmoothedParams::load(cfg.ini), p, field.calibration, *field.reference,
+          declination_rad, calibrations.walk.walk_start_s);
   } else if (name == "truth") {
     if (cfg.input.ground_truth.empty()) {
       b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";

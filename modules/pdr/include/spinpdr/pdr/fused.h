@@ -123,6 +123,9 @@ class FusedHeading : public HeadingEstimator {
 
   /// The gyro bias learnt while still, body frame [rad/s].
   const Eigen::Vector3d& gyro_bias_radps() const { return state_.bias_radps; }
+  /// From now on the gyro is integrated with the bias learnt so far: no more bias learning,
+  /// and no zero-rate update while still. For SmoothedHeading, whose line takes the bias left.
+  void hold_bias() { state_.bias_held = true; }
   /// Whether the last magnetometer sample passed the norm and dip gate / whether the last one
   /// processed (turn_holdoff_s late) corrected the heading.
   bool last_field_undisturbed() const { return state_.last_undisturbed; }
@@ -165,6 +168,7 @@ class FusedHeading : public HeadingEstimator {
     std::uint64_t mag_samples = 0, mag_undisturbed = 0, mag_turn_ok = 0, mag_used = 0;
     double still_s = 0.0;
     double last_magnetic_rad = 0.0;
+    bool bias_held = false;  ///< hold_bias()
   };
   State initial_state() const;
   void correct(const BodySample& s, const Eigen::Vector3d& up);

@@ -25,6 +25,12 @@ struct SmoothedParams {
   /// standing_ratio times the walk's median; 0 keeps every step [-] ...
   double standing_ratio = 0.4;
   double standing_window_s = 2.0;  ///< ... [s]
+  /// Whether fused's bias learning (and its zero-rate update while still) goes on after the
+  /// walk's start. Off: the gyro is integrated with the bias learnt before walking, so that
+  /// what is left of it is one constant rate, the line's drift. A stand during the walk (a
+  /// hand-held phone turning slowly) would otherwise teach a new bias, whose error is a second
+  /// slope that one line cannot fit.
+  bool learn_bias_while_walking = false;
 
   static SmoothedParams load(const config::Ini& ini);  ///< [smoothed]
 };
@@ -59,9 +65,10 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 /// trusts it at the time.
 class SmoothedHeading : public HeadingEstimator {
  public:
+  /// walk_start_s: from when the gyro bias is held (SmoothedParams::learn_bias_while_walking).
   SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
                   const FieldCalibration& calibration, const FieldReference& reference,
-                  double declination_rad);
+                  double declination_rad, double walk_start_s);
   void reset() override;
   void update(const BodySample& sample) override;
   std::optional<double> heading_rad() const override;
@@ -84,6 +91,7 @@ class SmoothedHeading : public HeadingEstimator {
     std::optional<OffsetLine> line;
   };
   SmoothedParams params_;
+  double walk_start_s_;
   FusedHeading prototype_;
   State state_;
 };
