@@ -56,11 +56,11 @@ struct OffsetLine {
 std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
                                           double huber_rad, bool drift);
 
-/// `smoothed`: fused's gyro heading (bias learnt while still) plus an offset line fitted to
-/// the calibrated magnetometer's headings over the whole walk. A batch method: it needs the
-/// end of the walk before it knows its heading. While the samples stream in, heading_rad() is
-/// the gyro heading started at the first magnetic heading; after finish(), the heading at t
-/// is that plus correction_rad(t). Fields of every place walked pull on one line, so a
+/// `smoothed`: fused's gyro heading (bias learnt while still before walk_start_s) plus an offset
+/// line fitted to the calibrated magnetometer's headings over the whole walk. A batch method: it
+/// needs the end of the walk before it knows its heading. While the samples stream in,
+/// heading_rad() is the gyro heading started at the first magnetic heading; after finish(), the
+/// heading at t is that plus correction_rad(t). Fields of every place walked pull on one line, so a
 /// disturbed start or stretch cannot steer the whole track the way it steers a filter that
 /// trusts it at the time.
 class SmoothedHeading : public HeadingEstimator {
