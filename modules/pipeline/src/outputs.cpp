@@ -267,14 +267,14 @@ nlohmann::ordered_json RunWriter::algorithm_metrics(Algorithm& a, const Referenc
     m["aligned_to"] = aligned_to_.empty() ? nullptr : nlohmann::ordered_json(aligned_to_);
   const double closure = track.closure_error_m();
   const bool known = ref.length_m > 0.0;
-  const double distance =
-      known ? ref.length_m : (a.estimator->batch() ? a.rebuilt_distance_m : a.dr.distance_m());
   const bool rebuilt = a.estimator->batch();
   if (rebuilt) {
     m["steps"] = steps_.size() - a.standing_steps_dropped;
     m["standing_steps_dropped"] = a.standing_steps_dropped;
   }
-  m["distance_m"] = rebuilt ? a.rebuilt_distance_m : a.dr.distance_m();
+  const double estimated = rebuilt ? a.rebuilt_distance_m : a.dr.distance_m();
+  const double distance = known ? ref.length_m : estimated;
+  m["distance_m"] = estimated;
   m["closure_error_m"] = closure;
   m["distance_source"] = known ? ref.length_source : "estimated";
   m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
