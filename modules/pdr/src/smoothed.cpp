@@ -103,6 +103,10 @@ double SmoothedHeading::correction_rad(double t_s) const {
   return state_.line ? state_.line->at(t_s) : 0.0;
 }
 
+std::vector<bool> SmoothedHeading::steps_left_out(const std::vector<StepEvent>& steps) const {
+  return standing_steps(steps, params_.standing_window_s, params_.standing_ratio);
+}
+
 std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const {
   std::vector<std::pair<std::string, double>> d = {
       {"magnetic_samples", static_cast<double>(state_.offsets.size())}};

@@ -7,7 +7,6 @@
 
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/pdr/angles.h"
-#include "spinpdr/pdr/smoothed.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/particle_stage.h"
@@ -197,9 +196,7 @@ void RunWriter::resolve_batch(Algorithm& a) {
   // The same steps along the corrected headings, less those found while standing (which only
   // the end of the walk can tell): each provisional pose carries its step's heading, and the
   // step's length is its distance from the one before.
-  const auto smoothed = pdr::SmoothedParams::load(config_.ini);
-  const auto standing =
-      pdr::standing_steps(step_events(), smoothed.standing_window_s, smoothed.standing_ratio);
+  const auto standing = e.steps_left_out(step_events());
   // The poses after the first are the last steps (the track can start after the first step).
   const std::size_t first_step = steps_.size() + 1 - a.deferred_poses.size();
   io::TimedPose out;
@@ -208,7 +205,7 @@ void RunWriter::resolve_batch(Algorithm& a) {
     const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
       out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
-    } else if (standing[first_step + k - 1]) {
+    } else if (standing[first_step + k - 1]) {  // [smoothed] standing_ratio
       ++a.standing_steps_dropped;
       continue;
     } else {

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "spinpdr/pdr/mounting.h"
+#include "spinpdr/pdr/step_detector.h"
 
 namespace spinpdr::pdr {
 
@@ -35,6 +36,11 @@ class HeadingEstimator {
   virtual bool batch() const { return false; }
   virtual void finish(double /*walk_start_s*/) {}
   virtual double correction_rad(double /*t_s*/) const { return 0.0; }
+  /// Which of the walk's steps a batch estimator's rebuilt track leaves out (one flag a step,
+  /// all false unless overridden).
+  virtual std::vector<bool> steps_left_out(const std::vector<StepEvent>& steps) const {
+    return std::vector<bool>(steps.size(), false);
+  }
 };
 
 /// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees

@@ -77,6 +77,8 @@ class SmoothedHeading : public HeadingEstimator {
   /// comes after it).
   void finish(double walk_start_s) override;
   double correction_rad(double t_s) const override;
+  /// standing_steps with [smoothed] standing_window_s and standing_ratio.
+  std::vector<bool> steps_left_out(const std::vector<StepEvent>& steps) const override;
   /// magnetic_samples (kept for the fit), offset_deg and drift_dps of the line.
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 

@@ -57,8 +57,8 @@ class RunWriter {
     std::vector<std::pair<double, double>> deferred_rows;
     std::vector<std::pair<io::TimedPose, std::optional<mrpt::poses::CPose2D>>> deferred_poses;
     std::vector<std::array<double, 3>> deferred_diffs;
-    /// What the batch estimator's rebuilt track left out ([smoothed] standing_ratio), and the
-    /// length of the steps it kept.
+    /// What the batch estimator's rebuilt track left out (HeadingEstimator::steps_left_out),
+    /// and the length of the steps it kept.
     std::size_t standing_steps_dropped = 0;
     double rebuilt_distance_m = 0.0;
   };
