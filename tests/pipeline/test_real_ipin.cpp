@@ -26,7 +26,7 @@ std::vector<double> step_times(const std::string& csv) {
   return t;
 }
 
-// The six trials, imported and run once for every test here (about 10 s).
+// The six trials, imported and run once for every test here (about 1 s in a Release build).
 class RealIpin : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
