@@ -17,9 +17,10 @@ struct FitArgs {
 
 void print_row(const pipeline::StepFit& f) {
   std::cout << "  " << std::left << std::setw(36) << f.run << std::right << std::setw(7) << f.steps
-            << std::setw(12) << std::fixed << std::setprecision(2) << f.distance_m << "  "
-            << std::left << std::setw(13) << f.distance_source << std::right << std::setw(9)
-            << std::setprecision(4) << f.k << std::setw(13) << f.weinberg_k << "\n";
+            << std::setw(10) << f.steps_off_path << std::setw(12) << std::fixed
+            << std::setprecision(2) << f.distance_m << "  " << std::left << std::setw(13)
+            << f.distance_source << std::right << std::setw(9) << std::setprecision(4) << f.k
+            << std::setw(13) << f.weinberg_k << "\n";
 }
 
 // Runs every run of one run or batch INI, steps only, and adds the fits of those with a known
@@ -70,7 +71,7 @@ int fit_command(const FitArgs& args) {
     return 1;
   }
   std::cout << "  " << std::left << std::setw(36) << "run" << std::right << std::setw(7) << "steps"
-            << std::setw(12) << "distance_m"
+            << std::setw(10) << "off_path" << std::setw(12) << "distance_m"
             << "  " << std::left << std::setw(13) << "from" << std::right << std::setw(9) << "k"
             << std::setw(13) << "weinberg_k"
             << "\n";
@@ -99,8 +100,11 @@ Action add_fit_steps_command(CLI::App& app) {
       "the linear model's k and Weinberg's constant so that the steps add up to the distance\n"
       "walked: the length of the ground-truth track from the start of walking, or of the\n"
       "polyline through the waypoints (a lower bound, so k comes out low where the walk\n"
-      "between waypoints is not straight). Prints the fit per run and pooled over all runs,\n"
-      "and the INI lines to use.");
+      "between waypoints is not straight). Against waypoints only the steps between two\n"
+      "successive waypoints at different places are fitted: those before the first, after\n"
+      "the last or at a stand (the same point twice) are detected but not walked, and are\n"
+      "counted as off_path. Prints the fit per run and pooled over all runs, and the INI\n"
+      "lines to use.");
   return [args] { return fit_command(*args); };
 }
 

@@ -118,7 +118,7 @@ spinpdr_cli_test(sim_creates_folders 0 "wrote [^ ]*/new_sim/a/b/walk_meta.json"
 unset(SPINPDR_CLI_CLEAN)
 spinpdr_cli_test(sim_paper_seed 0 "[0-9]+ samples .* 215 steps over 150.0 m, 3 turns, seed 5.*wrote .*cli_paper_meta.json" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/cli_paper --seed 5)
 spinpdr_cli_test(fit_steps_demo 0
-                 "paper_loop150 +215 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].*\\[step_length\\].*k = 0.09"
+                 "paper_loop150 +215 +0 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].*\\[step_length\\].*k = 0.09"
                  fit-steps ${PROJECT_SOURCE_DIR}/config_ini/paper_chest.ini --out ${_run}/fit)
 spinpdr_cli_test(fit_steps_no_truth 1 "skipped: .*distance walked is unknown.*no run with a known"
                  fit-steps ${_run}/xsens.ini --out ${_run}/fit)
@@ -166,7 +166,7 @@ file(WRITE ${_batch}/fit.ini
      "[run.loop_high]\ninput.rawlog = ${_loop}\nstep_detection.min_peak_mps2 = 14\n"
      "[run.gone]\ninput.rawlog = nowhere.rawlog\n")
 spinpdr_cli_test(fit_steps_batch 0
-                 "skipped: run gone: input.rawlog [^ ]*nowhere.rawlog does not exist.* loop +215 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].* loop_high +[0-9]+ +1(49\\.9[0-9]|50\\.00)  ground_truth .* pooled +[0-9]+ +[0-9.]+  sum .*INI lines \\(pooled over 2 runs\\).*k = 0\\.[0-9]+"
+                 "skipped: run gone: input.rawlog [^ ]*nowhere.rawlog does not exist.* loop +215 +0 +1(49\\.9[0-9]|50\\.00)  ground_truth +0.09[01].* loop_high +[0-9]+ +0 +1(49\\.9[0-9]|50\\.00)  ground_truth .* pooled +[0-9]+ +0 +[0-9.]+  sum .*INI lines \\(pooled over 2 runs\\).*k = 0\\.[0-9]+"
                  fit-steps ${_batch}/fit.ini --out ${_batch}/fit)
 spinpdr_cli_test(merge_help 0 "Usage: spinpdr merge.*--out.*--move" merge --help)
 spinpdr_cli_test(merge_no_summary 1 "spinpdr merge: error: /no/such/out/summary.json: cannot be read"

@@ -28,6 +28,45 @@ TEST(StepFit, ConstantsMakeTheStepsAddUpToTheDistance) {
   EXPECT_EQ(p.steps, 5u);
 }
 
+TEST(StepFit, OnTheWaypointPathMeansBetweenTwoPointsAtDifferentPlaces) {
+  // Out 10 m, a stand from t = 20 to 40 s, back; steps before, at the stand, at a waypoint's
+  // own time and after the end.
+  const std::vector<io::Waypoint> w = {
+      {40.0, 10.0, 0.0, 0}, {0.0, 0.0, 0.0, 0}, {20.0, 10.0, 0.0, 0}, {60.0, 0.0, 0.0, 0}};
+  std::vector<pdr::StepEvent> steps;
+  for (double t : {-1.0, 0.0, 10.0, 20.0, 30.0, 39.9, 40.0, 59.9, 60.0, 70.0})
+    steps.push_back({t, 11.0, 9.0});
+  const std::vector<bool> expected = {false, true, true, false, false,
+                                      false, true, true, false, false};
+  EXPECT_EQ(on_waypoint_path(steps, w), expected);  // the points in any order
+  EXPECT_EQ(on_waypoint_path(steps, {}), std::vector<bool>(steps.size(), false));
+}
+
+TEST(StepFit, AWaypointDistanceIsFittedOnlyByTheStepsOnItsPath) {
+  RunOutcome r = outcome("w", 20.0, {4.0, 4.0, 9.0, 9.0, 4.0, 4.0});
+  r.metrics["walked_distance_source"] = "waypoints";
+  r.waypoints = {
+      {0.0, 0.0, 0.0, 0}, {20.0, 10.0, 0.0, 0}, {40.0, 10.0, 0.0, 0}, {60.0, 0.0, 0.0, 0}};
+  // Two steps out, two at the stand (range 9 m/s^2), two back.
+  const double times[] = {5.0, 15.0, 25.0, 35.0, 45.0, 55.0};
+  for (std::size_t i = 0; i < r.steps.size(); ++i) r.steps[i].t_s = times[i];
+  std::string why;
+  const auto f = fit_step_length(r, why);
+  ASSERT_TRUE(f) << why;
+  EXPECT_EQ(f->steps, 4u);
+  EXPECT_EQ(f->steps_off_path, 2u);
+  EXPECT_DOUBLE_EQ(f->k, 20.0 / 16.0);
+  EXPECT_EQ(pool({*f, *f}).steps_off_path, 4u);
+  // The same lengths as ground truth: every step counts.
+  r.metrics["walked_distance_source"] = "ground_truth";
+  EXPECT_DOUBLE_EQ(fit_step_length(r, why)->k, 20.0 / 34.0);
+  // No step on the path: says so rather than "no steps".
+  r.metrics["walked_distance_source"] = "waypoints";
+  r.waypoints = {{100.0, 0.0, 0.0, 0}, {200.0, 5.0, 0.0, 0}};
+  EXPECT_FALSE(fit_step_length(r, why));
+  EXPECT_NE(why.find("none of its 6 steps"), std::string::npos) << why;
+}
+
 TEST(StepFit, UnknownDistanceOrNoStepsSayWhy) {
   std::string why;
   auto r = outcome("c", 10.0, {});

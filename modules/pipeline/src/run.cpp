@@ -126,6 +126,7 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   for (const auto& w : feed.warnings()) outcome.warnings.push_back(w);
   outcome.metrics = writer.finish(fp.t0_s, outcome.warnings);
   outcome.steps = writer.step_events();
+  if (writer.waypoints()) outcome.waypoints = *writer.waypoints();
   return outcome;
 }
 

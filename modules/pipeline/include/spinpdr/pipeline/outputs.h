@@ -33,6 +33,7 @@ class RunWriter {
   nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
   /// The walking steps detected so far.
   std::vector<pdr::StepEvent> step_events() const;
+  const std::optional<std::vector<io::Waypoint>>& waypoints() const { return waypoints_; }
 
  private:
   struct Algorithm {

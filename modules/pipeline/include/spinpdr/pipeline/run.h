@@ -4,16 +4,18 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/run_config.h"
 
 namespace spinpdr::pipeline {
 
 struct RunOutcome {
-  std::string out_dir;                ///< OUT/<run name>
-  nlohmann::ordered_json metrics;     ///< what metrics.json holds
-  std::vector<std::string> warnings;  ///< one line each, naming the file where there is one
-  std::vector<pdr::StepEvent> steps;  ///< the walking steps, for step-length fitting
+  std::string out_dir;                  ///< OUT/<run name>
+  nlohmann::ordered_json metrics;       ///< what metrics.json holds
+  std::vector<std::string> warnings;    ///< one line each, naming the file where there is one
+  std::vector<pdr::StepEvent> steps;    ///< the walking steps, for step-length fitting
+  std::vector<io::Waypoint> waypoints;  ///< the run's surveyed points, if it has them
 };
 
 /// Runs every configured algorithm over the rawlog in one streaming pass (plus a short first
