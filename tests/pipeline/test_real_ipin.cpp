@@ -3,28 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "spinpdr/config/ini.h"
 #include "spinpdr/io/text_files.h"
+#include "spinpdr/pdr/step_length.h"
+#include "spinpdr/pipeline/step_fit.h"
 #include "spinpdr/study/study.h"
 #include "test_support.h"
 
 namespace spinpdr::study {
 namespace {
-
-// The first column of a run's steps.csv (every step detected while walking).
-std::vector<double> step_times(const std::string& csv) {
-  std::ifstream in(csv);
-  EXPECT_TRUE(in) << csv;
-  std::string line;
-  std::getline(in, line);  // the header
-  std::vector<double> t;
-  while (std::getline(in, line)) t.push_back(std::stod(line.substr(0, line.find(','))));
-  return t;
-}
 
 // The six trials, imported and run once for every test here (about 1 s in a Release build).
 class RealIpin : public ::testing::Test {
@@ -102,7 +93,8 @@ TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
     const std::string out_dir = dir_->file("w") + "/out/" + r.name;  // import_and_run's
     const auto track = io::read_track(out_dir + "/track_smoothed.txt");
     std::size_t next = 1, dropped = 0;  // track[0] is the walk's start, not a step
-    for (const double t_s : step_times(out_dir + "/steps.csv")) {
+    for (const auto& step : r.steps) {
+      const double t_s = step.t_s;
       if (next < track.size() && std::abs(track[next].t_s - t_s) < 1e-6) {
         ++next;
         continue;
@@ -118,6 +110,23 @@ TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
   }
   // [smoothed] standing_ratio = 0.4 drops 18 of the 48; a quarter is the least we accept.
   EXPECT_GE(dropped_in_all, 12u);
+}
+
+TEST_F(RealIpin, TheIniStepConstantsAreFitStepsOnTheStepsOfTheWaypointPaths) {
+  std::vector<pipeline::StepFit> fits;
+  for (const auto& r : runs_) {
+    ASSERT_TRUE(r.step_fit) << r.name;
+    // Each trial has steps at its turnaround stand or after its last waypoint: 6-26 a trial.
+    EXPECT_GE(r.step_fit->steps_off_path, 3u) << r.name;
+    EXPECT_EQ(r.step_fit->steps + r.step_fit->steps_off_path, r.steps.size()) << r.name;
+    fits.push_back(*r.step_fit);
+  }
+  const auto pooled = pipeline::pool(fits);
+  // The INI gives them to 4 decimals, as fit-steps prints them.
+  const auto ini = pdr::StepLengthParams::load(
+      config::Ini::load(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"));
+  EXPECT_NEAR(ini.weinberg_k, pooled.weinberg_k, 5e-5);
+  EXPECT_NEAR(ini.k, pooled.k, 5e-5);
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <iomanip>
 #include <optional>
 #include <sstream>
+#include <utility>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/text_files.h"
@@ -24,7 +25,9 @@ RecordingRun import_and_run(io::ImportFormat format, const std::string& input,
   io::write_file_atomically(ini_path, "[input]\nrawlog = " + name + ".rawlog\n" + run_ini_body);
   const auto cfg = pipeline::RunConfig::load(config::Ini::load(ini_path));
   const auto outcome = pipeline::run(cfg, (fs::path(work_dir) / "out").string());
-  return {name, outcome.metrics};
+  std::string why;
+  auto fit = pipeline::fit_step_length(outcome, why);
+  return {name, outcome.metrics, outcome.steps, std::move(fit)};
 }
 
 std::vector<std::string> files_in(const std::string& dir, const std::string& suffix) {

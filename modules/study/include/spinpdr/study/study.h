@@ -6,18 +6,24 @@
 #include <vector>
 
 #include "spinpdr/io/import.h"
+#include "spinpdr/pdr/step_detector.h"
+#include "spinpdr/pipeline/step_fit.h"
 
 namespace spinpdr::study {
 
 /// A recording taken from its original format through `spinpdr import` and `spinpdr run`, in
 /// a scratch folder: the figures of that run.
 struct RecordingRun {
-  std::string name;                ///< the input's file name without extension
-  nlohmann::ordered_json metrics;  ///< the run's metrics.json
+  std::string name;                        ///< the input's file name without extension
+  nlohmann::ordered_json metrics;          ///< the run's metrics.json
+  std::vector<pdr::StepEvent> steps = {};  ///< every step detected while walking (steps.csv)
+  /// fit-steps' constants for this run; nullopt when its walked distance is unknown
+  std::optional<pipeline::StepFit> step_fit = std::nullopt;
 };
 
 /// Imports `input` as `format` into `work_dir`, writes a run INI there from `run_ini_body`
-/// (the sections after [input]; the rawlog is filled in), runs it and returns its metrics.
+/// (the sections after [input]; the rawlog is filled in), runs it and returns its metrics,
+/// steps and step-length fit.
 /// Throws what import and run throw.
 RecordingRun import_and_run(io::ImportFormat format, const std::string& input,
                             const std::string& run_ini_body, const std::string& work_dir,
