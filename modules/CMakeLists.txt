@@ -1,3 +1,4 @@
+add_subdirectory(stats)
 add_subdirectory(config)
 add_subdirectory(io)
 add_subdirectory(magcal)

@@ -48,6 +48,11 @@ target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::
 spinpdr_warnings(test_pdr)
 gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)
 
+add_executable(test_stats stats/test_order.cpp)
+target_link_libraries(test_stats PRIVATE spinpdr::stats GTest::gtest_main)
+spinpdr_warnings(test_stats)
+gtest_discover_tests(test_stats DISCOVERY_TIMEOUT 60)
+
 add_executable(test_eval eval/test_metrics.cpp)
 target_link_libraries(test_eval PRIVATE spinpdr::eval spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_eval)

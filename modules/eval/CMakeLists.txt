@@ -3,5 +3,6 @@ spinpdr_add_module(eval
     src/metrics.cpp
   PUBLIC_DEPS
     spinpdr::io
+    spinpdr::stats
     mrpt::poses
     Eigen3::Eigen)

@@ -86,12 +86,6 @@ TEST(Metrics, NoOverlapInTimeGivesNoFigures) {
   EXPECT_FALSE(e.final_error_m);
 }
 
-TEST(Metrics, QuantileInterpolatesBetweenOrderStatistics) {
-  EXPECT_DOUBLE_EQ(*quantile({4, 1, 3, 2}, 0.75), 3.25);  // position 2.25 of 0..3
-  EXPECT_DOUBLE_EQ(*quantile({5}, 0.75), 5.0);
-  EXPECT_FALSE(quantile({}, 0.5));
-}
-
 TEST(Metrics, WaypointErrorsStartAtTheFirstWaypointAndAlign) {
   // The truth walks east along y = 0 past waypoints every 10 s; the estimate is the same walk
   // rotated by 10 deg about its own start, which starts at the origin instead of (100, 50).

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spinpdr/stats/order.h"
+
 namespace spinpdr::eval {
 
 io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad) {
@@ -118,15 +120,6 @@ TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& 
   return acc.result();
 }
 
-std::optional<double> quantile(std::vector<double> v, double q) {
-  if (v.empty()) return std::nullopt;
-  std::sort(v.begin(), v.end());
-  const double pos = q * static_cast<double>(v.size() - 1);
-  const auto lo = static_cast<std::size_t>(std::floor(pos));
-  const std::size_t hi = std::min(lo + 1, v.size() - 1);
-  return v[lo] + (pos - static_cast<double>(lo)) * (v[hi] - v[lo]);
-}
-
 namespace {
 
 void summarise(const std::vector<double>& e, std::optional<double>& mean,
@@ -135,7 +128,7 @@ void summarise(const std::vector<double>& e, std::optional<double>& mean,
   double sum = 0.0;
   for (double x : e) sum += x;
   mean = sum / static_cast<double>(e.size());
-  p75 = quantile(e, 0.75);
+  p75 = stats::quantile(e, 0.75);
   max = *std::max_element(e.begin(), e.end());
 }
 

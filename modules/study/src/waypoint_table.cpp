@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "spinpdr/eval/metrics.h"
+#include "spinpdr/stats/order.h"
 #include "spinpdr/study/study.h"
 
 namespace spinpdr::study {
@@ -36,7 +37,7 @@ std::string median_cell(const std::vector<RecordingRun>& runs, const std::string
         v.push_back(all[algorithm][kKeys[i]].get<double>());
     }
     // A median over fewer runs than the table has would flatter the method: none then.
-    const auto m = v.size() == runs.size() ? eval::quantile(v, 0.5) : std::nullopt;
+    const auto m = v.size() == runs.size() ? stats::quantile(v, 0.5) : std::nullopt;
     s += (i ? " / " : "") + (m ? fixed1(*m) : std::string("-"));
   }
   return s;

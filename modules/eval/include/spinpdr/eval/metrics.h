@@ -84,10 +84,6 @@ class TrackErrorAccumulator {
   State s_;
 };
 
-/// The q-quantile (0..1) by linear interpolation between order statistics (the common
-/// "type 7" definition); nullopt for no values.
-std::optional<double> quantile(std::vector<double> values, double q);
-
 /// Errors at surveyed waypoints, the track interpolated at each waypoint's time.
 struct WaypointErrors {
   std::size_t matched = 0;  ///< waypoints inside the track's time span
