@@ -18,5 +18,6 @@ spinpdr_add_module(pdr
   PUBLIC_DEPS
     spinpdr::io
     spinpdr::config
+    spinpdr::stats
     mrpt::poses
     Eigen3::Eigen)

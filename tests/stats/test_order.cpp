@@ -11,5 +11,11 @@ TEST(Order, QuantileInterpolatesBetweenOrderStatistics) {
   EXPECT_FALSE(quantile({}, 0.5));
 }
 
+TEST(Order, MedianOfAnEvenCountIsTheMeanOfTheMiddleTwo) {
+  EXPECT_DOUBLE_EQ(*median({7, 1, 3}), 3.0);
+  EXPECT_DOUBLE_EQ(*median({4, 1, 10, 2}), 3.0);
+  EXPECT_FALSE(median({}));
+}
+
 }  // namespace
 }  // namespace spinpdr::stats

@@ -4,20 +4,13 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/stats/order.h"
 
 namespace spinpdr::pdr {
 
 namespace {
 // A valley older than this belongs to standing still, not to the step that follows.
 constexpr double kValleyMemory_s = 1.5;
-
-// Of an even count, the mean of the middle two.
-double median_of(std::vector<double> v) {
-  const auto mid = v.begin() + static_cast<std::ptrdiff_t>(v.size() / 2);
-  std::nth_element(v.begin(), mid, v.end());
-  if (v.size() % 2 == 1) return *mid;
-  return 0.5 * (*mid + *std::max_element(v.begin(), mid));
-}
 }  // namespace
 
 StepDetectionParams StepDetectionParams::load(const config::Ini& ini) {
@@ -89,14 +82,15 @@ std::vector<bool> standing_steps(const std::vector<StepEvent>& steps, double win
   if (steps.empty() || ratio <= 0.0) return standing;
   std::vector<double> ranges;
   for (const auto& s : steps) ranges.push_back(s.peak_mps2 - s.valley_mps2);
-  const double limit = ratio * median_of(ranges);
+  const double limit = ratio * *stats::median(ranges);  // not empty: steps is not
   // The steps within window_s of step i are [lo, hi): both ends only move forward.
   std::size_t lo = 0, hi = 0;
   for (std::size_t i = 0; i < steps.size(); ++i) {
     while (steps[lo].t_s < steps[i].t_s - window_s) ++lo;
     while (hi < steps.size() && steps[hi].t_s <= steps[i].t_s + window_s) ++hi;
-    standing[i] = median_of({ranges.begin() + static_cast<std::ptrdiff_t>(lo),
-                             ranges.begin() + static_cast<std::ptrdiff_t>(hi)}) < limit;
+    // Never empty: the window holds step i.
+    standing[i] = *stats::median({ranges.begin() + static_cast<std::ptrdiff_t>(lo),
+                                  ranges.begin() + static_cast<std::ptrdiff_t>(hi)}) < limit;
   }
   return standing;
 }

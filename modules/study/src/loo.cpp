@@ -6,11 +6,13 @@
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
+#include <utility>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pipeline/run.h"
 #include "spinpdr/pipeline/step_fit.h"
+#include "spinpdr/stats/order.h"
 
 namespace spinpdr::study {
 namespace {
@@ -35,10 +37,7 @@ std::string exact(double v) {
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return std::nan("");
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return stats::median(std::move(v)).value_or(std::nan(""));
 }
 
 }  // namespace

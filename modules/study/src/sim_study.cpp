@@ -6,11 +6,13 @@
 #include <iomanip>
 #include <limits>
 #include <sstream>
+#include <utility>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pipeline/run.h"
 #include "spinpdr/sim/scenario.h"
 #include "spinpdr/sim/simulate.h"
+#include "spinpdr/stats/order.h"
 
 namespace spinpdr::study {
 namespace {
@@ -26,10 +28,7 @@ std::vector<double> figures(const std::vector<SeedRun>& runs, const std::string&
 }
 
 double median(std::vector<double> v) {
-  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return stats::median(std::move(v)).value_or(std::numeric_limits<double>::quiet_NaN());
 }
 
 std::string fixed(double v, int digits) {

@@ -8,4 +8,7 @@ namespace spinpdr::stats {
 /// "type 7" definition); nullopt for no values.
 std::optional<double> quantile(std::vector<double> values, double q);
 
+/// quantile(values, 0.5): of an even count, the mean of the middle two.
+std::optional<double> median(std::vector<double> values);
+
 }  // namespace spinpdr::stats
