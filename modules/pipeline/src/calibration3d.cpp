@@ -7,6 +7,7 @@
 #include "spinpdr/magcal/spin_detection.h"
 #include "spinpdr/pdr/walk_start.h"
 #include "spinpdr/pipeline/calibration.h"
+#include "spinpdr/stats/order.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -27,11 +28,6 @@ nlohmann::ordered_json matrix_json(const Eigen::Matrix3d& m) {
   nlohmann::ordered_json j = nlohmann::ordered_json::array();
   for (int r = 0; r < 3; ++r) j.push_back({m(r, 0), m(r, 1), m(r, 2)});
   return j;
-}
-
-double median(std::vector<double> v) {
-  std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
-  return v[v.size() / 2];
 }
 
 // A flat spin cannot fit an ellipsoid: its ellipse calibrates the two horizontal body axes,
@@ -65,7 +61,8 @@ std::optional<pdr::FieldReference> field_reference(const MotionData& d,
     dips.push_back(pdr::dip_angle_rad(h, *gravity.up()));
   }
   if (dips.empty()) return std::nullopt;
-  return pdr::FieldReference{median(norms), median(dips)};
+  // norms holds every sample that dips holds, and more.
+  return pdr::FieldReference{*stats::median(norms), *stats::median(dips)};
 }
 
 struct Window {
