@@ -38,10 +38,7 @@ int main(int argc, char** argv) try {
   std::vector<std::uint64_t> seeds(last - first + 1);
   std::iota(seeds.begin(), seeds.end(), first);
   auto ini = spinpdr::config::Ini::load(positional[0]);
-  for (const auto& text : sets) {
-    const auto s = spinpdr::batch::parse_set(text);
-    ini.set(s.section, s.key, s.value, s.text);
-  }
+  spinpdr::batch::apply_sets(ini, sets);
   const auto scenario = spinpdr::sim::load_scenario(ini);
   const auto work = fs::temp_directory_path() / ("spinpdr-sim-study-" + std::to_string(::getpid()));
   const auto runs = spinpdr::study::simulate_and_run(scenario, positional[1], seeds, work.string());

@@ -27,10 +27,7 @@ struct SimArgs {
 int run_sim(const SimArgs& args) {
   try {
     auto ini = config::Ini::load(args.scenario);
-    for (const auto& text : args.overrides) {
-      const auto o = batch::parse_set(text);
-      ini.set(o.section, o.key, o.value, o.text);
-    }
+    batch::apply_sets(ini, args.overrides);
     auto scenario = sim::load_scenario(ini);
     if (args.seed_given) scenario.seed = args.seed;
     create_output_folder(args.prefix);

@@ -134,6 +134,20 @@ TEST_F(BatchIni, AnIniWithoutBatchIsABatchOfOne) {
                ":4: unknown key 'kk' in [step_length] (did you mean 'k'?)");
 }
 
+TEST(ApplySets, SetsInOrderAndNamesTheMalformedOne) {
+  auto ini = config::Ini::parse("[walk]\nspeed_mps = 1.2\n", "s.ini", ".");
+  apply_sets(ini, {"walk.speed_mps=1.4", "walk.speed_mps=1.5", "seed.value=3"});
+  EXPECT_EQ(ini.find("walk", "speed_mps")->text, "1.5");
+  EXPECT_EQ(ini.find("walk", "speed_mps")->origin, "--set walk.speed_mps=1.5");
+  EXPECT_EQ(ini.find("seed", "value")->text, "3");
+  expect_error(
+      [&] {
+        apply_sets(ini, {"walk.speed_mps=2", "speed=3"});
+      },
+      "--set speed=3: expected section.key=value");
+  EXPECT_EQ(ini.find("walk", "speed_mps")->text, "2");  // those before it are set
+}
+
 TEST(Shard, SelectsTheRunsWhoseIndexModNIsK) {
   EXPECT_EQ(shard_indices(5, Shard{1, 2}), (std::vector<std::size_t>{1, 3}));
   EXPECT_EQ(shard_indices(5, Shard{0, 2}), (std::vector<std::size_t>{0, 2, 4}));

@@ -155,6 +155,13 @@ SetOverride parse_set(const std::string& text) {
           "--set " + text};
 }
 
+void apply_sets(config::Ini& ini, const std::vector<std::string>& texts) {
+  for (const auto& text : texts) {
+    const auto s = parse_set(text);
+    ini.set(s.section, s.key, s.value, s.text);
+  }
+}
+
 BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& sets) {
   const auto file = config::Ini::load(path);
   std::vector<std::string> known = pipeline::known_sections();

@@ -20,6 +20,10 @@ struct SetOverride {
 /// section.key=value" otherwise.
 SetOverride parse_set(const std::string& text);
 
+/// Parses each of `texts` (parse_set) and sets it in `ini`, in order: a single INI's --set
+/// options (spinpdr sim, sim_study). Throws parse_set's error for the first malformed one.
+void apply_sets(config::Ini& ini, const std::vector<std::string>& texts);
+
 /// One run of a batch: its name (its folder under OUT) and its single-run INI, resolved.
 struct RunSpec {
   std::string name;
