@@ -17,6 +17,8 @@
 namespace spinpdr::study {
 namespace {
 
+const std::string kIpinIni = std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini";
+
 // The six trials, imported and run once for every test here (about 1 s in a Release build).
 class RealIpin : public ::testing::Test {
  protected:
@@ -27,10 +29,8 @@ class RealIpin : public ::testing::Test {
     if (files_.size() != 6u) return;
     dir_ = std::make_unique<test::TempDir>();
     for (const auto& f : files_)
-      runs_.push_back(import_and_run(
-          io::ImportFormat::kIpin, f,
-          shared_run_sections(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"),
-          dir_->file("w")));
+      runs_.push_back(import_and_run(io::ImportFormat::kIpin, f, shared_run_sections(kIpinIni),
+                                     dir_->file("w")));
   }
   static void TearDownTestSuite() {
     runs_.clear();
@@ -123,8 +123,7 @@ TEST_F(RealIpin, TheIniStepConstantsAreFitStepsOnTheStepsOfTheWaypointPaths) {
   }
   const auto pooled = pipeline::pool(fits);
   // The INI gives them to 4 decimals, as fit-steps prints them.
-  const auto ini = pdr::StepLengthParams::load(
-      config::Ini::load(std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini"));
+  const auto ini = pdr::StepLengthParams::load(config::Ini::load(kIpinIni));
   EXPECT_NEAR(ini.weinberg_k, pooled.weinberg_k, 5e-5);
   EXPECT_NEAR(ini.k, pooled.k, 5e-5);
 }
