@@ -205,7 +205,7 @@ void RunWriter::resolve_batch(Algorithm& a) {
     const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
       out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
-    } else if (standing[first_step + k - 1]) {  // [smoothed] standing_ratio
+    } else if (standing[first_step + k - 1]) {
       ++a.standing_steps_dropped;
       continue;
     } else {

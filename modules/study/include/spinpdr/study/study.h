@@ -17,7 +17,8 @@ struct RecordingRun {
   std::string name;                        ///< the input's file name without extension
   nlohmann::ordered_json metrics;          ///< the run's metrics.json
   std::vector<pdr::StepEvent> steps = {};  ///< every step detected while walking (steps.csv)
-  /// fit-steps' constants for this run; nullopt when its walked distance is unknown
+  /// fit-steps' constants for this run; nullopt where fit_step_length gives none (walked
+  /// distance unknown, or no step to fit)
   std::optional<pipeline::StepFit> step_fit = std::nullopt;
 };
 
