@@ -5,7 +5,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <fstream>
 #include <numeric>
+#include <sstream>
 
 #include "test_support.h"
 
@@ -71,6 +74,47 @@ TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
             median_over_seeds(runs, "fused", "closure_pct"));
   EXPECT_LE(median_over_seeds(runs, "smoothed", "ate_rmse_m"),
             median_over_seeds(runs, "fused", "ate_rmse_m"));
+}
+
+// The simulator turns the Earth's field by its [magnetic] declination_deg and the estimators
+// turn their heading back by [sensor] declination_deg, each with its own code (sim/magnetic.cpp;
+// pdr/heading.cpp, marg.cpp): a sign slip in either shows here as twice the declination. The
+// real IPIN trials rely on it, their waypoints being in a true-north frame (4 deg E).
+TEST(SimStudy, EveryMagneticHeadingTurnsBackTheDeclinationItIsGiven) {
+  test::TempDir dir;
+  const std::string src = SPINPDR_SOURCE_DIR;
+  const std::string run_ini = src + "/config_ini/paper_chest.ini";
+  auto scenario = sim::load_scenario_file(src + "/config_ini/scenarios/paper_loop150.ini");
+  ASSERT_EQ(scenario.magnetic.declination_deg, 0.0);
+  const auto plain = simulate_and_run(scenario, run_ini, {1}, dir.file("plain"));
+  scenario.magnetic.declination_deg = 12.0;
+  const auto untold = simulate_and_run(scenario, run_ini, {1}, dir.file("untold"));
+  std::ifstream in(run_ini);
+  std::stringstream text;
+  text << in.rdbuf();
+  std::string ini = text.str();
+  const std::string zero = "declination_deg = 0\n";
+  ASSERT_NE(ini.find(zero), std::string::npos) << run_ini << " no longer sets declination 0";
+  ini.replace(ini.find(zero), zero.size(), "declination_deg = 12\n");
+  std::ofstream(dir.file("told.ini")) << ini;
+  const auto told = simulate_and_run(scenario, dir.file("told.ini"), {1}, dir.file("told"));
+  ASSERT_EQ(plain.size(), 1u);
+  ASSERT_EQ(untold.size(), 1u);
+  ASSERT_EQ(told.size(), 1u);
+  const auto rmse_deg = [](const std::vector<SeedRun>& runs, const char* algo) {
+    return runs[0].metrics["algorithms"][algo]["heading_rmse_rad"].get<double>() * 180.0 / M_PI;
+  };
+  // Told, the methods on the spin-calibrated field head as on the walk without declination
+  // (measured within 0.02 deg); untold, their RMSE takes the 12 deg bias (measured 15.3-15.5
+  // against 4.1-4.7 deg). Madgwick and Mahony converge otherwise when the field turns
+  // (measured 5.8 and 5.2 told against 9.2 and 7.7 plain), so they are held to the gap alone.
+  // magnetic reads the uncalibrated field, whose hard iron errs by 30 deg: it is left out.
+  for (const char* algo : {"spincal", "spincal3d", "fused", "smoothed"}) {
+    EXPECT_NEAR(rmse_deg(told, algo), rmse_deg(plain, algo), 0.25) << algo;
+    EXPECT_GE(rmse_deg(untold, algo), rmse_deg(plain, algo) + 6.0) << algo;
+  }
+  for (const char* algo : {"madgwick", "mahony"})
+    EXPECT_GE(rmse_deg(untold, algo), rmse_deg(told, algo) + 6.0) << algo;
 }
 
 }  // namespace
