@@ -13,6 +13,7 @@ spinpdr_add_module(pdr
     src/spincal3d.cpp
     src/fused.cpp
     src/smoothed.cpp
+    src/grid.cpp
     src/turn_check.cpp
     src/walk_start.cpp
   PUBLIC_DEPS

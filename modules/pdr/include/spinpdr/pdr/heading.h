@@ -11,6 +11,13 @@
 
 namespace spinpdr::pdr {
 
+/// One step of a finished track: when, which way and how far.
+struct StepHeading {
+  double t_s = 0.0;
+  double psi_rad = 0.0;  ///< CCW from east
+  double length_m = 0.0;
+};
+
 /// A heading estimator: psi counter-clockwise from east [rad], fed body-frame samples in time
 /// order. All mutable state lives in the implementation's State.
 class HeadingEstimator {
@@ -41,6 +48,10 @@ class HeadingEstimator {
   virtual std::vector<bool> steps_left_out(const std::vector<StepEvent>& steps) const {
     return std::vector<bool>(steps.size(), false);
   }
+  /// After finish(), a batch estimator may correct its heading further from the headings
+  /// (provisional plus correction_rad) and lengths of the steps its track keeps; correction_rad
+  /// includes that from then on. Most ignore it.
+  virtual void refine(const std::vector<StepHeading>& /*steps*/) {}
 };
 
 /// The paper's eq. 4 for a body frame x forward, y left, z up: a level sensor facing psi sees

@@ -1,0 +1,52 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pdr/heading.h"
+
+namespace spinpdr::pdr {
+
+/// [gridded]: heuristic drift elimination done offline on a finished walk (Borenstein, Ojeda &
+/// Kwanmuang, J. Navigation 2009; with the magnetometer, Jimenez et al., IPIN 2012): corridors
+/// run along a few dominant directions, so a straight stretch of steps heading near one of them
+/// is taken to walk exactly along it. The grid's orientation comes from the walk itself.
+struct GridParams {
+  int directions = 4;  ///< dominant directions: 4 (every 90 deg) or 8 (every 45 deg)
+  /// A step is straight when the steps up to straight_steps before and after it all head
+  /// within straight_deg of it ...
+  int straight_steps = 2;
+  double straight_deg = 10.0;  ///< ... [deg]
+  /// A straight step further than this from every dominant direction is walking off the grid
+  /// (a diagonal, a room) and is not snapped [deg].
+  double max_error_deg = 10.0;
+
+  static GridParams load(const config::Ini& ini);  ///< [gridded]
+};
+
+/// The heading corrections that snap a walk's straight steps to the grid.
+struct GridSnap {
+  /// The grid's orientation (one of its directions, CCW from east) in (-pi/n, pi/n]; nullopt
+  /// when no step is straight.
+  std::optional<double> grid_rad;
+  std::size_t straight_steps = 0;
+  /// One knot per snapped step: its time and the correction that puts it on the grid.
+  std::vector<double> t_s, correction_rad;
+  /// The correction at t_s: linear between knots, held beyond the first and last; 0 without
+  /// knots.
+  double at(double t_s) const;
+};
+
+/// Straight steps (GridParams::straight_steps, straight_deg) of `steps`, in time order.
+std::vector<bool> straight_steps(const std::vector<StepHeading>& steps, const GridParams& p);
+
+/// The grid is the length-weighted circular mean of directions x psi over the straight steps,
+/// divided by directions (a step's heading modulo the spacing votes for the grid's
+/// orientation), then the same over the straight steps within max_error_deg of it, again until
+/// it settles: stretches off the grid do not pull it. Each of those steps gets the knot that
+/// turns it onto its direction; every other step, turning or off the grid, takes the
+/// correction interpolated between its neighbours, so that it keeps its heading relative to
+/// theirs.
+GridSnap snap_to_grid(const std::vector<StepHeading>& steps, const GridParams& p);
+
+}  // namespace spinpdr::pdr
