@@ -144,6 +144,55 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   EXPECT_LT(worst, 10.0 * M_PI / 180.0);  // a chest sensor's sway within a step: a few degrees
 }
 
+TEST(Run, GriddedIsValidatedAtLoadAndCannotBeTheReference) {
+  test::TempDir dir;
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[gridded]\ndirections = 6\n"),
+               config::ConfigError);
+  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[gridded]\nmax_error = 5\n"),
+               config::ConfigError);
+  try {
+    config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = gridded\n");
+    ADD_FAILURE() << "reference = gridded was accepted";
+  } catch (const config::ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("run.ini:4: [heading] reference: gridded is a batch"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
+TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
+  // The committed simulated loop runs east, north, then two legs slanted 26 and 19 deg off the
+  // grid, then south: gridded is smoothed with the legs along the grid snapped onto it.
+  test::TempDir dir;
+  const std::string src = SPINPDR_SOURCE_DIR;
+  const auto cfg =
+      config_for(dir, "[input]\nrawlog = " + src +
+                          "/rawlogs/paper_loop150.rawlog\n[sensor]\nup_axis = +x\n"
+                          "forward_axis = +z\n[heading]\nalgorithms = smoothed, gridded\n");
+  const auto out = run(cfg, dir.file("out"));
+  const auto& m = out.metrics["algorithms"];
+  ASSERT_EQ(m["gridded"]["status"], "ok");
+  EXPECT_EQ(m["gridded"]["steps"], m["smoothed"]["steps"]);
+  EXPECT_NEAR(m["gridded"]["distance_m"].get<double>(), m["smoothed"]["distance_m"].get<double>(),
+              1e-9);
+  const auto& d = m["gridded"]["diagnostics"];
+  EXPECT_EQ(d["offset_deg"], m["smoothed"]["diagnostics"]["offset_deg"]);
+  // The grid is the loop's (0 deg) within smoothed's heading error (an RMSE of 4 deg here).
+  const double grid = d["grid_deg"].get<double>() * M_PI / 180.0;
+  EXPECT_LT(std::abs(grid), 5.0 * M_PI / 180.0);
+  // The slanted legs are about a third of the walk: their straight steps stay off the grid.
+  const auto snapped = d["snapped_steps"].get<std::size_t>();
+  EXPECT_GT(snapped, d["straight_steps"].get<std::size_t>() / 2);
+  EXPECT_LT(snapped, d["straight_steps"].get<std::size_t>() * 9 / 10);
+  // Each snapped step's pose heads exactly along the grid.
+  const auto track = io::read_track(out.out_dir + "/track_gridded.txt");
+  std::size_t on_grid = 0;
+  for (std::size_t k = 1; k < track.size(); ++k)
+    on_grid += std::abs(std::remainder(track[k].pose.phi() - grid, M_PI / 2)) < 1e-6;
+  EXPECT_GE(on_grid, snapped);
+  EXPECT_LT(on_grid, snapped + 5);
+}
+
 TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
   // No spin and no calibration motion: spincal3d fits the samples before walking, a few still
   // seconds, which are no ellipsoid: it reports why rather than guessing.

@@ -62,8 +62,9 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 SmoothedHeading::SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
                                  const FieldCalibration& calibration,
                                  const FieldReference& reference, double declination_rad,
-                                 double walk_start_s)
+                                 double walk_start_s, std::optional<GridParams> grid)
     : params_(params),
+      grid_(grid),
       walk_start_s_(walk_start_s),
       prototype_(gyro, calibration, reference, declination_rad),
       state_(prototype_) {}
@@ -100,7 +101,11 @@ void SmoothedHeading::finish(double walk_start_s) {
 }
 
 double SmoothedHeading::correction_rad(double t_s) const {
-  return state_.line ? state_.line->at(t_s) : 0.0;
+  return (state_.line ? state_.line->at(t_s) : 0.0) + state_.snap.at(t_s);
+}
+
+void SmoothedHeading::refine(const std::vector<StepHeading>& steps) {
+  if (grid_) state_.snap = snap_to_grid(steps, *grid_);
 }
 
 std::vector<bool> SmoothedHeading::steps_left_out(const std::vector<StepEvent>& steps) const {
@@ -113,6 +118,11 @@ std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const
   if (state_.line) {
     d.emplace_back("offset_deg", state_.line->offset_rad / kDegToRad);
     d.emplace_back("drift_dps", state_.line->drift_radps / kDegToRad);
+  }
+  if (grid_) {
+    if (state_.snap.grid_rad) d.emplace_back("grid_deg", *state_.snap.grid_rad / kDegToRad);
+    d.emplace_back("straight_steps", static_cast<double>(state_.snap.straight_steps));
+    d.emplace_back("snapped_steps", static_cast<double>(state_.snap.t_s.size()));
   }
   for (const auto& kv : state_.fused.diagnostics())
     if (kv.first == "still_s" || kv.first == "gyro_bias_dps") d.push_back(kv);

@@ -49,7 +49,7 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
     }
     b.estimator =
         std::make_unique<pdr::TiltCompensatedHeading>(p, field.calibration, declination_rad);
-  } else if (name == "fused" || name == "smoothed") {
+  } else if (name == "fused" || name == "smoothed" || name == "gridded") {
     if (!field.fitted || !field.reference) {
       b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
       return b;
@@ -61,7 +61,8 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
     else
       b.estimator = std::make_unique<pdr::SmoothedHeading>(
           pdr::SmoothedParams::load(cfg.ini), p, field.calibration, *field.reference,
-          declination_rad, calibrations.walk.walk_start_s);
+          declination_rad, calibrations.walk.walk_start_s,
+          name == "gridded" ? std::optional(pdr::GridParams::load(cfg.ini)) : std::nullopt);
   } else if (name == "truth") {
     if (cfg.input.ground_truth.empty()) {
       b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";

@@ -179,6 +179,26 @@ void RunWriter::add_pose(Algorithm& a, const io::TimedPose& pose,
 void RunWriter::resolve_batch(Algorithm& a) {
   pdr::HeadingEstimator& e = *a.estimator;
   e.finish(walk_start_s_);
+  // The steps found while standing are left out (only the end of the walk can tell them); the
+  // poses after the first are the last steps (the track can start after the first step).
+  const auto standing = e.steps_left_out(step_events());
+  const std::size_t first_step = steps_.size() + 1 - a.deferred_poses.size();
+  const auto kept = [&](std::size_t k) { return k > 0 && !standing[first_step + k - 1]; };
+  // Each provisional pose carries its step's heading, and the step's length is its distance
+  // from the pose before.
+  const auto length_m = [&](std::size_t k) {
+    const auto& p = a.deferred_poses[k].first.pose;
+    const auto& q = a.deferred_poses[k - 1].first.pose;
+    return std::hypot(p.x() - q.x(), p.y() - q.y());
+  };
+  std::vector<pdr::StepHeading> kept_steps;
+  for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
+    if (!kept(k)) continue;
+    const auto& p = a.deferred_poses[k].first;
+    kept_steps.push_back(
+        {p.t_s, pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s)), length_m(k)});
+  }
+  e.refine(kept_steps);
   for (const auto& [t, psi] : a.deferred_rows)
     io::write_numbers(a.heading_file->stream(), {t, pdr::wrap_pi(psi + e.correction_rad(t))}, 15);
   for (const auto& [t, ref_diff, truth_diff] : a.deferred_diffs) {
@@ -193,24 +213,17 @@ void RunWriter::resolve_batch(Algorithm& a) {
       ++a.truth_n;
     }
   }
-  // The same steps along the corrected headings, less those found while standing (which only
-  // the end of the walk can tell): each provisional pose carries its step's heading, and the
-  // step's length is its distance from the one before.
-  const auto standing = e.steps_left_out(step_events());
-  // The poses after the first are the last steps (the track can start after the first step).
-  const std::size_t first_step = steps_.size() + 1 - a.deferred_poses.size();
   io::TimedPose out;
   for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
     const auto& [p, truth] = a.deferred_poses[k];
     const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
       out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
-    } else if (standing[first_step + k - 1]) {
+    } else if (!kept(k)) {
       ++a.standing_steps_dropped;
       continue;
     } else {
-      const auto& q = a.deferred_poses[k - 1].first.pose;
-      const double length = std::hypot(p.pose.x() - q.x(), p.pose.y() - q.y());
+      const double length = length_m(k);
       out = {p.t_s, pdr::advance(out.pose, length, psi)};
       a.rebuilt_distance_m += length;
     }

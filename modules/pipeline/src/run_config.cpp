@@ -6,6 +6,7 @@
 #include "spinpdr/config/section.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/grid.h"
 #include "spinpdr/pdr/smoothed.h"
 #include "spinpdr/pdr/spincal3d.h"
 #include "spinpdr/pdr/walk_start.h"
@@ -63,7 +64,7 @@ void InputParams::find_side_files() {
 const std::vector<std::string>& known_algorithms() {
   static const std::vector<std::string> names = {"spincal",  "magnetic", "rotvec",    "heuristic",
                                                  "madgwick", "mahony",   "spincal3d", "fused",
-                                                 "smoothed", "truth"};
+                                                 "smoothed", "gridded",  "truth"};
   return names;
 }
 
@@ -75,10 +76,11 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
   s.finish();
   // The reference is compared with sample by sample, and a batch method's heading is known
   // only at the end of the walk.
-  if (p.reference == "smoothed")
+  if (p.reference == "smoothed" || p.reference == "gridded")
     throw config::ConfigError(ini.find("heading", "reference")->origin +
-                              ": [heading] reference: smoothed is a batch method and cannot be "
-                              "the reference; use fused or spincal3d");
+                              ": [heading] reference: " + p.reference +
+                              " is a batch method and cannot be the reference; use fused or "
+                              "spincal3d");
   const auto* v = ini.find("heading", "algorithms");
   for (std::size_t i = 0; i < p.algorithms.size(); ++i) {
     const auto& a = p.algorithms[i];
@@ -105,9 +107,9 @@ OutputParams OutputParams::load(const config::Ini& ini) {
 
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
-      "input",    "sensor", "step_detection",  "step_length", "heading", "spin_calibration",
-      "madgwick", "mahony", "heuristic",       "spincal3d",   "fused",   "walk_start",
-      "smoothed", "render", "particle_filter", "perturb",     "output"};
+      "input",    "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
+      "madgwick", "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
+      "smoothed", "gridded", "render",         "particle_filter", "perturb", "output"};
   return names;
 }
 
@@ -129,6 +131,7 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   pdr::Spincal3dParams::load(ini);
   pdr::FusedParams::load(ini);
   pdr::SmoothedParams::load(ini);
+  pdr::GridParams::load(ini);
   pdr::WalkStartParams::load(ini);
   c.name = std::filesystem::path(c.input.source.empty() ? c.input.rawlog : c.input.source)
                .stem()

@@ -6,6 +6,7 @@
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/grid.h"
 #include "spinpdr/pdr/heading.h"
 
 namespace spinpdr::pdr {
@@ -62,13 +63,15 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 /// heading_rad() is the gyro heading started at the first magnetic heading; after finish(), the
 /// heading at t is that plus correction_rad(t). Fields of every place walked pull on one line, so a
 /// disturbed start or stretch cannot steer the whole track the way it steers a filter that
-/// trusts it at the time.
+/// trusts it at the time. With a grid (`gridded`), refine() then snaps the track's straight
+/// stretches to the building's dominant directions (snap_to_grid).
 class SmoothedHeading : public HeadingEstimator {
  public:
   /// walk_start_s: from when the gyro bias is held (SmoothedParams::learn_bias_while_walking).
   SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
                   const FieldCalibration& calibration, const FieldReference& reference,
-                  double declination_rad, double walk_start_s);
+                  double declination_rad, double walk_start_s,
+                  std::optional<GridParams> grid = std::nullopt);
   void reset() override;
   void update(const BodySample& sample) override;
   std::optional<double> heading_rad() const override;
@@ -76,10 +79,14 @@ class SmoothedHeading : public HeadingEstimator {
   /// Fits the line to the magnetic headings from walk_start_s on (to all of them when none
   /// comes after it).
   void finish(double walk_start_s) override;
+  /// The line at t_s, plus the grid's correction after refine().
   double correction_rad(double t_s) const override;
+  /// With a grid: snap_to_grid on the kept steps. Without: nothing.
+  void refine(const std::vector<StepHeading>& steps) override;
   /// standing_steps with [smoothed] standing_window_s and standing_ratio.
   std::vector<bool> steps_left_out(const std::vector<StepEvent>& steps) const override;
-  /// magnetic_samples (kept for the fit), offset_deg and drift_dps of the line.
+  /// magnetic_samples (kept for the fit), offset_deg and drift_dps of the line; with a grid,
+  /// grid_deg, straight_steps and snapped_steps.
   std::vector<std::pair<std::string, double>> diagnostics() const override;
 
  private:
@@ -91,8 +98,10 @@ class SmoothedHeading : public HeadingEstimator {
     std::vector<OffsetSample> offsets;
     double last_kept_t_s = -HUGE_VAL;
     std::optional<OffsetLine> line;
+    GridSnap snap;
   };
   SmoothedParams params_;
+  std::optional<GridParams> grid_;
   double walk_start_s_;
   FusedHeading prototype_;
   State state_;
