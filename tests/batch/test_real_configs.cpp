@@ -8,6 +8,7 @@
 #include <set>
 
 #include "spinpdr/batch/batch_run.h"
+#include "spinpdr/pipeline/run_config.h"
 #include "test_support.h"
 
 namespace spinpdr::batch {
@@ -69,7 +70,10 @@ TEST(RealConfigs, IpinRunsUseThePhoneAxesAndAFittedStepLength) {
     // for a chest sensor: a value near 0.052 would mean the fitted line was lost.
     EXPECT_GT(cfg.step_length.k, 0.15) << run.name;
     EXPECT_LT(cfg.step_length.k, 0.25) << run.name;
-    EXPECT_EQ(cfg.heading.algorithms.size(), 9u);
+    // Every method but the truth yardstick (these trials have none).
+    EXPECT_EQ(cfg.heading.algorithms.size(), pipeline::known_algorithms().size() - 1);
+    // The waypoints are in true north: WMM2020's declination at the place and date (4.0 deg E).
+    EXPECT_EQ(cfg.sensor.declination_deg, 4.0) << run.name;
   }
 }
 

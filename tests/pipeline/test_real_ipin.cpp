@@ -1,5 +1,6 @@
-// spincal3d, fused and smoothed on the IPIN 2023 Track 3 training trials (../shared/datasets):
-// issue 5's goal, what the first pass finds on them, and which steps smoothed leaves out.
+// spincal3d, fused, smoothed and gridded on the IPIN 2023 Track 3 training trials
+// (../shared/datasets): issue 5's goal, what the first pass finds on them, which steps
+// smoothed leaves out, and issue 6's goals.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -11,6 +12,8 @@
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/step_fit.h"
+#include "spinpdr/stats/order.h"
+#include "spinpdr/study/loo.h"
 #include "spinpdr/study/study.h"
 #include "test_support.h"
 
@@ -50,12 +53,13 @@ std::unique_ptr<test::TempDir> RealIpin::dir_;
 std::vector<RecordingRun> RealIpin::runs_;
 
 TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
-  // Among the eight algorithms of the issue (smoothed came later and is left out) ...
-  const auto eight = closure_table(runs_, {"smoothed"});
+  // Among the eight algorithms of the issue (smoothed and gridded came later and are left
+  // out) ...
+  const auto eight = closure_table(runs_, {"smoothed", "gridded"});
   EXPECT_GE(eight.best_count({"spincal3d", "fused"}), 4) << to_markdown(eight);
-  // ... and among all, with smoothed one of the methods beyond the paper.
+  // ... and among all, with smoothed and gridded among the methods beyond the paper.
   const auto all = closure_table(runs_);
-  EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed"}), 4) << to_markdown(all);
+  EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed", "gridded"}), 4) << to_markdown(all);
   for (const auto& r : runs_) {
     const auto& c = r.metrics["calibration_3d"];
     // Every trial starts with the phone tumbled in the hand: the 3-D fit uses that motion.
@@ -126,6 +130,28 @@ TEST_F(RealIpin, TheIniStepConstantsAreFitStepsOnTheStepsOfTheWaypointPaths) {
   const auto ini = pdr::StepLengthParams::load(config::Ini::load(kIpinIni));
   EXPECT_NEAR(ini.weinberg_k, pooled.weinberg_k, 5e-5);
   EXPECT_NEAR(ini.k, pooled.k, 5e-5);
+}
+
+// The issue's goals for the best method, with the step constant fitted on the other five
+// trials (as bench/ipin_loo prints them for the README): medians of closure at most 3 %, of
+// the waypoint p75 at most 3.5 m and of the aligned p75 at most 2 m. gridded meets them
+// (measured 1.44 %, 3.02 m, 1.01 m); smoothed, the best before it, meets only the last (4.05 %,
+// 4.29 m, 1.90 m).
+TEST_F(RealIpin, GriddedMeetsTheGoalsWithTheStepConstantOfTheOtherTrials) {
+  test::TempDir work;
+  const auto loo = ipin_leave_one_out(files_, shared_run_sections(kIpinIni), work.path().string());
+  ASSERT_EQ(loo.runs.size(), 6u);
+  std::vector<double> closure, p75, aligned;
+  for (const auto& r : loo.runs) {
+    const auto& m = r.metrics["algorithms"]["gridded"];
+    ASSERT_EQ(m["status"], "ok") << r.name;
+    closure.push_back(m["closure_pct"].get<double>());
+    p75.push_back(m["waypoint_p75_m"].get<double>());
+    aligned.push_back(m["waypoint_aligned_p75_m"].get<double>());
+  }
+  EXPECT_LE(*stats::median(closure), 3.0);
+  EXPECT_LE(*stats::median(p75), 3.5);
+  EXPECT_LE(*stats::median(aligned), 2.0);
 }
 
 }  // namespace

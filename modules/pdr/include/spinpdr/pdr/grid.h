@@ -8,9 +8,10 @@
 namespace spinpdr::pdr {
 
 /// [gridded]: heuristic drift elimination done offline on a finished walk (Borenstein, Ojeda &
-/// Kwanmuang, J. Navigation 2009; with the magnetometer, Jimenez et al., IPIN 2012): corridors
-/// run along a few dominant directions, so a straight stretch of steps heading near one of them
-/// is taken to walk exactly along it. The grid's orientation comes from the walk itself.
+/// Kwanmuang, J. Navigation 2009; with magnetically aided dominant directions, Jimenez et al.,
+/// J. Location Based Services 2012): corridors run along a few dominant directions, so a
+/// straight stretch of steps heading near one of them is taken to walk exactly along it. The
+/// grid's orientation comes from the walk itself.
 struct GridParams {
   int directions = 4;  ///< dominant directions: 4 (every 90 deg) or 8 (every 45 deg)
   /// A step is straight when the steps up to straight_steps before and after it all head
