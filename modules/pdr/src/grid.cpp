@@ -8,13 +8,17 @@
 
 namespace spinpdr::pdr {
 
+void get_directions(config::Section& s, const config::Ini& ini, const std::string& section,
+                    int& directions) {
+  if (s.get("directions", directions, 4, 8) && directions != 4 && directions != 8)
+    throw config::ConfigError(ini.find(section, "directions")->origin + ": [" + section +
+                              "] directions: 4 or 8");
+}
+
 GridParams GridParams::load(const config::Ini& ini) {
   GridParams p;
   config::Section s(ini, "gridded");
-  s.get("directions", p.directions, 4, 8);
-  if (p.directions != 4 && p.directions != 8)
-    throw config::ConfigError(ini.find("gridded", "directions")->origin +
-                              ": [gridded] directions: 4 or 8");
+  get_directions(s, ini, "gridded", p.directions);
   s.get("straight_steps", p.straight_steps, 1, 100);
   s.get("straight_deg", p.straight_deg, 0.0, 90.0);
   s.get("max_error_deg", p.max_error_deg, 0.0, 45.0);

@@ -3,16 +3,14 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/pdr/grid.h"
 
 namespace spinpdr::pdr {
 
 HeuristicParams HeuristicParams::load(const config::Ini& ini) {
   HeuristicParams p;
   config::Section s(ini, "heuristic");
-  s.get("directions", p.directions, 4, 8);
-  if (p.directions != 4 && p.directions != 8)
-    throw config::ConfigError(ini.find("heuristic", "directions")->origin +
-                              ": [heuristic] directions: 4 or 8");
+  get_directions(s, ini, "heuristic", p.directions);
   if (s.get("grid_deg", p.grid_deg) && p.grid_deg != "auto") {
     double deg = 0.0;
     s.get("grid_deg", deg, -360.0, 360.0);  // a number when not "auto"
