@@ -26,6 +26,15 @@ RunConfig config_for(const test::TempDir& dir, const std::string& body) {
   return RunConfig::load(config::Ini::load(dir.file("run.ini")));
 }
 
+// The committed simulated loop (a chest sensor, x up and z forward) run with `algorithms`.
+auto run_committed_loop(const test::TempDir& dir, const std::string& algorithms) {
+  return run(config_for(dir, "[input]\nrawlog = " + std::string(SPINPDR_SOURCE_DIR) +
+                                 "/rawlogs/paper_loop150.rawlog\n[sensor]\nup_axis = +x\n"
+                                 "forward_axis = +z\n[heading]\nalgorithms = " +
+                                 algorithms + "\n"),
+             dir.file("out"));
+}
+
 TEST(Run, RealXsensWalkWithoutSpinRunsMagneticAndReportsSpincal) {
   test::TempDir dir;
   const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
@@ -88,20 +97,25 @@ TEST(Run, Spincal3dAndFusedSectionsAreValidatedAtLoad) {
                config::ConfigError);
 }
 
-TEST(Run, SmoothedIsValidatedAtLoadAndCannotBeTheReference) {
+TEST(Run, SmoothedAndGriddedAreValidatedAtLoadAndCannotBeTheReference) {
   test::TempDir dir;
-  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[smoothed]\nhuber = 8\n"),
-               config::ConfigError);
-  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[smoothed]\nstanding_ratio = 1.5\n"),
-               config::ConfigError);
-  // The reference is compared with sample by sample; smoothed knows its heading at the end.
-  try {
-    config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = smoothed\n");
-    ADD_FAILURE() << "reference = smoothed was accepted";
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.ini:4: [heading] reference: smoothed is a batch"),
-              std::string::npos)
-        << e.what();
+  for (const char* bad : {"[smoothed]\nhuber = 8\n", "[smoothed]\nstanding_ratio = 1.5\n",
+                          "[gridded]\ndirections = 6\n", "[gridded]\nmax_error = 5\n"})
+    EXPECT_THROW(config_for(dir, std::string("[input]\nrawlog = a.rawlog\n") + bad),
+                 config::ConfigError)
+        << bad;
+  // The reference is compared with sample by sample; a batch method knows its heading at the
+  // end.
+  for (const std::string name : {"smoothed", "gridded"}) {
+    try {
+      config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = " + name + "\n");
+      ADD_FAILURE() << "reference = " << name << " was accepted";
+    } catch (const config::ConfigError& e) {
+      EXPECT_NE(
+          std::string(e.what()).find("run.ini:4: [heading] reference: " + name + " is a batch"),
+          std::string::npos)
+          << e.what();
+    }
   }
 }
 
@@ -110,12 +124,7 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   // lengths: the loop never stands, so no step is left out as standing) and its heading file
   // the corrected heading, which the track's poses carry.
   test::TempDir dir;
-  const std::string src = SPINPDR_SOURCE_DIR;
-  const auto cfg =
-      config_for(dir, "[input]\nrawlog = " + src +
-                          "/rawlogs/paper_loop150.rawlog\n[sensor]\nup_axis = +x\n"
-                          "forward_axis = +z\n[heading]\nalgorithms = fused, smoothed\n");
-  const auto out = run(cfg, dir.file("out"));
+  const auto out = run_committed_loop(dir, "fused, smoothed");
   const auto& m = out.metrics["algorithms"];
   ASSERT_EQ(m["smoothed"]["status"], "ok");
   EXPECT_EQ(m["smoothed"]["steps"], m["fused"]["steps"]);
@@ -144,32 +153,11 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   EXPECT_LT(worst, 10.0 * M_PI / 180.0);  // a chest sensor's sway within a step: a few degrees
 }
 
-TEST(Run, GriddedIsValidatedAtLoadAndCannotBeTheReference) {
-  test::TempDir dir;
-  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[gridded]\ndirections = 6\n"),
-               config::ConfigError);
-  EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[gridded]\nmax_error = 5\n"),
-               config::ConfigError);
-  try {
-    config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nreference = gridded\n");
-    ADD_FAILURE() << "reference = gridded was accepted";
-  } catch (const config::ConfigError& e) {
-    EXPECT_NE(std::string(e.what()).find("run.ini:4: [heading] reference: gridded is a batch"),
-              std::string::npos)
-        << e.what();
-  }
-}
-
 TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
   // The committed simulated loop runs east, north, then two legs slanted 26 and 19 deg off the
   // grid, then south: gridded is smoothed with the legs along the grid snapped onto it.
   test::TempDir dir;
-  const std::string src = SPINPDR_SOURCE_DIR;
-  const auto cfg =
-      config_for(dir, "[input]\nrawlog = " + src +
-                          "/rawlogs/paper_loop150.rawlog\n[sensor]\nup_axis = +x\n"
-                          "forward_axis = +z\n[heading]\nalgorithms = smoothed, gridded\n");
-  const auto out = run(cfg, dir.file("out"));
+  const auto out = run_committed_loop(dir, "smoothed, gridded");
   const auto& m = out.metrics["algorithms"];
   ASSERT_EQ(m["gridded"]["status"], "ok");
   EXPECT_EQ(m["gridded"]["steps"], m["smoothed"]["steps"]);
