@@ -121,6 +121,14 @@ TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
   ASSERT_EQ(w.size(), 1u);
   EXPECT_EQ(w[0].floor, 3);
   EXPECT_EQ(w[0].y_m, -2.5);
+  // Out of time order is an error at its line; one time twice is not.
+  test::write_bytes(dir.file("w.txt"), "# t x y floor\n1 0 0 0\n2 1 0 0\n2 1 0 0\n1.5 2 0 0\n");
+  try {
+    read_waypoints(dir.file("w.txt"));
+    ADD_FAILURE() << "a waypoint earlier than the one before was accepted";
+  } catch (const IoError& e) {
+    EXPECT_NE(std::string(e.what()).find("w.txt:5: time goes back"), std::string::npos) << e.what();
+  }
 }
 
 TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {

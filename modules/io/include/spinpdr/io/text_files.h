@@ -102,6 +102,7 @@ struct Waypoint {
 /// Waypoints file: one a line, `t x y floor`, '#' comments.
 void write_waypoints(const std::string& path, const std::vector<Waypoint>& waypoints,
                      const std::string& comment = "");
+/// Times must not decrease (IoError at the first line that goes back).
 std::vector<Waypoint> read_waypoints(const std::string& path);
 
 }  // namespace spinpdr::io
