@@ -238,7 +238,8 @@ std::vector<Waypoint> read_waypoints(const std::string& path) {
   std::vector<Waypoint> out;
   read_rows(path, 4, false, [&](const std::vector<double>& v, const std::string& where) {
     if (v[3] != std::floor(v[3])) throw IoError(where, "floor must be a whole number");
-    // Each user of the file walks it in time; two at one time are one point surveyed twice.
+    // Each user of the file walks it in time order (the path, the fit, the errors); one time
+    // twice is allowed.
     if (!out.empty() && v[0] < out.back().t_s)
       throw IoError(where, "time goes back from the waypoint before");
     out.push_back({v[0], v[1], v[2], static_cast<int>(v[3])});
