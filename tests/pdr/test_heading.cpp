@@ -58,6 +58,17 @@ TEST(Angles, WrapAndCircularMean) {
   m.add(M_PI - 0.1);
   m.add(-M_PI + 0.1);
   EXPECT_NEAR(std::abs(m.mean_rad()), M_PI, 1e-12);  // not 0, as an arithmetic mean would say
+  EXPECT_NEAR(m.resultant(), 2.0 * std::cos(0.1), 1e-12);
+  // Weighted: 0 and pi/2 weighted 3 and 1 lean to 0 by atan(1/3); opposite angles cancel.
+  CircularMean w;
+  w.add(0.0, 3.0);
+  w.add(M_PI / 2, 1.0);
+  EXPECT_NEAR(w.mean_rad(), std::atan(1.0 / 3.0), 1e-12);
+  CircularMean cancel;
+  EXPECT_EQ(cancel.resultant(), 0.0);
+  cancel.add(0.5, 2.0);
+  cancel.add(0.5 + M_PI, 2.0);
+  EXPECT_NEAR(cancel.resultant(), 0.0, 1e-12);
 }
 
 TEST(DeadReckoning, SquareWalkClosesAndSumsDistance) {

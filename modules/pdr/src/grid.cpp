@@ -57,14 +57,11 @@ namespace {
 // when no step is chosen or their votes cancel.
 std::optional<double> grid_vote(const std::vector<StepHeading>& steps,
                                 const std::vector<bool>& chosen, double n) {
-  double sin_sum = 0.0, cos_sum = 0.0;
-  for (std::size_t i = 0; i < steps.size(); ++i) {
-    if (!chosen[i]) continue;
-    sin_sum += steps[i].length_m * std::sin(n * steps[i].psi_rad);
-    cos_sum += steps[i].length_m * std::cos(n * steps[i].psi_rad);
-  }
-  if (sin_sum == 0.0 && cos_sum == 0.0) return std::nullopt;
-  return std::atan2(sin_sum, cos_sum) / n;
+  CircularMean vote;
+  for (std::size_t i = 0; i < steps.size(); ++i)
+    if (chosen[i]) vote.add(n * steps[i].psi_rad, steps[i].length_m);
+  if (vote.resultant() == 0.0) return std::nullopt;
+  return vote.mean_rad() / n;
 }
 
 }  // namespace

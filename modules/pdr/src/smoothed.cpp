@@ -24,13 +24,13 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
                                           double huber_rad, bool drift) {
   if (samples.empty()) return std::nullopt;
   OffsetLine line;
-  double sin_sum = 0.0, cos_sum = 0.0, t_sum = 0.0;
+  CircularMean start;
+  double t_sum = 0.0;
   for (const auto& s : samples) {
-    sin_sum += std::sin(s.offset_rad);
-    cos_sum += std::cos(s.offset_rad);
+    start.add(s.offset_rad);
     t_sum += s.t_s;
   }
-  line.offset_rad = std::atan2(sin_sum, cos_sum);
+  line.offset_rad = start.mean_rad();
   // Times about their mean: the normal equations stay well conditioned on UNIX clocks.
   line.t_ref_s = t_sum / static_cast<double>(samples.size());
   // Each pass solves for a correction to the line from the wrapped residuals, so that offsets

@@ -8,16 +8,18 @@ constexpr double kDegToRad = M_PI / 180.0;
 /// The angle in (-pi, pi].
 double wrap_pi(double angle_rad);
 
-/// Circular mean of a stream of angles, via the sums of their sines and cosines.
+/// Circular mean of a stream of angles, via the sums of their (weighted) sines and cosines.
 class CircularMean {
  public:
-  void add(double angle_rad) {
-    sin_sum_ += std::sin(angle_rad);
-    cos_sum_ += std::cos(angle_rad);
+  void add(double angle_rad, double weight = 1.0) {
+    sin_sum_ += weight * std::sin(angle_rad);
+    cos_sum_ += weight * std::cos(angle_rad);
     ++count_;
   }
   bool empty() const { return count_ == 0; }
   double mean_rad() const { return std::atan2(sin_sum_, cos_sum_); }
+  /// The length of the summed unit vectors: 0 when nothing was added or the angles cancel.
+  double resultant() const { return std::hypot(sin_sum_, cos_sum_); }
   void clear() { *this = CircularMean{}; }
 
  private:
