@@ -6,9 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <numeric>
-#include <sstream>
 
 #include "test_support.h"
 
@@ -89,14 +87,11 @@ TEST(SimStudy, EveryMagneticHeadingTurnsBackTheDeclinationItIsGiven) {
   const auto plain = simulate_and_run(scenario, run_ini, {1}, dir.file("plain"));
   scenario.magnetic.declination_deg = 12.0;
   const auto untold = simulate_and_run(scenario, run_ini, {1}, dir.file("untold"));
-  std::ifstream in(run_ini);
-  std::stringstream text;
-  text << in.rdbuf();
-  std::string ini = text.str();
+  std::string ini = test::read_bytes(run_ini);
   const std::string zero = "declination_deg = 0\n";
   ASSERT_NE(ini.find(zero), std::string::npos) << run_ini << " no longer sets declination 0";
   ini.replace(ini.find(zero), zero.size(), "declination_deg = 12\n");
-  std::ofstream(dir.file("told.ini")) << ini;
+  test::write_bytes(dir.file("told.ini"), ini);
   const auto told = simulate_and_run(scenario, dir.file("told.ini"), {1}, dir.file("told"));
   ASSERT_EQ(plain.size(), 1u);
   ASSERT_EQ(untold.size(), 1u);
