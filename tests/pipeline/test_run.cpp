@@ -119,6 +119,15 @@ TEST(Run, SmoothedAndGriddedAreValidatedAtLoadAndCannotBeTheReference) {
   }
 }
 
+// A batch method's rebuilt track keeps the steps of `other`'s: their count and lengths.
+void expect_same_steps(const nlohmann::ordered_json& algorithms, const std::string& batch,
+                       const std::string& other) {
+  ASSERT_EQ(algorithms[batch]["status"], "ok");
+  EXPECT_EQ(algorithms[batch]["steps"], algorithms[other]["steps"]);
+  EXPECT_NEAR(algorithms[batch]["distance_m"].get<double>(),
+              algorithms[other]["distance_m"].get<double>(), 1e-9);
+}
+
 TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   // The committed simulated loop: smoothed's track has fused's steps (the same count and
   // lengths: the loop never stands, so no step is left out as standing) and its heading file
@@ -126,11 +135,9 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   test::TempDir dir;
   const auto out = run_committed_loop(dir, "fused, smoothed");
   const auto& m = out.metrics["algorithms"];
+  expect_same_steps(m, "smoothed", "fused");
   ASSERT_EQ(m["smoothed"]["status"], "ok");
-  EXPECT_EQ(m["smoothed"]["steps"], m["fused"]["steps"]);
   EXPECT_EQ(m["smoothed"]["standing_steps_dropped"], 0);
-  EXPECT_NEAR(m["smoothed"]["distance_m"].get<double>(), m["fused"]["distance_m"].get<double>(),
-              1e-9);
   EXPECT_TRUE(m["smoothed"]["diagnostics"].contains("offset_deg"));
   EXPECT_TRUE(m["smoothed"]["heading_rmse_rad"].is_number());  // against the loop's truth
   const auto track = io::read_track(out.out_dir + "/track_smoothed.txt");
@@ -159,10 +166,8 @@ TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
   test::TempDir dir;
   const auto out = run_committed_loop(dir, "smoothed, gridded");
   const auto& m = out.metrics["algorithms"];
+  expect_same_steps(m, "gridded", "smoothed");
   ASSERT_EQ(m["gridded"]["status"], "ok");
-  EXPECT_EQ(m["gridded"]["steps"], m["smoothed"]["steps"]);
-  EXPECT_NEAR(m["gridded"]["distance_m"].get<double>(), m["smoothed"]["distance_m"].get<double>(),
-              1e-9);
   const auto& d = m["gridded"]["diagnostics"];
   EXPECT_EQ(d["offset_deg"], m["smoothed"]["diagnostics"]["offset_deg"]);
   // The grid is the loop's (0 deg) within smoothed's heading error (an RMSE of 4 deg here).
