@@ -179,5 +179,17 @@ TEST(NearestName, SuggestsOnlyCloseNames) {
   EXPECT_EQ(nearest_name("zzz", {"lowpass_hz", "k"}), "");
 }
 
+TEST(NearestName, SuggestsTheKeyAWordStartsOrWhoseUnitItLeftOut) {
+  const std::vector<std::string> keys = {"min_rate_dps", "min_duration_s", "min_turns"};
+  EXPECT_EQ(nearest_name("min_rate", keys), "min_rate_dps");      // the unit left out
+  EXPECT_EQ(nearest_name("min_dur", keys), "min_duration_s");     // a prefix
+  EXPECT_EQ(nearest_name("min_rte", keys), "min_rate_dps");       // a typo, no unit
+  EXPECT_EQ(nearest_name("min_rate_deg", keys), "min_rate_dps");  // the wrong unit
+  // A word that starts a key names the shortest one it starts.
+  EXPECT_EQ(nearest_name("min_t", keys), "min_turns");
+  EXPECT_EQ(nearest_name("mi", keys), "");  // too short to be taken as a prefix
+  EXPECT_EQ(nearest_name("max_rate", {"lowpass_hz"}), "");
+}
+
 }  // namespace
 }  // namespace spinpdr::config

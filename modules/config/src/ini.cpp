@@ -53,14 +53,29 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 }  // namespace
 
 std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
+  const auto close_enough = [&](const std::string& a, std::size_t& best_d) {
+    const std::size_t d = edit_distance(word, a);
+    if (d >= best_d) return false;
+    best_d = d;
+    return true;
+  };
+  const std::size_t limit = std::max<std::size_t>(1, word.size() / 3) + 1;
   std::string best;
-  std::size_t best_d = std::max<std::size_t>(1, word.size() / 3) + 1;
+  std::size_t best_d = limit;
+  for (const auto& c : candidates)
+    if (close_enough(c, best_d)) best = c;
+  if (!best.empty()) return best;
+  // Keys carry their unit ("min_rate_dps"), which people leave out or misspell: the word may
+  // be the start of a key, or close to a key without its last "_unit" part. Two letters
+  // start too much to mean anything.
+  if (word.size() < 3) return best;
+  for (const auto& c : candidates)
+    if (c.rfind(word, 0) == 0 && (best.empty() || c.size() < best.size())) best = c;
+  if (!best.empty()) return best;
+  best_d = limit;
   for (const auto& c : candidates) {
-    const std::size_t d = edit_distance(word, c);
-    if (d < best_d) {
-      best_d = d;
-      best = c;
-    }
+    const auto cut = c.rfind('_');
+    if (cut != std::string::npos && cut > 0 && close_enough(c.substr(0, cut), best_d)) best = c;
   }
   return best;
 }

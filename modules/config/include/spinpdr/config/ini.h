@@ -75,7 +75,10 @@ class Ini {
 };
 
 /// The candidate nearest to `word` by edit distance when it is close enough to be a likely
-/// typo (at most a third of the word's length, at least 1), else empty.
+/// typo (at most a third of the word's length, at least 1); else the shortest candidate that
+/// starts with `word` (at least 3 letters: "min_rate" for "min_rate_dps"); else the candidate
+/// whose name without its last "_part" is that close ("min_rte" for "min_rate_dps", also at
+/// least 3 letters); else empty.
 std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace spinpdr::config
