@@ -32,7 +32,7 @@ int fit_config(const std::string& path, const std::string& out,
   int failures = 0;
   for (const auto& run : spec.runs) {
     try {
-      const auto cfg = batch::load_run_config(run);
+      const auto& cfg = run.config;
       if (spec.skip_missing) {
         const auto missing = batch::missing_input(cfg);
         if (!missing.empty()) {

@@ -130,7 +130,7 @@ int dry_run(const batch::BatchSpec& spec, const RunArgs& args,
             const std::optional<batch::Shard>& shard) {
   for (const auto i : batch::shard_indices(spec.runs.size(), shard)) {
     const auto& run = spec.runs[i];
-    const auto cfg = batch::load_run_config(run);
+    const auto& cfg = run.config;
     std::cout << "[run " << i << ": " << run.name << "] -> " << args.out << "/" << run.name
               << "\n; rawlog: " << cfg.input.rawlog << (cfg.input.source.empty() ? "" : " (from ")
               << cfg.input.source << (cfg.input.source.empty() ? "" : ")") << "\n"
@@ -174,7 +174,7 @@ int run_command(const RunArgs& args) {
     const auto summary = batch::make_summary(args.config, result, shard);
     batch::write_summary(args.out, summary);
     for (const auto& w :
-         batch::finish_batch(args.out, render::RenderOptions::load(spec.runs.front().ini)))
+         batch::finish_batch(args.out, spec.runs.front().render))
       std::cerr << "spinpdr run: warning: " << w << "\n";
     if (!args.quiet || result.interrupted || summary.runs_failed > 0)
       std::cerr << "spinpdr run: " << summary.runs_done << " of " << summary.runs_total

@@ -21,7 +21,7 @@ spinpdr_add_module(pipeline
     spinpdr::mapmatch
     spinpdr::io
     spinpdr::config
+    spinpdr::magcal
     nlohmann_json::nlohmann_json
   PRIVATE_DEPS
-    spinpdr::magcal
     Threads::Threads)

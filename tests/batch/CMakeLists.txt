@@ -4,7 +4,8 @@ add_executable(test_batch
   test_batch_run.cpp
   test_batch_cli.cpp
   test_batch_skip.cpp
-  test_real_configs.cpp)
+  test_real_configs.cpp
+  test_typos.cpp)
 target_link_libraries(test_batch PRIVATE spinpdr::batch spinpdr::sim spinpdr_test_support
                                          GTest::gtest_main)
 # The signal test drives the real command line.

@@ -54,8 +54,8 @@ const char* kTwoRuns =
 TEST_F(BatchIni, PrecedenceIsDefaultsGlobalRunThenSet) {
   const auto spec = load(kTwoRuns);
   ASSERT_EQ(spec.runs.size(), 2u);
-  const auto a = load_run_config(spec.runs[0]);
-  const auto b = load_run_config(spec.runs[1]);
+  const auto a = spec.runs[0].config;
+  const auto b = spec.runs[1].config;
   EXPECT_EQ(a.name, "walk_a");
   EXPECT_EQ(b.name, "walk_b");
   EXPECT_DOUBLE_EQ(a.step_length.k, 0.2);  // [run.walk_a] over the global section
@@ -63,8 +63,8 @@ TEST_F(BatchIni, PrecedenceIsDefaultsGlobalRunThenSet) {
   EXPECT_DOUBLE_EQ(b.step_detection.lowpass_hz, pdr::StepDetectionParams{}.lowpass_hz);
   EXPECT_EQ(a.input.rawlog, dir.file("a.rawlog"));  // relative to the batch INI
   const auto set = load(kTwoRuns, {"step_length.k=0.3"});
-  EXPECT_DOUBLE_EQ(load_run_config(set.runs[0]).step_length.k, 0.3);  // --set over everything
-  EXPECT_DOUBLE_EQ(load_run_config(set.runs[1]).step_length.k, 0.3);
+  EXPECT_DOUBLE_EQ(set.runs[0].config.step_length.k, 0.3);  // --set over everything
+  EXPECT_DOUBLE_EQ(set.runs[1].config.step_length.k, 0.3);
   // --dry-run says where each value came from.
   const std::string text = describe_run(set.runs[0]);
   EXPECT_NE(text.find("input.rawlog = a.rawlog  ; " + ini_path() + ":6"), std::string::npos)
@@ -114,9 +114,9 @@ TEST_F(BatchIni, AGlobMakesOneRunPerFileSortedAndNamedAfterIt) {
   EXPECT_EQ(spec.runs[0].name, "a");
   EXPECT_EQ(spec.runs[1].name, "b");
   EXPECT_EQ(spec.runs[2].name, "c");
-  EXPECT_EQ(load_run_config(spec.runs[2]).input.rawlog, dir.file("c.rawlog"));
-  EXPECT_DOUBLE_EQ(load_run_config(spec.runs[1]).step_length.k, 0.3);
-  EXPECT_DOUBLE_EQ(load_run_config(spec.runs[0]).step_length.k, 0.1);
+  EXPECT_EQ(spec.runs[2].config.input.rawlog, dir.file("c.rawlog"));
+  EXPECT_DOUBLE_EQ(spec.runs[1].config.step_length.k, 0.3);
+  EXPECT_DOUBLE_EQ(spec.runs[0].config.step_length.k, 0.1);
   expect_error([&] { load("[batch]\nrawlogs = none/*.rawlog\n"); },
                ":2: [batch] rawlogs: '" + dir.file("none/*.rawlog") + "' matches no file");
   expect_error([&] { load("[batch]\nrawlogs = *.rawlog\n[run.d]\nstep_length.k = 1\n"); },
@@ -129,7 +129,7 @@ TEST_F(BatchIni, AnIniWithoutBatchIsABatchOfOne) {
   const auto spec = load("[input]\nrawlog = b.rawlog\n", {"step_length.k=0.4"});
   ASSERT_EQ(spec.runs.size(), 1u);
   EXPECT_EQ(spec.runs[0].name, "b");
-  EXPECT_DOUBLE_EQ(load_run_config(spec.runs[0]).step_length.k, 0.4);
+  EXPECT_DOUBLE_EQ(spec.runs[0].config.step_length.k, 0.4);
   expect_error([&] { load("[input]\nrawlog = b.rawlog\n[step_length]\nkk = 1\n"); },
                ":4: unknown key 'kk' in [step_length] (did you mean 'k'?)");
 }
@@ -179,7 +179,7 @@ TEST(DemoBatch, ThePaperRunResolvesLikePaperChestIni) {
         EXPECT_EQ(other->text, pair.first->find(s, k)->text) << s << "." << k;
       }
   }
-  const auto xsens = load_run_config(demo.runs[1]);
+  const auto xsens = demo.runs[1].config;
   EXPECT_EQ(xsens.input.sensor_label, "XSENS");
   EXPECT_EQ(fs::path(xsens.input.rawlog).filename(), "xsens_k_calibration_test1.rawlog");
 }

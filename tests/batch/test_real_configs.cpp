@@ -49,7 +49,7 @@ TEST(RealConfigs, EachResolvesIntoRunsOfTheSharedRecordings) {
     ASSERT_EQ(spec.runs.size(), e.runs);
     std::set<std::string> names;
     for (const auto& run : spec.runs) {
-      const auto cfg = load_run_config(run);
+      const auto cfg = run.config;
       names.insert(cfg.name);
       EXPECT_EQ(cfg.input.importer, e.importer) << run.name;
       EXPECT_EQ(fs::path(cfg.input.source).lexically_normal().parent_path(),
@@ -63,7 +63,7 @@ TEST(RealConfigs, EachResolvesIntoRunsOfTheSharedRecordings) {
 TEST(RealConfigs, IpinRunsUseThePhoneAxesAndAFittedStepLength) {
   const auto spec = load_batch(real_ini("ipin2023.ini"));
   for (const auto& run : spec.runs) {
-    const auto cfg = load_run_config(run);
+    const auto cfg = run.config;
     EXPECT_EQ(cfg.sensor.up_axis, "+z");
     EXPECT_EQ(cfg.sensor.forward_axis, "+y");
     // Fitted on these trials (bench/ipin_loo: 0.17-0.22 per trial), far above the paper's 0.052
@@ -87,7 +87,7 @@ TEST(RealConfigs, EachRunsEveryRecordingOfItsFolder) {
     for (const auto& f : fs::directory_iterator(fs::path(data) / e.folder))
       if (f.path().extension() == e.extension) on_disk.insert(f.path().filename().string());
     for (const auto& run : load_batch(real_ini(e.ini)).runs) {
-      const auto cfg = load_run_config(run);
+      const auto cfg = run.config;
       EXPECT_EQ(missing_input(cfg), "");
       in_ini.insert(fs::path(cfg.input.source).filename().string());
     }

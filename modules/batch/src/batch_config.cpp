@@ -87,6 +87,13 @@ std::vector<std::string> glob_files(const std::string& pattern, const std::strin
   return files;
 }
 
+// Every run is loaded before the first one starts, so that a typo in any run fails before
+// anything is written.
+void load_configs(RunSpec& run) {
+  run.config = pipeline::RunConfig::load(run.ini);
+  run.render = render::RenderOptions::load(run.ini);
+}
+
 struct Planned {
   std::string name;
   std::string rawlog;  ///< from [batch] rawlogs, else empty
@@ -181,32 +188,26 @@ BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& se
       if (is_run_section(s))
         throw ConfigError(file.section_origin(s) + ": [" + s +
                           "] needs a [batch] section that lists its run");
-    RunSpec run{"", global};
+    RunSpec run{"", global, {}, {}};
     apply_sets(sets, run.ini);
-    run.name = pipeline::RunConfig::load(run.ini).name;
-    render::RenderOptions::load(run.ini);  // fails now rather than after the run
+    load_configs(run);
+    run.name = run.config.name;
     spec.runs.push_back(std::move(run));
     return spec;
   }
   std::string rawlogs_origin;
   for (const auto& p : plan_runs(file, rawlogs_origin, spec.skip_missing)) {
-    RunSpec run{p.name, global};
+    RunSpec run{p.name, global, {}, {}};
     if (!p.rawlog.empty())
       run.ini.set("input", "rawlog", p.rawlog, rawlogs_origin + " ([batch] rawlogs)");
     if (file.has_section(kRunPrefix + p.name))
       apply_run_section(file, kRunPrefix + p.name, run.ini);
     apply_sets(sets, run.ini);
-    load_run_config(run);  // fails now rather than after the runs before it
-    render::RenderOptions::load(run.ini);
+    load_configs(run);
+    run.config.name = p.name;
     spec.runs.push_back(std::move(run));
   }
   return spec;
-}
-
-pipeline::RunConfig load_run_config(const RunSpec& spec) {
-  auto cfg = pipeline::RunConfig::load(spec.ini);
-  cfg.name = spec.name;
-  return cfg;
 }
 
 std::string missing_input(const pipeline::RunConfig& cfg) {

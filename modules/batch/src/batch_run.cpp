@@ -23,7 +23,7 @@ RunResult run_one(const RunSpec& spec, std::size_t index, const std::string& out
   r.out_dir = out_dir + "/" + spec.name;
   const auto t0 = Clock::now();
   try {
-    const auto cfg = load_run_config(spec);
+    const auto& cfg = spec.config;
     if (skip_missing) r.error = missing_input(cfg);
     if (!r.error.empty()) {
       r.skipped = true;

@@ -32,37 +32,36 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
   } else if (name == "rotvec") {
     b.estimator = std::make_unique<pdr::RotationVectorHeading>();
   } else if (name == "heuristic") {
-    b.estimator = std::make_unique<pdr::HeuristicHeading>(pdr::HeuristicParams::load(cfg.ini));
+    b.estimator = std::make_unique<pdr::HeuristicHeading>(cfg.heuristic);
   } else if (name == "madgwick") {
-    const auto p = pdr::MadgwickParams::load(cfg.ini);
+    const auto& p = cfg.madgwick;
     b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, p.beta, 0.0,
                                                      p.initial == "levelled", r, declination_rad);
   } else if (name == "mahony") {
-    const auto p = pdr::MahonyParams::load(cfg.ini);
+    const auto& p = cfg.mahony;
     b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, p.kp, p.ki,
                                                      p.initial == "levelled", r, declination_rad);
   } else if (name == "spincal3d") {
-    const auto p = pdr::Spincal3dParams::load(cfg.ini);
     if (!field.fitted) {
       b.error = field.error;
       return b;
     }
-    b.estimator =
-        std::make_unique<pdr::TiltCompensatedHeading>(p, field.calibration, declination_rad);
+    b.estimator = std::make_unique<pdr::TiltCompensatedHeading>(cfg.spincal3d, field.calibration,
+                                                                declination_rad);
   } else if (name == "fused" || name == "smoothed" || name == "gridded") {
     if (!field.fitted || !field.reference) {
       b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
       return b;
     }
-    const auto p = pdr::FusedParams::load(cfg.ini);
+    const auto& p = cfg.fused;
     if (name == "fused")
       b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
                                                         declination_rad);
     else
       b.estimator = std::make_unique<pdr::SmoothedHeading>(
-          pdr::SmoothedParams::load(cfg.ini), p, field.calibration, *field.reference,
-          declination_rad, calibrations.walk.walk_start_s,
-          name == "gridded" ? std::optional(pdr::GridParams::load(cfg.ini)) : std::nullopt);
+          cfg.smoothed, p, field.calibration, *field.reference, declination_rad,
+          calibrations.walk.walk_start_s,
+          name == "gridded" ? std::optional(cfg.gridded) : std::nullopt);
   } else if (name == "truth") {
     if (cfg.input.ground_truth.empty()) {
       b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";

@@ -48,8 +48,8 @@ nlohmann::ordered_json report(const magcal::SpinCalibrationResult& r, double off
 
 }  // namespace
 
-SpinCalibration calibrate_spin(const SpinData& data, double t0_s, const config::Ini& ini) {
-  const auto params = magcal::SpinDetectionParams::load(ini);
+SpinCalibration calibrate_spin(const SpinData& data, double t0_s,
+                               const magcal::SpinDetectionParams& params) {
   SpinCalibration out;
   if (data.t_s.size() < 2) {
     out.error = "no samples with both gyroscope and magnetometer for the spin calibration";

@@ -123,9 +123,7 @@ nlohmann::ordered_json fit_report(const FieldCalibration3d& f, const magcal::Ell
 
 WalkWindows find_walk_windows(const MotionData& d, const SpinCalibration& spin,
                               const std::vector<double>& steps, double t0_s,
-                              const config::Ini& ini) {
-  const auto p = pdr::Spincal3dParams::load(ini);
-  const auto walk = pdr::WalkStartParams::load(ini);
+                              const pdr::Spincal3dParams& p, const pdr::WalkStartParams& walk) {
   WalkWindows w;
   std::vector<double> rate(d.t_s.size());
   for (std::size_t i = 0; i < rate.size(); ++i) rate[i] = d.gyr_radps[i].norm();
@@ -147,8 +145,7 @@ WalkWindows find_walk_windows(const MotionData& d, const SpinCalibration& spin,
 
 FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration& spin,
                                       const WalkWindows& walk, double t0_s,
-                                      const config::Ini& ini) {
-  const auto p = pdr::Spincal3dParams::load(ini);
+                                      const pdr::Spincal3dParams& p) {
   FieldCalibration3d f;
   const auto window = choose_window(p, spin, walk, t0_s, f.error);
   std::optional<magcal::EllipsoidFit> fit;

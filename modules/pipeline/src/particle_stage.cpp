@@ -88,11 +88,11 @@ FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitm
 
 }  // namespace
 
-void check_particle_filter(const RunConfig& c) {
+void check_particle_filter(const RunConfig& c, const config::Ini& ini) {
   const auto& p = c.particle_filter;
   const auto fail = [&](const std::string& key, const std::string& name) {
-    const auto* v = c.ini.find("particle_filter", key);
-    throw config::ConfigError((v ? v->origin : c.ini.section_origin("particle_filter")) +
+    const auto* v = ini.find("particle_filter", key);
+    throw config::ConfigError((v ? v->origin : ini.section_origin("particle_filter")) +
                               ": [particle_filter] " + key + ": '" + name +
                               "' is not in [heading] algorithms");
   };

@@ -71,10 +71,10 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   fp.rate_hz = 1.0 / dts[dts.size() / 2];
   Calibrations& c = fp.calibrations;
-  c.spin = calibrate_spin(data, fp.t0_s, cfg.ini);
+  c.spin = calibrate_spin(data, fp.t0_s, cfg.spin_calibration);
   c.walk = find_walk_windows(motion, c.spin, first_pass_steps(cfg, fp.rate_hz, acc_norms), fp.t0_s,
-                             cfg.ini);
-  c.field = calibrate_field_3d(motion, c.spin, c.walk, fp.t0_s, cfg.ini);
+                             cfg.spincal3d, cfg.walk_start);
+  c.field = calibrate_field_3d(motion, c.spin, c.walk, fp.t0_s, cfg.spincal3d);
   return fp;
 }
 

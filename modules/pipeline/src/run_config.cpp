@@ -5,11 +5,6 @@
 
 #include "spinpdr/config/section.h"
 #include "spinpdr/io/import.h"
-#include "spinpdr/pdr/fused.h"
-#include "spinpdr/pdr/grid.h"
-#include "spinpdr/pdr/smoothed.h"
-#include "spinpdr/pdr/spincal3d.h"
-#include "spinpdr/pdr/walk_start.h"
 #include "spinpdr/pipeline/particle_stage.h"
 
 namespace spinpdr::pipeline {
@@ -116,23 +111,24 @@ const std::vector<std::string>& known_sections() {
 RunConfig RunConfig::load(const config::Ini& ini) {
   ini.check_sections(known_sections());
   RunConfig c;
-  c.ini = ini;
   c.input = InputParams::load(ini);
   c.sensor = pdr::SensorParams::load(ini);
   c.step_detection = pdr::StepDetectionParams::load(ini);
   c.step_length = pdr::StepLengthParams::load(ini);
   c.heading = HeadingParams::load(ini);
+  c.spin_calibration = magcal::SpinDetectionParams::load(ini);
+  c.walk_start = pdr::WalkStartParams::load(ini);
+  c.heuristic = pdr::HeuristicParams::load(ini);
+  c.madgwick = pdr::MadgwickParams::load(ini);
+  c.mahony = pdr::MahonyParams::load(ini);
+  c.spincal3d = pdr::Spincal3dParams::load(ini);
+  c.fused = pdr::FusedParams::load(ini);
+  c.smoothed = pdr::SmoothedParams::load(ini);
+  c.gridded = pdr::GridParams::load(ini);
   c.output = OutputParams::load(ini);
   c.particle_filter = mapmatch::FilterParams::load(ini);
   c.perturb = mapmatch::PerturbParams::load(ini);
-  check_particle_filter(c);
-  // Sections read only by the algorithms that run, and by the first pass, are checked here,
-  // so that a typo fails at load time whatever runs.
-  pdr::Spincal3dParams::load(ini);
-  pdr::FusedParams::load(ini);
-  pdr::SmoothedParams::load(ini);
-  pdr::GridParams::load(ini);
-  pdr::WalkStartParams::load(ini);
+  check_particle_filter(c, ini);
   c.name = std::filesystem::path(c.input.source.empty() ? c.input.rawlog : c.input.source)
                .stem()
                .string();

@@ -5,6 +5,7 @@
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pipeline/run_config.h"
+#include "spinpdr/render/options.h"
 
 namespace spinpdr::batch {
 
@@ -24,10 +25,13 @@ SetOverride parse_set(const std::string& text);
 /// options (spinpdr sim, sim_study). Throws parse_set's error for the first malformed one.
 void apply_sets(config::Ini& ini, const std::vector<std::string>& texts);
 
-/// One run of a batch: its name (its folder under OUT) and its single-run INI, resolved.
+/// One run of a batch: its name (its folder under OUT), its single-run INI, resolved, and
+/// what was loaded from that INI, once.
 struct RunSpec {
   std::string name;
-  config::Ini ini;  ///< defaults < global sections < [run.NAME] < --set
+  config::Ini ini;  ///< defaults < global sections < [run.NAME] < --set; for --dry-run
+  pipeline::RunConfig config;    ///< loaded from `ini`, named `name`
+  render::RenderOptions render;  ///< its [render]
 };
 
 /// A batch INI resolved into runs, in batch order.
@@ -47,13 +51,11 @@ struct BatchSpec {
 /// of one run named by RunConfig (the rawlog's stem). `sets` override every run.
 /// `[batch] skip_missing = true|false` (default false) sets BatchSpec::skip_missing.
 ///
-/// Every run's RunConfig is loaded here, so that a typo anywhere fails before anything runs:
+/// Every run's RunConfig and RenderOptions are loaded here, so that a typo anywhere fails
+/// before anything runs:
 /// unknown sections and keys, malformed values, duplicate run names, a [run.NAME] no run uses
 /// and a glob matching nothing throw config::ConfigError "file:line: ..." with the nearest name.
 BatchSpec load_batch(const std::string& path, const std::vector<SetOverride>& sets = {});
-
-/// The run's configuration: its INI loaded by pipeline::RunConfig::load, named `spec.name`.
-pipeline::RunConfig load_run_config(const RunSpec& spec);
 
 /// The input file a run reads (`input.source` when given, else `input.rawlog`) when it does
 /// not exist: "input.source PATH does not exist" (PATH lexically normalised); empty when it

@@ -7,9 +7,10 @@
 #include <utility>
 #include <vector>
 
-#include "spinpdr/config/ini.h"
+#include "spinpdr/magcal/spin_detection.h"
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/spincal3d.h"
+#include "spinpdr/pdr/walk_start.h"
 
 namespace spinpdr::pipeline {
 
@@ -35,8 +36,8 @@ struct SpinCalibration {
 
 /// Finds the spin (or takes [spin_calibration] start_s/end_s) and fits the ellipse to the
 /// horizontal field inside it. Never throws for bad data: the error says what went wrong.
-/// Throws config::ConfigError for a bad [spin_calibration] section.
-SpinCalibration calibrate_spin(const SpinData& data, double t0_s, const config::Ini& ini);
+SpinCalibration calibrate_spin(const SpinData& data, double t0_s,
+                               const magcal::SpinDetectionParams& params);
 
 /// What the first pass keeps for the 3-D calibration (body frame, samples with gyroscope,
 /// accelerometer and magnetometer, within kSpinSearch_s; about 2.4 MB at 100 Hz).
@@ -71,17 +72,18 @@ struct WalkWindows {
 /// Chooses the samples as [spincal3d] window says (see Spincal3dParams), skips past the last
 /// re-calibration jump, fits the ellipsoid and takes the reference norm (the sphere's radius)
 /// and dip (median over quasi-static samples from the fit's start to 10 s into the walk).
-/// Never throws for bad data; throws config::ConfigError for a bad [spincal3d].
+/// Never throws for bad data.
 FieldCalibration3d calibrate_field_3d(const MotionData& data, const SpinCalibration& spin,
                                       const WalkWindows& windows, double t0_s,
-                                      const config::Ini& ini);
+                                      const pdr::Spincal3dParams& params);
 
 /// The calibration motion in `data` (see [spincal3d] motion_*), and where walking starts: the
 /// first walking bout (see [walk_start]) after the spin or calibration motion, else the end of
 /// that, else the first sample. `step_times_s` absolute, from the step detector.
 WalkWindows find_walk_windows(const MotionData& data, const SpinCalibration& spin,
                               const std::vector<double>& step_times_s, double t0_s,
-                              const config::Ini& ini);
+                              const pdr::Spincal3dParams& spincal3d,
+                              const pdr::WalkStartParams& walk_start);
 
 /// Everything the first pass hands to the second.
 struct Calibrations {

@@ -18,8 +18,9 @@ struct TrackReference {
   std::string length_source;  ///< "ground_truth" or "waypoints"
 };
 
-/// Rejects `[particle_filter] algorithms` and `mag_algorithm` that `[heading]` does not run.
-void check_particle_filter(const RunConfig& config);
+/// Rejects `[particle_filter] algorithms` and `mag_algorithm` that `[heading]` does not run,
+/// naming the line in `ini`, the file `config` was loaded from.
+void check_particle_filter(const RunConfig& config, const config::Ini& ini);
 
 /// The map-constrained particle filter stage of a run, after dead reckoning. With
 /// `[particle_filter] enabled` it loads the map, runs the filter on the step sequence of each

@@ -3,10 +3,18 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/magcal/spin_detection.h"
 #include "spinpdr/mapmatch/params.h"
+#include "spinpdr/pdr/fused.h"
+#include "spinpdr/pdr/grid.h"
+#include "spinpdr/pdr/heuristic.h"
+#include "spinpdr/pdr/marg.h"
 #include "spinpdr/pdr/mounting.h"
+#include "spinpdr/pdr/smoothed.h"
+#include "spinpdr/pdr/spincal3d.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pdr/step_length.h"
+#include "spinpdr/pdr/walk_start.h"
 
 namespace spinpdr::pipeline {
 
@@ -54,7 +62,10 @@ struct OutputParams {
 /// The names `[heading] algorithms` accepts.
 const std::vector<std::string>& known_algorithms();
 
-/// Everything one run needs, from one INI file. Unknown sections and keys are errors.
+/// Everything one run needs, from one INI file, typed and checked once at load: every
+/// section is read whether or not its algorithm runs, so that a typo fails before anything is
+/// written. Unknown sections and keys are errors. ([render] belongs to the report and is read
+/// by render::RenderOptions.)
 struct RunConfig {
   std::string name;  ///< the run's name: the rawlog's file name without extension
   InputParams input;
@@ -62,11 +73,20 @@ struct RunConfig {
   pdr::StepDetectionParams step_detection;
   pdr::StepLengthParams step_length;
   HeadingParams heading;
-  OutputParams output;                     ///< [output]
-  mapmatch::FilterParams particle_filter;  ///< [particle_filter]
-  mapmatch::PerturbParams perturb;         ///< [perturb]
-  config::Ini ini;                         ///< kept for sections that estimators load themselves
+  magcal::SpinDetectionParams spin_calibration;  ///< [spin_calibration]
+  pdr::WalkStartParams walk_start;               ///< [walk_start]
+  pdr::HeuristicParams heuristic;                ///< [heuristic]
+  pdr::MadgwickParams madgwick;                  ///< [madgwick]
+  pdr::MahonyParams mahony;                      ///< [mahony]
+  pdr::Spincal3dParams spincal3d;                ///< [spincal3d]
+  pdr::FusedParams fused;                        ///< [fused]
+  pdr::SmoothedParams smoothed;                  ///< [smoothed]
+  pdr::GridParams gridded;                       ///< [gridded]
+  OutputParams output;                           ///< [output]
+  mapmatch::FilterParams particle_filter;        ///< [particle_filter]
+  mapmatch::PerturbParams perturb;               ///< [perturb]
 
+  /// Throws config::ConfigError "file:line: ..." for the first problem in any section.
   static RunConfig load(const config::Ini& ini);
 };
 
