@@ -46,11 +46,12 @@ pipeline::Calibrations fitted_identity() {
   return c;
 }
 
-void heading_update(benchmark::State& state, const std::string& name) {
+void heading_update(benchmark::State& state, spinpdr::pipeline::Algorithm algorithm) {
+  const std::string& name = spinpdr::pipeline::name(algorithm);
   const auto ini =
       config::Ini::parse("[input]\nrawlog = unused.rawlog\n", "bench.ini", "/nonexistent");
   const auto cfg = pipeline::RunConfig::load(ini);
-  auto built = pipeline::make_estimator(name, cfg, fitted_identity());
+  auto built = pipeline::make_estimator(algorithm, cfg, fitted_identity());
   if (!built.estimator) {
     state.SkipWithError(("cannot build " + name + ": " + built.error).c_str());
     return;
@@ -73,9 +74,10 @@ void heading_update(benchmark::State& state, const std::string& name) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  for (const auto& name : spinpdr::pipeline::known_algorithms())
-    if (name != "truth")  // a yardstick that reads the ground truth, not an estimator
-      benchmark::RegisterBenchmark(("heading/" + name).c_str(), heading_update, name);
+  using spinpdr::pipeline::Algorithm;
+  for (const auto& a : spinpdr::pipeline::algorithm_table())
+    if (a.id != Algorithm::truth)  // a yardstick that reads the ground truth, not an estimator
+      benchmark::RegisterBenchmark(("heading/" + a.name).c_str(), heading_update, a.id);
   benchmark::Initialize(&argc, argv);
   if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
   benchmark::RunSpecifiedBenchmarks();

@@ -1,6 +1,7 @@
 find_package(Threads REQUIRED)
 spinpdr_add_module(pipeline
   SOURCES
+    src/algorithm.cpp
     src/algorithms.cpp
     src/calibration.cpp
     src/calibration3d.cpp

@@ -51,7 +51,8 @@ TEST(RealConfigs, EachResolvesIntoRunsOfTheSharedRecordings) {
     for (const auto& run : spec.runs) {
       const auto cfg = run.config;
       names.insert(cfg.name);
-      EXPECT_EQ(cfg.input.importer, e.importer) << run.name;
+      EXPECT_EQ(cfg.input.importer ? io::to_string(*cfg.input.importer) : std::string(), e.importer)
+          << run.name;
       EXPECT_EQ(fs::path(cfg.input.source).lexically_normal().parent_path(),
                 datasets_as_resolved() / e.folder)
           << run.name << ": " << cfg.input.source;
@@ -71,7 +72,7 @@ TEST(RealConfigs, IpinRunsUseThePhoneAxesAndAFittedStepLength) {
     EXPECT_GT(cfg.step_length.k, 0.15) << run.name;
     EXPECT_LT(cfg.step_length.k, 0.25) << run.name;
     // Every method but the truth yardstick (these trials have none).
-    EXPECT_EQ(cfg.heading.algorithms.size(), pipeline::known_algorithms().size() - 1);
+    EXPECT_EQ(cfg.heading.algorithms.size(), pipeline::algorithm_table().size() - 1);
     // The waypoints are in true north: WMM2020's declination at the place and date (4.0 deg E).
     EXPECT_EQ(cfg.sensor.declination_deg, 4.0) << run.name;
   }

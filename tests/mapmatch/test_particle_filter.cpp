@@ -201,7 +201,7 @@ TEST(ParticleFilter, UniformStartFindsTheWalkerAfterTheTurn) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(0.0, 1.0);
   auto p = params(4000, 2);
-  p.init = "uniform";
+  p.init = FilterStart::uniform;
   p.bias_spread_deg = 3.0;
   // A known step scale: with an unknown one, a start further east with shorter steps would
   // reach the turn just as well, and no map of this shape could tell the two apart.

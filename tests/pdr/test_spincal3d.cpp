@@ -117,7 +117,7 @@ TEST(Spincal3dParams, LoadsAndRejects) {
     return Spincal3dParams::load(config::Ini::parse(body, "t.ini", "."));
   };
   const auto p = load("[spincal3d]\nwindow = motion\ngravity_tau_s = 2\njump_uT = 15\n");
-  EXPECT_EQ(p.window, "motion");
+  EXPECT_EQ(p.window, FieldWindow::motion);
   EXPECT_EQ(p.gravity_tau_s, 2.0);
   EXPECT_EQ(p.jump_uT, 15.0);
   EXPECT_EQ(load("").motion_rate_dps, 60.0);

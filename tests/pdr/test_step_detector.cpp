@@ -52,7 +52,7 @@ TEST(StepDetector, MinimumIntervalDropsPeaksThatComeTooSoon) {
 TEST(StepDetector, AdaptiveThresholdFindsLowPeaksThatThePaperMisses) {
   // A hand-held phone: peaks of 10.8 m/s^2, under the paper's 11.
   StepDetectionParams adaptive;
-  adaptive.method = "adaptive";
+  adaptive.method = StepMethod::adaptive;
   EXPECT_TRUE(detect(1.0, 1.8, 10.0).empty());
   // 18 cycles; the running level needs about a window (2 s) to settle from standing, which
   // may cost the first step or two.
@@ -63,7 +63,7 @@ TEST(StepDetector, AdaptiveThresholdFindsLowPeaksThatThePaperMisses) {
 
 TEST(StepDetector, AdaptiveIgnoresRipplesBelowTheProminence) {
   StepDetectionParams adaptive;
-  adaptive.method = "adaptive";
+  adaptive.method = StepMethod::adaptive;
   EXPECT_TRUE(detect(0.3, 1.8, 10.0, adaptive).empty());    // 0.6 m/s^2 peak-to-valley < 1.0
   EXPECT_EQ(detect(3.0, 3.0, 10.0, adaptive).size(), 15u);  // and keeps the 0.4 s rule
 }
@@ -120,7 +120,7 @@ TEST(StepLength, LinearAndWeinbergModels) {
   EXPECT_DOUBLE_EQ(weinberg_step_length_m(13.81, 5.81, 0.5), 0.5 * std::pow(8.0, 0.25));
   EXPECT_EQ(linear_step_length_m(7.0, 9.0, 0.052), 0.0);  // never negative
   StepLengthParams w;
-  w.model = "weinberg";
+  w.model = StepModel::weinberg;
   EXPECT_DOUBLE_EQ(step_length_m(w, {0.0, 13.81, 5.81}), 0.42 * std::pow(8.0, 0.25));
   const auto bad = config::Ini::parse("[step_length]\nmodel = wienberg\n", "r.ini", ".");
   EXPECT_THROW(StepLengthParams::load(bad), config::ConfigError);

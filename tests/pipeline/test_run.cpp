@@ -87,7 +87,8 @@ TEST(Run, Spincal3dAndFusedSectionsAreValidatedAtLoad) {
                               "[input]\nrawlog = a.rawlog\n[heading]\n"
                               "algorithms = spincal3d, fused\n[spincal3d]\nwindow = motion\n"
                               "[fused]\nmax_dip_deviation_deg = 8\n[walk_start]\nmin_steps = 10\n");
-  EXPECT_EQ(cfg.heading.algorithms, (std::vector<std::string>{"spincal3d", "fused"}));
+  EXPECT_EQ(cfg.heading.algorithms,
+            (std::vector<Algorithm>{Algorithm::spincal3d, Algorithm::fused}));
   // A typo in a section fails at load, even when its algorithm is not listed.
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[fused]\nmax_dip_deviaton_deg = 8\n"),
                config::ConfigError);

@@ -4,6 +4,15 @@
 
 namespace spinpdr::mapmatch {
 
+namespace {
+const config::Choices<FilterStart> kStarts = {{"pose", FilterStart::pose},
+                                              {"uniform", FilterStart::uniform}};
+}  // namespace
+
+const std::string& to_string(FilterStart start) {
+  return config::choice_name(kStarts, start);
+}
+
 FilterParams FilterParams::load(const config::Ini& ini) {
   FilterParams p;
   config::Section s(ini, "particle_filter");
@@ -12,7 +21,7 @@ FilterParams FilterParams::load(const config::Ini& ini) {
   s.get_list("algorithms", p.algorithms);
   s.get("particles", p.particles, 1, 10'000'000);
   s.get("seed", p.seed, 0);
-  s.get_choice("init", p.init, {"pose", "uniform"});
+  s.get_choice("init", p.init, kStarts);
   const bool has_x = s.get("start_x_m", p.start_x_m);
   const bool has_y = s.get("start_y_m", p.start_y_m);
   s.get("start_spread_m", p.start_spread_m, 0.0, 1000.0);
@@ -40,7 +49,7 @@ FilterParams FilterParams::load(const config::Ini& ini) {
   p.has_start = has_x;
   if (p.scale_min > p.scale_max) throw config::ConfigError(where + "scale_min > scale_max");
   if (p.enabled && p.map.empty()) throw config::ConfigError(where + "enabled needs map");
-  if (p.enabled && p.init == "pose" && !p.has_start)
+  if (p.enabled && p.init == FilterStart::pose && !p.has_start)
     throw config::ConfigError(where + "init = pose needs start_x_m and start_y_m");
   return p;
 }

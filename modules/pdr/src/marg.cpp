@@ -112,11 +112,20 @@ Eigen::Quaterniond mahony_step(const Eigen::Quaterniond& q, const Eigen::Vector3
   return from_wxyz(coeffs_wxyz(q) + q_dot * dt).normalized();
 }
 
+namespace {
+const config::Choices<MargStart> kStarts = {{"levelled", MargStart::levelled},
+                                            {"identity", MargStart::identity}};
+}  // namespace
+
+const std::string& to_string(MargStart start) {
+  return config::choice_name(kStarts, start);
+}
+
 MadgwickParams MadgwickParams::load(const config::Ini& ini) {
   MadgwickParams p;
   config::Section s(ini, "madgwick");
   s.get("beta", p.beta, 0.0, 10.0);
-  s.get_choice("initial", p.initial, {"levelled", "identity"});
+  s.get_choice("initial", p.initial, kStarts);
   s.finish();
   return p;
 }
@@ -126,7 +135,7 @@ MahonyParams MahonyParams::load(const config::Ini& ini) {
   config::Section s(ini, "mahony");
   s.get("kp", p.kp, 0.0, 100.0);
   s.get("ki", p.ki, 0.0, 100.0);
-  s.get_choice("initial", p.initial, {"levelled", "identity"});
+  s.get_choice("initial", p.initial, kStarts);
   s.finish();
   return p;
 }

@@ -51,11 +51,28 @@ double dip_angle_rad(const Eigen::Vector3d& field, const Eigen::Vector3d& up) {
   return std::asin(std::clamp(-field.dot(up.normalized()) / n, -1.0, 1.0));
 }
 
+namespace {
+const config::Choices<FieldWindow> kWindows = {{"auto", FieldWindow::automatic},
+                                               {"spin", FieldWindow::spin},
+                                               {"motion", FieldWindow::motion},
+                                               {"before_walk", FieldWindow::before_walk}};
+const config::Choices<FieldFallback> kFallbacks = {{"none", FieldFallback::none},
+                                                   {"factory", FieldFallback::factory}};
+}  // namespace
+
+const std::string& to_string(FieldWindow window) {
+  return config::choice_name(kWindows, window);
+}
+
+const std::string& to_string(FieldFallback fallback) {
+  return config::choice_name(kFallbacks, fallback);
+}
+
 Spincal3dParams Spincal3dParams::load(const config::Ini& ini) {
   Spincal3dParams p;
   config::Section s(ini, "spincal3d");
   s.get("gravity_tau_s", p.gravity_tau_s, 0.01, 60.0);
-  s.get_choice("window", p.window, {"auto", "spin", "motion", "before_walk"});
+  s.get_choice("window", p.window, kWindows);
   s.get("motion_rate_dps", p.motion_rate_dps, 1.0, 2000.0);
   s.get("motion_smoothing_s", p.motion_smoothing_s, 0.0, 10.0);
   s.get("motion_gap_s", p.motion_gap_s, 0.0, 60.0);
@@ -64,7 +81,7 @@ Spincal3dParams Spincal3dParams::load(const config::Ini& ini) {
   s.get("jump_skip_s", p.jump_skip_s, 0.0, 60.0);
   s.get("max_residual_pct", p.max_residual_pct, 0.1, 100.0);
   s.get("min_thickness_ratio", p.min_thickness_ratio, 0.0, 1.0);
-  s.get_choice("fallback", p.fallback, {"none", "factory"});
+  s.get_choice("fallback", p.fallback, kFallbacks);
   s.finish();
   return p;
 }

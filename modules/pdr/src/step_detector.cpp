@@ -11,12 +11,19 @@ namespace spinpdr::pdr {
 namespace {
 // A valley older than this belongs to standing still, not to the step that follows.
 constexpr double kValleyMemory_s = 1.5;
+
+const config::Choices<StepMethod> kMethods = {{"paper", StepMethod::paper},
+                                              {"adaptive", StepMethod::adaptive}};
 }  // namespace
+
+const std::string& to_string(StepMethod method) {
+  return config::choice_name(kMethods, method);
+}
 
 StepDetectionParams StepDetectionParams::load(const config::Ini& ini) {
   StepDetectionParams p;
   config::Section s(ini, "step_detection");
-  s.get_choice("method", p.method, {"paper", "adaptive"});
+  s.get_choice("method", p.method, kMethods);
   s.get("lowpass_hz", p.lowpass_hz, 0.1, 50.0);
   s.get("min_peak_mps2", p.min_peak_mps2, 0.0, 100.0);
   s.get("min_interval_s", p.min_interval_s, 0.0, 10.0);
@@ -36,7 +43,7 @@ void StepDetector::reset() {
 
 double StepDetector::threshold(double y, double dt_s) {
   State& s = state_;
-  if (params_.method != "adaptive") return params_.min_peak_mps2;
+  if (params_.method != StepMethod::adaptive) return params_.min_peak_mps2;
   if (!s.have_level) {
     s.level_mean = y;
     s.have_level = true;
@@ -57,7 +64,7 @@ std::optional<StepEvent> StepDetector::update(double t_s, double acc_norm_mps2) 
   std::optional<StepEvent> step;
   const double valley = s.valley_window.empty() ? s.y1 : s.valley_window.front().second;
   const bool prominent =
-      params_.method != "adaptive" || s.y1 - valley >= params_.min_prominence_mps2;
+      params_.method != StepMethod::adaptive || s.y1 - valley >= params_.min_prominence_mps2;
   if (s.have2 && s.y1 > s.y2 && s.y1 >= y && s.y1 > limit && prominent &&
       s.t1 - s.last_step_s >= params_.min_interval_s) {
     step = StepEvent{s.t1, s.y1, std::min(valley, s.y1)};

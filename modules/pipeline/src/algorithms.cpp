@@ -1,7 +1,6 @@
 #include "spinpdr/pipeline/algorithms.h"
 
 #include <cmath>
-#include <stdexcept>
 
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
@@ -13,63 +12,82 @@
 
 namespace spinpdr::pipeline {
 
-BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
-                              const Calibrations& calibrations) {
-  const SpinCalibration& spin = calibrations.spin;
-  const FieldCalibration3d& field = calibrations.field;
+namespace {
+
+// The calibrated field's estimators, or why the calibration cannot give them.
+BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrations& c,
+                               double declination_rad) {
+  const FieldCalibration3d& field = c.field;
+  BuiltEstimator b;
+  if (a == Algorithm::spincal3d) {
+    if (!field.fitted)
+      b.error = field.error;
+    else
+      b.estimator = std::make_unique<pdr::TiltCompensatedHeading>(cfg.spincal3d, field.calibration,
+                                                                  declination_rad);
+    return b;
+  }
+  if (!field.fitted || !field.reference) {
+    b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
+    return b;
+  }
+  if (a == Algorithm::fused)
+    b.estimator = std::make_unique<pdr::FusedHeading>(cfg.fused, field.calibration,
+                                                      *field.reference, declination_rad);
+  else
+    b.estimator = std::make_unique<pdr::SmoothedHeading>(
+        cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,
+        c.walk.walk_start_s, a == Algorithm::gridded ? std::optional(cfg.gridded) : std::nullopt);
+  return b;
+}
+
+}  // namespace
+
+BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrations& c) {
+  const SpinCalibration& spin = c.spin;
   const double declination_rad = cfg.sensor.declination_deg * M_PI / 180.0;
   const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  const bool levelled_madgwick = cfg.madgwick.initial == pdr::MargStart::levelled;
+  const bool levelled_mahony = cfg.mahony.initial == pdr::MargStart::levelled;
   BuiltEstimator b;
-  if (name == "spincal") {
-    if (!spin.fitted) {
-      b.error = spin.error;
-      return b;
-    }
-    b.estimator = std::make_unique<pdr::MagneticHeading>(spin.horizontal, declination_rad);
-  } else if (name == "magnetic") {
-    b.estimator =
-        std::make_unique<pdr::MagneticHeading>(pdr::HorizontalCalibration{}, declination_rad);
-  } else if (name == "rotvec") {
-    b.estimator = std::make_unique<pdr::RotationVectorHeading>();
-  } else if (name == "heuristic") {
-    b.estimator = std::make_unique<pdr::HeuristicHeading>(cfg.heuristic);
-  } else if (name == "madgwick") {
-    const auto& p = cfg.madgwick;
-    b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, p.beta, 0.0,
-                                                     p.initial == "levelled", r, declination_rad);
-  } else if (name == "mahony") {
-    const auto& p = cfg.mahony;
-    b.estimator = std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, p.kp, p.ki,
-                                                     p.initial == "levelled", r, declination_rad);
-  } else if (name == "spincal3d") {
-    if (!field.fitted) {
-      b.error = field.error;
-      return b;
-    }
-    b.estimator = std::make_unique<pdr::TiltCompensatedHeading>(cfg.spincal3d, field.calibration,
-                                                                declination_rad);
-  } else if (name == "fused" || name == "smoothed" || name == "gridded") {
-    if (!field.fitted || !field.reference) {
-      b.error = field.fitted ? "no quasi-static sample for the field's reference dip" : field.error;
-      return b;
-    }
-    const auto& p = cfg.fused;
-    if (name == "fused")
-      b.estimator = std::make_unique<pdr::FusedHeading>(p, field.calibration, *field.reference,
-                                                        declination_rad);
-    else
-      b.estimator = std::make_unique<pdr::SmoothedHeading>(
-          cfg.smoothed, p, field.calibration, *field.reference, declination_rad,
-          calibrations.walk.walk_start_s,
-          name == "gridded" ? std::optional(cfg.gridded) : std::nullopt);
-  } else if (name == "truth") {
-    if (cfg.input.ground_truth.empty()) {
-      b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";
-      return b;
-    }
-    b.estimator = std::make_unique<TruthHeading>(io::read_track(cfg.input.ground_truth));
-  } else {
-    throw std::logic_error("make_estimator: unknown algorithm " + name);
+  switch (a) {
+    case Algorithm::spincal:
+      if (!spin.fitted)
+        b.error = spin.error;
+      else
+        b.estimator = std::make_unique<pdr::MagneticHeading>(spin.horizontal, declination_rad);
+      break;
+    case Algorithm::magnetic:
+      b.estimator =
+          std::make_unique<pdr::MagneticHeading>(pdr::HorizontalCalibration{}, declination_rad);
+      break;
+    case Algorithm::rotvec:
+      b.estimator = std::make_unique<pdr::RotationVectorHeading>();
+      break;
+    case Algorithm::heuristic:
+      b.estimator = std::make_unique<pdr::HeuristicHeading>(cfg.heuristic);
+      break;
+    case Algorithm::madgwick:
+      b.estimator =
+          std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, cfg.madgwick.beta,
+                                             0.0, levelled_madgwick, r, declination_rad);
+      break;
+    case Algorithm::mahony:
+      b.estimator =
+          std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, cfg.mahony.kp,
+                                             cfg.mahony.ki, levelled_mahony, r, declination_rad);
+      break;
+    case Algorithm::spincal3d:
+    case Algorithm::fused:
+    case Algorithm::smoothed:
+    case Algorithm::gridded:
+      return field_estimator(a, cfg, c, declination_rad);
+    case Algorithm::truth:
+      if (cfg.input.ground_truth.empty())
+        b.error = "needs a ground-truth track ([input] ground_truth or <rawlog>_gt.txt)";
+      else
+        b.estimator = std::make_unique<TruthHeading>(io::read_track(cfg.input.ground_truth));
+      break;
   }
   return b;
 }

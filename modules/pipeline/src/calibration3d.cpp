@@ -75,17 +75,18 @@ std::optional<Window> choose_window(const pdr::Spincal3dParams& p, const SpinCal
                                     const WalkWindows& w, double t0_s, std::string& error) {
   const bool overridden = spin.report.value("window_overridden", false);
   const bool have_spin = spin.end_s > spin.start_s;
-  if ((p.window == "auto" || p.window == "spin") && overridden)
+  if ((p.window == pdr::FieldWindow::automatic || p.window == pdr::FieldWindow::spin) && overridden)
     return Window{"spin_override", t0_s + spin.start_s, t0_s + spin.end_s};
-  if (p.window == "spin") {
+  if (p.window == pdr::FieldWindow::spin) {
     if (have_spin) return Window{"spin", t0_s + spin.start_s, t0_s + spin.end_s};
     error = "[spincal3d] window = spin: " + (spin.error.empty() ? "no spin" : spin.error);
     return std::nullopt;
   }
   // A spin is a rotation too: the motion window holds it when there is one.
-  if ((p.window == "auto" || p.window == "motion") && w.motion_s)
+  if ((p.window == pdr::FieldWindow::automatic || p.window == pdr::FieldWindow::motion) &&
+      w.motion_s)
     return Window{"motion", t0_s + w.motion_s->first, t0_s + w.motion_s->second};
-  if (p.window == "motion") {
+  if (p.window == pdr::FieldWindow::motion) {
     error = "[spincal3d] window = motion: no calibration motion (rate above " +
             std::to_string(p.motion_rate_dps) + " deg/s for " +
             std::to_string(p.motion_min_duration_s) + " s)";
@@ -169,13 +170,14 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
       fit = r.fit;
       f.fitted = true;
       f.calibration = {fit->soft_iron, fit->center_uT};
-    } else if (spin.fitted && p.window != "motion" && p.window != "before_walk") {
+    } else if (spin.fitted && p.window != pdr::FieldWindow::motion &&
+               p.window != pdr::FieldWindow::before_walk) {
       f.source = "spin_2d";
       f.start_s = spin.start_s;
       f.end_s = spin.end_s;
       f.fitted = true;
       f.calibration = from_spin_2d(spin);
-    } else if (p.fallback == "factory") {
+    } else if (p.fallback == pdr::FieldFallback::factory) {
       f.source = "factory";
       f.fitted = true;
       f.calibration = pdr::FieldCalibration{};

@@ -40,14 +40,14 @@ void RunDiagnostics::finish(nlohmann::ordered_json& metrics) {
   step_signal_.commit();
   spin_field_.commit();
   const auto& m = calibrations_.spin.horizontal.matrix;
-  nlohmann::ordered_json d = {
-      {"step_signal", "step_signal.txt"},
-      {"step_signal_rows", step_signal_rows_},
-      {"step_threshold",
-       {{"method", step_detection_.method}, {"min_peak_mps2", step_detection_.min_peak_mps2}}},
-      {"spin_field", "spin_field.txt"},
-      {"spin_field_rows", spin_field_rows_},
-      {"spin_soft_iron", nullptr}};
+  nlohmann::ordered_json d = {{"step_signal", "step_signal.txt"},
+                              {"step_signal_rows", step_signal_rows_},
+                              {"step_threshold",
+                               {{"method", pdr::to_string(step_detection_.method)},
+                                {"min_peak_mps2", step_detection_.min_peak_mps2}}},
+                              {"spin_field", "spin_field.txt"},
+                              {"spin_field_rows", spin_field_rows_},
+                              {"spin_soft_iron", nullptr}};
   // h = soft_iron (raw - center): with metrics' calibration.center and radius, all the spin
   // figure needs.
   if (calibrations_.spin.fitted) d["spin_soft_iron"] = {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};

@@ -43,20 +43,21 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
     row_stride_ = static_cast<std::uint64_t>(std::llround(rate_hz / row_hz));
   const std::string rows =
       row_stride_ == 1 ? "" : " (every " + std::to_string(row_stride_) + "th IMU sample)";
-  for (const auto& name : config.heading.algorithms) {
-    auto built = make_estimator(name, config, calibrations);
+  for (const Algorithm id : config.heading.algorithms) {
+    const std::string& name = pipeline::name(id);
+    auto built = make_estimator(id, config, calibrations);
     Algorithm a;
     a.name = name;
     a.estimator = std::move(built.estimator);
     a.error = built.error;
-    if (name == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
+    if (id == config.heading.reference) reference_ = static_cast<int>(algorithms_.size());
     if (!a.estimator) {
       algorithms_.push_back(std::move(a));
       continue;
     }
     a.heading_file = std::make_unique<io::AtomicTextFile>(out_dir_ + "/heading_" + name + ".txt");
     a.heading_file->stream() << "# t psi" << rows << "\n";
-    if (name == "madgwick" || name == "mahony") {
+    if (info(id).attitude) {
       a.attitude_file =
           std::make_unique<io::AtomicTextFile>(out_dir_ + "/attitude_" + name + ".txt");
       a.attitude_file->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)" << rows

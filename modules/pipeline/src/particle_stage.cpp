@@ -18,9 +18,9 @@ nlohmann::ordered_json or_null(const std::optional<double>& v) {
   return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
 }
 
-bool runs(const RunConfig& c, const std::string& name) {
+bool runs(const RunConfig& c, const std::string& algorithm) {
   const auto& a = c.heading.algorithms;
-  return std::find(a.begin(), a.end(), name) != a.end();
+  return std::any_of(a.begin(), a.end(), [&](Algorithm x) { return name(x) == algorithm; });
 }
 
 // The heading of `track` at time t_s when it has a pose then (the tracks of one run share
@@ -61,7 +61,7 @@ FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitm
   const auto& p = config.particle_filter;
   mapmatch::ParticleFilter pf(p, map);
   const double psi0 = track.front().pose.phi();
-  if (p.init == "uniform")
+  if (p.init == mapmatch::FilterStart::uniform)
     pf.reset_uniform(track.front().t_s, psi0);
   else
     pf.reset_at(track.front().t_s, p.start_x_m, p.start_y_m, psi0);
@@ -150,8 +150,8 @@ nlohmann::ordered_json run_particle_stage(
     return nullptr;
   };
   const io::Track* mag = p.mag_algorithm.empty() ? nullptr : find(p.mag_algorithm);
-  const auto names =
-      p.algorithms.empty() ? std::vector<std::string>{config.heading.reference} : p.algorithms;
+  const auto names = p.algorithms.empty() ? std::vector<std::string>{name(config.heading.reference)}
+                                          : p.algorithms;
   std::optional<mrpt::poses::CPose2D> start;
   if (p.has_start) start = mrpt::poses::CPose2D(p.start_x_m, p.start_y_m, 0.0);
   for (const auto& name : names) {

@@ -26,20 +26,22 @@ InputParams InputParams::load(const config::Ini& ini) {
   config::Section s(ini, "input");
   const bool has_rawlog = s.get_path("rawlog", p.rawlog);
   const bool has_source = s.get_path("source", p.source);
-  s.get_choice("importer", p.importer, io::import_format_names());
+  std::string importer;
+  if (s.get_choice("importer", importer, io::import_format_names()))
+    p.importer = io::parse_import_format(importer);
   s.get_path("import_config", p.import_config);
   const std::string where = ini.section_origin("input") + ": [input] ";
   if (has_rawlog == has_source)
     throw config::ConfigError(where + (has_rawlog
                                            ? "rawlog and source exclude each other"
                                            : "rawlog (or source with importer) is required"));
-  if (has_source && p.importer.empty())
+  if (has_source && !p.importer)
     throw config::ConfigError(where + "source needs importer = " + [] {
       std::string all;
       for (const auto& n : io::import_format_names()) all += (all.empty() ? "" : "|") + n;
       return all;
     }());
-  if (!has_source && (!p.importer.empty() || !p.import_config.empty()))
+  if (!has_source && (p.importer || !p.import_config.empty()))
     throw config::ConfigError(where + "importer and import_config go with source");
   s.get_path("ground_truth", p.ground_truth);
   s.get_path("true_steps", p.true_steps);
@@ -56,37 +58,51 @@ void InputParams::find_side_files() {
   if (waypoints.empty()) waypoints = beside(rawlog, "_waypoints.txt");
 }
 
-const std::vector<std::string>& known_algorithms() {
-  static const std::vector<std::string> names = {"spincal",  "magnetic", "rotvec",    "heuristic",
-                                                 "madgwick", "mahony",   "spincal3d", "fused",
-                                                 "smoothed", "gridded",  "truth"};
+namespace {
+
+config::Choices<Algorithm> algorithm_choices() {
+  config::Choices<Algorithm> c;
+  for (const auto& a : algorithm_table()) c.emplace_back(a.name, a.id);
+  return c;
+}
+
+std::vector<std::string> algorithm_names() {
+  std::vector<std::string> names;
+  for (const auto& a : algorithm_table()) names.push_back(a.name);
   return names;
 }
+
+}  // namespace
 
 HeadingParams HeadingParams::load(const config::Ini& ini) {
   HeadingParams p;
   config::Section s(ini, "heading");
-  s.get_list("algorithms", p.algorithms);
-  s.get_choice("reference", p.reference, known_algorithms());
+  std::vector<std::string> names;
+  const bool listed = s.get_list("algorithms", names);
+  s.get_choice("reference", p.reference, algorithm_choices());
   s.finish();
   // The reference is compared with sample by sample, and a batch method's heading is known
   // only at the end of the walk.
-  if (p.reference == "smoothed" || p.reference == "gridded")
+  if (info(p.reference).batch)
     throw config::ConfigError(ini.find("heading", "reference")->origin +
-                              ": [heading] reference: " + p.reference +
+                              ": [heading] reference: " + name(p.reference) +
                               " is a batch method and cannot be the reference; use fused or "
                               "spincal3d");
+  if (!listed) return p;
   const auto* v = ini.find("heading", "algorithms");
-  for (std::size_t i = 0; i < p.algorithms.size(); ++i) {
-    const auto& a = p.algorithms[i];
-    const auto& known = known_algorithms();
-    if (std::find(known.begin(), known.end(), a) == known.end()) {
+  const auto known = algorithm_names();
+  p.algorithms.clear();
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    const auto& a = names[i];
+    const auto it = std::find(known.begin(), known.end(), a);
+    if (it == known.end()) {
       const auto near = config::nearest_name(a, known);
       throw config::ConfigError(v->origin + ": [heading] algorithms: unknown algorithm '" + a +
                                 "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
     }
-    if (std::find(p.algorithms.begin(), p.algorithms.begin() + i, a) != p.algorithms.begin() + i)
+    if (std::find(names.begin(), names.begin() + i, a) != names.begin() + i)
       throw config::ConfigError(v->origin + ": [heading] algorithms: '" + a + "' listed twice");
+    p.algorithms.push_back(algorithm_table()[static_cast<std::size_t>(it - known.begin())].id);
   }
   return p;
 }

@@ -2,12 +2,26 @@
 #include <limits>
 #include <optional>
 #include <set>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spinpdr/config/ini.h"
 
 namespace spinpdr::config {
+
+/// An option's choices: the name an INI file spells and the value it stands for.
+template <typename E>
+using Choices = std::vector<std::pair<std::string, E>>;
+
+/// The name of `value` among `choices`; throws std::logic_error when it has none.
+template <typename E>
+const std::string& choice_name(const Choices<E>& choices, E value) {
+  for (const auto& [name, v] : choices)
+    if (v == value) return name;
+  throw std::logic_error("choice_name: a value without a name");
+}
 
 /// Typed, validated reading of one INI section into an options struct. Each get() leaves the
 /// target untouched when the key is absent (so that defaults stay in the struct), converts
@@ -34,6 +48,17 @@ class Section {
   /// One of `choices`, exactly.
   bool get_choice(const std::string& key, std::string& value,
                   const std::vector<std::string>& choices);
+  /// One of `choices` by name, exactly; `value` gets what it stands for.
+  template <typename E>
+  bool get_choice(const std::string& key, E& value, const Choices<E>& choices) {
+    std::vector<std::string> names;
+    for (const auto& c : choices) names.push_back(c.first);
+    std::string name;
+    if (!get_choice(key, name, names)) return false;
+    for (const auto& [n, v] : choices)
+      if (n == name) value = v;
+    return true;
+  }
   /// A comma-separated list; empty items are errors.
   bool get_list(const std::string& key, std::vector<std::string>& value);
   /// A comma-separated list of numbers.

@@ -6,6 +6,10 @@
 
 namespace spinpdr::mapmatch {
 
+/// Where the particles start: pose (around start_x_m, start_y_m) or uniform (all free space).
+enum class FilterStart { pose, uniform };
+const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
+
 /// `[particle_filter]` of a run INI: the map-constrained particle filter. Every key is
 /// documented at the end of config_ini/demo.ini.
 ///
@@ -29,9 +33,9 @@ struct FilterParams {
   std::vector<std::string> algorithms;  ///< heading algorithms to filter; empty: the reference
   int particles = 2000;
   int seed = 1;
-  std::string init = "pose";  ///< pose: around start_x_m, start_y_m; uniform: all free space
-  bool has_start = false;     ///< start_x_m and start_y_m were given
-  double start_x_m = 0.0;     ///< map position of the start of walking
+  FilterStart init = FilterStart::pose;
+  bool has_start = false;  ///< start_x_m and start_y_m were given
+  double start_x_m = 0.0;  ///< map position of the start of walking
   double start_y_m = 0.0;
   double start_spread_m = 0.5;      ///< std of the initial position around the start (init = pose)
   double heading_offset_deg = 0.0;  ///< map frame minus PDR (ENU) frame, when the map is rotated

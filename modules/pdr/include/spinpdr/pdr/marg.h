@@ -22,16 +22,21 @@ Eigen::Quaterniond marg_levelled_attitude(const Eigen::Vector3d& acc, const Eige
 double marg_heading_rad(const Eigen::Quaterniond& q, const Eigen::Vector3d& direction_sensor,
                         double declination_rad);
 
+/// How a MARG filter starts: levelled (marg_levelled_attitude of the first samples) or from
+/// the identity.
+enum class MargStart { levelled, identity };
+const std::string& to_string(MargStart start);  ///< "levelled" | "identity"
+
 struct MadgwickParams {
-  double beta = 0.005;               ///< gradient-descent gain [rad/s] (the paper's value)
-  std::string initial = "levelled";  ///< levelled | identity
+  double beta = 0.005;  ///< gradient-descent gain [rad/s] (the paper's value)
+  MargStart initial = MargStart::levelled;
   static MadgwickParams load(const config::Ini& ini);  ///< [madgwick]
 };
 
 struct MahonyParams {
-  double kp = 0.03;                  ///< proportional gain [rad/s] (the paper's value)
-  double ki = 0.0;                   ///< integral gain [rad/s^2]
-  std::string initial = "levelled";  ///< levelled | identity
+  double kp = 0.03;  ///< proportional gain [rad/s] (the paper's value)
+  double ki = 0.0;   ///< integral gain [rad/s^2]
+  MargStart initial = MargStart::levelled;
   static MahonyParams load(const config::Ini& ini);  ///< [mahony]
 };
 

@@ -70,6 +70,13 @@ std::optional<double> calibrated_heading_rad(const FieldCalibration& calibration
 /// points downwards (the northern hemisphere). 0 for a zero field.
 double dip_angle_rad(const Eigen::Vector3d& field_uT, const Eigen::Vector3d& up);
 
+/// Which samples the 3-D calibration fits (Spincal3dParams::window).
+enum class FieldWindow { automatic, spin, motion, before_walk };
+const std::string& to_string(FieldWindow window);  ///< "auto" | "spin" | "motion" | "before_walk"
+/// What the 3-D calibration falls back to without a fit (Spincal3dParams::fallback).
+enum class FieldFallback { none, factory };
+const std::string& to_string(FieldFallback fallback);  ///< "none" | "factory"
+
 /// [spincal3d]: the 3-D ellipsoid calibration (its window is chosen in the pipeline's first
 /// pass from these keys) and the tilt-compensated heading.
 struct Spincal3dParams {
@@ -79,7 +86,7 @@ struct Spincal3dParams {
   /// Which samples calibrate: auto ([spin_calibration] start_s/end_s when set, else the spin
   /// when one is found, else the calibration motion, else the samples before walking), or one
   /// of spin | motion | before_walk.
-  std::string window = "auto";
+  FieldWindow window = FieldWindow::automatic;
   /// The calibration motion: the first stretch where the smoothed rotation rate |w| exceeds
   /// this [deg/s] (a tumble of the phone turns at 200-400 deg/s, walking at 20-50 deg/s).
   double motion_rate_dps = 60.0;
@@ -97,7 +104,7 @@ struct Spincal3dParams {
   /// cannot run), or factory, which trusts the sensor's own calibration (Xsens units, an
   /// Android MAGN stream) as it comes, with the gate's reference from the samples before
   /// walking.
-  std::string fallback = "none";
+  FieldFallback fallback = FieldFallback::none;
 
   static Spincal3dParams load(const config::Ini& ini);  ///< [spincal3d]
 };

@@ -18,8 +18,11 @@ namespace spinpdr::pdr {
 /// over adaptive_window_s), and asks each peak to rise min_prominence_mps2 above the valley
 /// before it. A phone held in front of the body peaks at 11-11.6 m/s^2, where the paper's
 /// fixed 11 m/s^2 misses steps.
+enum class StepMethod { paper, adaptive };
+const std::string& to_string(StepMethod method);  ///< "paper" | "adaptive"
+
 struct StepDetectionParams {
-  std::string method = "paper";      ///< paper | adaptive
+  StepMethod method = StepMethod::paper;
   double lowpass_hz = 5.0;           ///< [Hz]
   double min_peak_mps2 = 11.0;       ///< paper: the fixed threshold [m/s^2]
   double min_interval_s = 0.4;       ///< [s]

@@ -6,10 +6,14 @@
 
 namespace spinpdr::pdr {
 
+/// linear: the paper's eq. 5; weinberg: Weinberg (2002).
+enum class StepModel { linear, weinberg };
+const std::string& to_string(StepModel model);  ///< "linear" | "weinberg"
+
 struct StepLengthParams {
-  std::string model = "linear";  ///< linear (the paper's eq. 5) or weinberg
-  double k = 0.052;              ///< linear: L = k (|a|max - |a|min) [m per m/s^2]
-  double weinberg_k = 0.42;      ///< Weinberg: L = K (|a|max - |a|min)^(1/4) [m / (m/s^2)^(1/4)]
+  StepModel model = StepModel::linear;
+  double k = 0.052;          ///< linear: L = k (|a|max - |a|min) [m per m/s^2]
+  double weinberg_k = 0.42;  ///< Weinberg: L = K (|a|max - |a|min)^(1/4) [m / (m/s^2)^(1/4)]
 
   /// Loads [step_length]; throws config::ConfigError.
   static StepLengthParams load(const config::Ini& ini);

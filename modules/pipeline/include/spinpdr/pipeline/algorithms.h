@@ -3,6 +3,7 @@
 #include <string>
 
 #include "spinpdr/pdr/heading.h"
+#include "spinpdr/pipeline/algorithm.h"
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/run_config.h"
 
@@ -14,9 +15,8 @@ struct BuiltEstimator {
   std::string error;
 };
 
-/// Builds the named algorithm (one of known_algorithms()) from the run's configuration and
-/// the first pass's calibrations.
-BuiltEstimator make_estimator(const std::string& name, const RunConfig& config,
+/// Builds the algorithm from the run's configuration and the first pass's calibrations.
+BuiltEstimator make_estimator(Algorithm algorithm, const RunConfig& config,
                               const Calibrations& calibrations);
 
 }  // namespace spinpdr::pipeline

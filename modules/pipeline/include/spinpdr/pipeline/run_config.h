@@ -1,8 +1,10 @@
 #pragma once
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/io/import.h"
 #include "spinpdr/magcal/spin_detection.h"
 #include "spinpdr/mapmatch/params.h"
 #include "spinpdr/pdr/fused.h"
@@ -15,6 +17,7 @@
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pdr/walk_start.h"
+#include "spinpdr/pipeline/algorithm.h"
 
 namespace spinpdr::pipeline {
 
@@ -22,9 +25,9 @@ namespace spinpdr::pipeline {
 /// waypoints default to `<rawlog stem>_gt.txt`, `_steps.txt`, `_waypoints.txt` beside the
 /// rawlog when those files exist.
 struct InputParams {
-  std::string rawlog;         ///< the rawlog; or empty when `source` is given
-  std::string source;         ///< a recording in another format, converted by `importer`
-  std::string importer;       ///< csv | ipin | xsens | oxford (with `source`)
+  std::string rawlog;  ///< the rawlog; or empty when `source` is given
+  std::string source;  ///< a recording in another format, converted by `importer`
+  std::optional<io::ImportFormat> importer;  ///< csv | ipin | xsens | oxford (with `source`)
   std::string import_config;  ///< the importer's INI (`spinpdr import --config`), optional
   std::string ground_truth;   ///< `t x y phi` track; empty: none
   std::string true_steps;     ///< `t_s [length_m]`; empty: none
@@ -39,8 +42,8 @@ struct InputParams {
 
 /// [heading]: which heading algorithms run, all in one pass.
 struct HeadingParams {
-  std::vector<std::string> algorithms = {"spincal", "magnetic"};
-  std::string reference = "spincal";  ///< for the paper's Table 2 (heading differences)
+  std::vector<Algorithm> algorithms = {Algorithm::spincal, Algorithm::magnetic};
+  Algorithm reference = Algorithm::spincal;  ///< for the paper's Table 2 (heading differences)
 
   static HeadingParams load(const config::Ini& ini);
 };
@@ -58,9 +61,6 @@ struct OutputParams {
 
   static OutputParams load(const config::Ini& ini);
 };
-
-/// The names `[heading] algorithms` accepts.
-const std::vector<std::string>& known_algorithms();
 
 /// Everything one run needs, from one INI file, typed and checked once at load: every
 /// section is read whether or not its algorithm runs, so that a typo fails before anything is

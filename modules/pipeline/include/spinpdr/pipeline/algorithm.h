@@ -1,0 +1,40 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace spinpdr::pipeline {
+
+/// The heading algorithms a run can run (`[heading] algorithms`).
+enum class Algorithm {
+  spincal,    ///< the paper's: the horizontal field calibrated by the spin's ellipse
+  magnetic,   ///< the same formula on the raw field
+  rotvec,     ///< gyro attitude by the rotation-vector update
+  heuristic,  ///< rotvec with heuristic drift elimination
+  madgwick,
+  mahony,
+  spincal3d,  ///< 3-D ellipsoid calibration and tilt compensation
+  fused,      ///< gyro and calibrated field in a Kalman filter with disturbance gates
+  smoothed,   ///< offline: fused's gyro plus a line fitted to the field over the walk
+  gridded,    ///< offline: smoothed, snapped to the walk's dominant directions
+  truth,      ///< the ground truth's heading, as a yardstick
+};
+
+/// What the run treats differently from one algorithm to another, so that its loop names none.
+struct AlgorithmInfo {
+  Algorithm id;
+  std::string name;  ///< as INI files, file names and metrics.json spell it
+  bool attitude;     ///< writes attitude_<name>.txt, the filter's own quaternion
+  /// Gyro-only estimators start in the frame of the first algorithm of the run, in this rank
+  /// (1 first), that has a heading at the start of walking; 0: never a frame for them.
+  int frame_rank;
+  bool batch;  ///< its heading is known only at the end of the walk: never the reference
+};
+
+/// Every algorithm, in the order of the enum.
+const std::vector<AlgorithmInfo>& algorithm_table();
+const AlgorithmInfo& info(Algorithm a);
+inline const std::string& name(Algorithm a) {
+  return info(a).name;
+}
+
+}  // namespace spinpdr::pipeline
