@@ -43,6 +43,8 @@ InputParams InputParams::load(const config::Ini& ini) {
     }());
   if (!has_source && (p.importer || !p.import_config.empty()))
     throw config::ConfigError(where + "importer and import_config go with source");
+  if (!p.import_config.empty())
+    p.import_options = io::load_import_options(config::Ini::load(p.import_config));
   s.get_path("ground_truth", p.ground_truth);
   s.get_path("true_steps", p.true_steps);
   s.get_path("waypoints", p.waypoints);

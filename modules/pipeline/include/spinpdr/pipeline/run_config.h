@@ -28,11 +28,12 @@ struct InputParams {
   std::string rawlog;  ///< the rawlog; or empty when `source` is given
   std::string source;  ///< a recording in another format, converted by `importer`
   std::optional<io::ImportFormat> importer;  ///< csv | ipin | xsens | oxford (with `source`)
-  std::string import_config;  ///< the importer's INI (`spinpdr import --config`), optional
-  std::string ground_truth;   ///< `t x y phi` track; empty: none
-  std::string true_steps;     ///< `t_s [length_m]`; empty: none
-  std::string waypoints;      ///< `t x y floor`; empty: none
-  std::string sensor_label;   ///< IMU label to read; empty: the first one in the file
+  std::string import_config;         ///< the importer's INI (`spinpdr import --config`), optional
+  io::ImportOptions import_options;  ///< loaded from import_config at load, else defaults
+  std::string ground_truth;          ///< `t x y phi` track; empty: none
+  std::string true_steps;            ///< `t_s [length_m]`; empty: none
+  std::string waypoints;             ///< `t x y floor`; empty: none
+  std::string sensor_label;          ///< IMU label to read; empty: the first one in the file
 
   static InputParams load(const config::Ini& ini);
   /// Fills ground_truth, true_steps and waypoints that were not given from the files beside
