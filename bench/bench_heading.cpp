@@ -52,19 +52,20 @@ void heading_update(benchmark::State& state, spinpdr::pipeline::Algorithm algori
       config::Ini::parse("[input]\nrawlog = unused.rawlog\n", "bench.ini", "/nonexistent");
   const auto cfg = pipeline::RunConfig::load(ini);
   auto built = pipeline::make_estimator(algorithm, cfg, fitted_identity());
-  if (!built.estimator) {
+  pdr::HeadingEstimator* estimator = built.get();
+  if (!estimator) {
     state.SkipWithError(("cannot build " + name + ": " + built.error).c_str());
     return;
   }
   const auto& v = samples();
   std::size_t i = 0;
   for (auto _ : state) {
-    built.estimator->update(v[i]);
-    benchmark::DoNotOptimize(built.estimator->heading_rad());
+    estimator->update(v[i]);
+    benchmark::DoNotOptimize(estimator->heading_rad());
     if (++i == v.size()) {
       i = 0;
       state.PauseTiming();
-      built.estimator->reset();  // time runs forward again from the first sample
+      estimator->reset();  // time runs forward again from the first sample
       state.ResumeTiming();
     }
   }

@@ -5,7 +5,9 @@ spinpdr_add_module(pipeline
     src/algorithms.cpp
     src/calibration.cpp
     src/calibration3d.cpp
+    src/batch_lane.cpp
     src/diagnostics.cpp
+    src/lane.cpp
     src/outputs.cpp
     src/particle_stage.cpp
     src/run.cpp

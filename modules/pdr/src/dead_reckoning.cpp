@@ -25,4 +25,11 @@ io::TimedPose DeadReckoning::step(double t_s, double length_m) {
   return state_.pose;
 }
 
+io::Track rebuild_track(const io::TimedPose& start, const std::vector<StepHeading>& steps) {
+  io::Track track = {start};
+  for (const auto& s : steps)
+    track.push_back({s.t_s, advance(track.back().pose, s.length_m, s.psi_rad)});
+  return track;
+}
+
 }  // namespace spinpdr::pdr

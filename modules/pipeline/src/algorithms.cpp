@@ -35,7 +35,7 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
     b.estimator = std::make_unique<pdr::FusedHeading>(cfg.fused, field.calibration,
                                                       *field.reference, declination_rad);
   else
-    b.estimator = std::make_unique<pdr::SmoothedHeading>(
+    b.batch_estimator = std::make_unique<pdr::SmoothedHeading>(
         cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,
         c.walk.walk_start_s, a == Algorithm::gridded ? std::optional(cfg.gridded) : std::nullopt);
   return b;

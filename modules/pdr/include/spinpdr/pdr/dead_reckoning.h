@@ -3,11 +3,17 @@
 
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/angles.h"
+#include "spinpdr/pdr/heading.h"
 
 namespace spinpdr::pdr {
 
 /// x += L cos psi, y += L sin psi; the pose takes the step's heading.
 mrpt::poses::CPose2D advance(const mrpt::poses::CPose2D& pose, double length_m, double psi_rad);
+
+/// A finished walk's track rebuilt from its start and the steps it keeps (a batch estimator's,
+/// with their corrected headings): each step moves by its length along its heading, and the
+/// first pose is `start`.
+io::Track rebuild_track(const io::TimedPose& start, const std::vector<StepHeading>& steps);
 
 /// Builds one algorithm's track pose by pose: headings are averaged (circularly) over each
 /// step's samples, and each step returns the pose it reaches. The track itself is the caller's

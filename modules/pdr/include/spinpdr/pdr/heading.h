@@ -37,20 +37,22 @@ class HeadingEstimator {
   /// What the estimator counted that a user should see (metrics.json "diagnostics"), as
   /// name and value pairs; empty for most.
   virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }
-  /// True for batch estimators, which know their heading only once they have seen the whole
-  /// walk: heading_rad() is then provisional, and after finish() the heading at t_s is the
-  /// provisional one of then plus correction_rad(t_s).
-  virtual bool batch() const { return false; }
-  virtual void finish(double /*walk_start_s*/) {}
-  virtual double correction_rad(double /*t_s*/) const { return 0.0; }
-  /// Which of the walk's steps a batch estimator's rebuilt track leaves out (one flag a step,
-  /// all false unless overridden).
+};
+
+/// An estimator that knows its heading only once it has seen the whole walk: heading_rad() is
+/// provisional while the samples stream in, and after finish() the heading at t_s is the
+/// provisional one of then plus correction_rad(t_s).
+class BatchHeadingEstimator : public HeadingEstimator {
+ public:
+  virtual void finish(double walk_start_s) = 0;
+  virtual double correction_rad(double t_s) const = 0;
+  /// Which of the walk's steps its rebuilt track leaves out (one flag a step; none by default).
   virtual std::vector<bool> steps_left_out(const std::vector<StepEvent>& steps) const {
     return std::vector<bool>(steps.size(), false);
   }
-  /// After finish(), a batch estimator may correct its heading further from the headings
-  /// (provisional plus correction_rad) and lengths of the steps its track keeps; correction_rad
-  /// includes that from then on. Most ignore it.
+  /// After finish(), it may correct its heading further from the headings (provisional plus
+  /// correction_rad) and lengths of the steps its track keeps; correction_rad includes that
+  /// from then on. By default it does not.
   virtual void refine(const std::vector<StepHeading>& /*steps*/) {}
 };
 

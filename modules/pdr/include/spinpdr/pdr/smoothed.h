@@ -65,7 +65,7 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 /// disturbed start or stretch cannot steer the whole track the way it steers a filter that
 /// trusts it at the time. With a grid (`gridded`), refine() then snaps the track's straight
 /// stretches to the building's dominant directions (snap_to_grid).
-class SmoothedHeading : public HeadingEstimator {
+class SmoothedHeading : public BatchHeadingEstimator {
  public:
   /// walk_start_s: from when the gyro bias is held (SmoothedParams::learn_bias_while_walking).
   SmoothedHeading(const SmoothedParams& params, const FusedParams& gyro,
@@ -75,7 +75,6 @@ class SmoothedHeading : public HeadingEstimator {
   void reset() override;
   void update(const BodySample& sample) override;
   std::optional<double> heading_rad() const override;
-  bool batch() const override { return true; }
   /// Fits the line to the magnetic headings from walk_start_s on (to all of them when none
   /// comes after it).
   void finish(double walk_start_s) override;

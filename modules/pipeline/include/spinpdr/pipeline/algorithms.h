@@ -9,10 +9,14 @@
 
 namespace spinpdr::pipeline {
 
-/// An estimator ready to run, or the reason this algorithm cannot run on this recording.
+/// An estimator ready to run (a streaming or a batch one), or the reason this algorithm
+/// cannot run on this recording.
 struct BuiltEstimator {
   std::unique_ptr<pdr::HeadingEstimator> estimator;
+  std::unique_ptr<pdr::BatchHeadingEstimator> batch_estimator;
   std::string error;
+  /// Whichever was built, or null.
+  pdr::HeadingEstimator* get() const { return estimator ? estimator.get() : batch_estimator.get(); }
 };
 
 /// Builds the algorithm from the run's configuration and the first pass's calibrations.

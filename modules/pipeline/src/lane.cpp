@@ -1,0 +1,163 @@
+#include "lane.h"
+
+#include <cmath>
+
+#include "spinpdr/pdr/angles.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+nlohmann::ordered_json or_null(const std::optional<double>& v) {
+  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
+}
+
+std::optional<double> mean_of(double sum, std::uint64_t n) {
+  return n > 0 ? std::optional(sum / static_cast<double>(n)) : std::nullopt;
+}
+
+std::unique_ptr<io::AtomicTextFile> attitude_file(const std::string& name, const LaneSetup& setup) {
+  if (!setup.attitude) return nullptr;
+  auto f = std::make_unique<io::AtomicTextFile>(setup.out_dir + "/attitude_" + name + ".txt");
+  f->stream() << "# t qw qx qy qz (sensor axes to magnetic north-west-up)" << setup.rows_note
+              << "\n";
+  return f;
+}
+
+// Writes as the samples come: rows, comparisons and poses are final when made.
+class StreamingLane : public Lane {
+ public:
+  using Lane::Lane;
+
+ private:
+  void heading_row(double t_s, double psi_rad) override { write_heading_row(t_s, psi_rad); }
+  void compare(const SampleView& v, double psi_rad) override {
+    std::optional<double> ref_diff, truth_diff;
+    if (v.reference_rad) ref_diff = pdr::wrap_pi(psi_rad - *v.reference_rad);
+    if (v.truth) truth_diff = pdr::wrap_pi(psi_rad - v.truth->phi());
+    stats().add(ref_diff, truth_diff);
+  }
+  void start_pose(const io::TimedPose& p,
+                  const std::optional<mrpt::poses::CPose2D>& truth) override {
+    track().add(p, truth);
+  }
+  void step_pose(const StepView& s, const io::TimedPose& p) override { track().add(p, s.truth); }
+};
+
+}  // namespace
+
+void Lane::HeadingStats::add(std::optional<double> reference_diff_rad,
+                             std::optional<double> truth_diff_rad) {
+  if (reference_diff_rad) {
+    reference_diff_sum_rad += *reference_diff_rad;
+    ++reference_diff_n;
+  }
+  if (truth_diff_rad) {
+    truth_sq_sum_rad2 += *truth_diff_rad * *truth_diff_rad;
+    ++truth_n;
+  }
+}
+
+Lane::Lane(std::string name, std::unique_ptr<pdr::HeadingEstimator> estimator,
+           const LaneSetup& setup)
+    : name_(std::move(name)),
+      estimator_(std::move(estimator)),
+      heading_bias_rad_(setup.heading_bias_rad),
+      heading_file_(setup.out_dir + "/heading_" + name_ + ".txt"),
+      attitude_file_(attitude_file(name_, setup)),
+      track_(setup.out_dir, name_, setup.track_comment, setup.keep_track, setup.waypoints) {
+  heading_file_.stream() << "# t psi" << setup.rows_note << "\n";
+}
+
+Lane::~Lane() = default;
+
+void Lane::write_heading_row(double t_s, double psi_rad) {
+  io::write_numbers(heading_file_.stream(), {t_s, psi_rad}, 15);
+}
+
+void Lane::on_sample(const SampleView& v) {
+  if (attitude_file_ && v.row) {
+    if (const auto q = estimator_->attitude())
+      io::write_numbers(attitude_file_->stream(), {v.t_s, q->w(), q->x(), q->y(), q->z()}, 17);
+  }
+  if (!psi_rad_) return;
+  const double psi = *psi_rad_;
+  if (v.walking) compare(v, psi);
+  if (v.row) heading_row(v.t_s, psi);
+  if (!v.walking) return;
+  if (!dr_.started()) {
+    start_pose(dr_.start(v.t_s, psi + heading_bias_rad_), v.truth);
+  } else {
+    dr_.add_heading(psi + heading_bias_rad_);
+  }
+}
+
+void Lane::on_step(const StepView& s) {
+  if (dr_.started()) step_pose(s, dr_.step(s.t_s, s.length_m));
+}
+
+nlohmann::ordered_json blank_metrics(std::size_t steps) {
+  nlohmann::ordered_json m = {{"status", "ok"},
+                              {"steps", steps},
+                              {"distance_m", nullptr},
+                              {"closure_error_m", nullptr},
+                              {"closure_pct", nullptr},
+                              {"distance_source", nullptr},
+                              {"ate_rmse_m", nullptr},
+                              {"final_error_m", nullptr},
+                              {"heading_vs_reference_rad", nullptr},
+                              {"heading_rmse_rad", nullptr}};
+  for (const char* k :
+       {"waypoint_mean_m", "waypoint_p75_m", "waypoint_max_m", "waypoint_aligned_mean_m",
+        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
+    m[k] = nullptr;
+  return m;
+}
+
+nlohmann::ordered_json Lane::finish(const LaneContext& c) {
+  resolve(c);
+  auto m = blank_metrics(c.walk_steps.size());
+  track_.commit();
+  heading_file_.commit();
+  if (attitude_file_) attitude_file_->commit();
+  if (estimator_->relative())
+    m["aligned_to"] = c.aligned_to.empty() ? nlohmann::ordered_json(nullptr)
+                                           : nlohmann::ordered_json(c.aligned_to);
+  add_metrics(m);
+  const double closure = track_.closure_error_m();
+  const auto& ref = c.reference;
+  const bool known = ref.length_m > 0.0;
+  const double estimated = distance_m();
+  const double distance = known ? ref.length_m : estimated;
+  m["distance_m"] = estimated;
+  m["closure_error_m"] = closure;
+  m["distance_source"] = known ? ref.length_source : "estimated";
+  m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
+  if (c.truth_known) {
+    const auto e = track_.truth_errors();
+    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
+    m["final_error_m"] = or_null(e.final_error_m);
+  }
+  if (ref.waypoints) {
+    const auto w = track_.waypoint_errors();
+    m["waypoint_mean_m"] = or_null(w.mean_m);
+    m["waypoint_p75_m"] = or_null(w.p75_m);
+    m["waypoint_max_m"] = or_null(w.max_m);
+    m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
+    m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
+    m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
+  }
+  m["heading_vs_reference_rad"] =
+      or_null(mean_of(stats_.reference_diff_sum_rad, stats_.reference_diff_n));
+  const auto mse = mean_of(stats_.truth_sq_sum_rad2, stats_.truth_n);
+  m["heading_rmse_rad"] = or_null(mse ? std::optional(std::sqrt(*mse)) : std::nullopt);
+  for (const auto& [key, value] : estimator_->diagnostics()) m["diagnostics"][key] = value;
+  return m;
+}
+
+std::unique_ptr<Lane> make_lane(std::string name, BuiltEstimator built, const LaneSetup& setup) {
+  if (built.batch_estimator)
+    return make_batch_lane(std::move(name), std::move(built.batch_estimator), setup);
+  return std::make_unique<StreamingLane>(std::move(name), std::move(built.estimator), setup);
+}
+
+}  // namespace spinpdr::pipeline
