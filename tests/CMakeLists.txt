@@ -54,8 +54,9 @@ target_link_libraries(test_stats PRIVATE spinpdr::stats GTest::gtest_main)
 spinpdr_warnings(test_stats)
 gtest_discover_tests(test_stats DISCOVERY_TIMEOUT 60)
 
-add_executable(test_eval eval/test_metrics.cpp)
+add_executable(test_eval eval/test_metrics.cpp eval/test_run_metrics.cpp)
 target_link_libraries(test_eval PRIVATE spinpdr::eval spinpdr_test_support GTest::gtest_main)
+target_compile_definitions(test_eval PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(test_eval)
 gtest_discover_tests(test_eval DISCOVERY_TIMEOUT 60)
 

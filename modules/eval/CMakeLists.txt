@@ -1,8 +1,10 @@
 spinpdr_add_module(eval
   SOURCES
     src/metrics.cpp
+    src/run_metrics.cpp
   PUBLIC_DEPS
     spinpdr::io
     spinpdr::stats
     mrpt::poses
+    nlohmann_json::nlohmann_json
     Eigen3::Eigen)

@@ -1,0 +1,93 @@
+#pragma once
+#include <nlohmann/json.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "spinpdr/eval/metrics.h"
+
+namespace spinpdr::eval {
+
+/// One algorithm's track as metrics.json "algorithms" holds it. Distances in metres, headings
+/// in radians; null (nullopt) where nothing can be measured.
+struct AlgorithmMetrics {
+  bool ok = true;  ///< "status": "ok", or "error" (then `error` says why)
+  std::optional<std::string> error;
+  std::size_t steps = 0;                           ///< the steps its track has
+  std::optional<double> distance_m;                ///< the distance its track walked [m]
+  std::optional<double> closure_error_m;           ///< from its start to its end [m]
+  std::optional<double> closure_pct;               ///< closure over the distance walked [%]
+  std::optional<std::string> distance_source;      ///< "ground_truth" | "waypoints" | "estimated"
+  std::optional<double> ate_rmse_m;                ///< after SE(2) alignment to the truth [m]
+  std::optional<double> final_error_m;             ///< last pose, track started on the truth [m]
+  std::optional<double> heading_vs_reference_rad;  ///< the paper's Table 2 [rad]
+  std::optional<double> heading_rmse_rad;          ///< against the truth's heading [rad]
+  std::optional<double> waypoint_mean_m, waypoint_p75_m, waypoint_max_m;  ///< [m]
+  std::optional<double> waypoint_aligned_mean_m, waypoint_aligned_p75_m,
+      waypoint_aligned_max_m;  ///< after SE(2) alignment to the waypoints [m]
+  /// Gyro-only methods: "aligned_to", the algorithm whose frame they start in (null: none).
+  bool relative = false;
+  std::optional<std::string> aligned_to;
+  std::optional<std::size_t> standing_steps_dropped;        ///< batch methods' left-out steps
+  std::vector<std::pair<std::string, double>> diagnostics;  ///< the estimator's own counts
+  std::optional<std::size_t> wall_crossings;                ///< with the particle filter's map
+  std::optional<std::size_t> reseeds;                       ///< the particle filter's own tracks
+};
+
+/// A run's algorithms by name, in run order.
+using AlgorithmList = std::vector<std::pair<std::string, AlgorithmMetrics>>;
+/// The entry of `algorithm`, or null.
+const AlgorithmMetrics* find(const AlgorithmList& all, const std::string& algorithm);
+AlgorithmMetrics* find(AlgorithmList& all, const std::string& algorithm);
+
+/// Copies the six waypoint errors.
+void set_waypoint_errors(AlgorithmMetrics& m, const WaypointErrors& w);
+
+/// metrics.json "steps".
+struct StepMetrics {
+  std::size_t detected = 0;               ///< walking steps
+  std::size_t during_spin_ignored = 0;    ///< steps before the walk's start, in place
+  std::optional<std::size_t> true_steps;  ///< "true": from the true steps file
+  std::optional<long long> error;         ///< detected minus true
+};
+
+/// Everything metrics.json holds: one run.
+struct RunMetrics {
+  std::string run;
+  std::string rawlog;
+  std::uint64_t samples = 0;
+  double t0_s = 0.0;          ///< the first sample [s, UNIX]
+  double walk_start_s = 0.0;  ///< [s, UNIX]
+  std::string walk_start_source;
+  std::optional<std::string> ground_truth, waypoints;  ///< the files, when there are
+  std::optional<double> walked_distance_m;             ///< from the truth or waypoints [m]
+  std::optional<std::string> walked_distance_source;
+  /// The fits' own reports (their keys depend on how the fit went; see the README).
+  nlohmann::ordered_json calibration, calibration_3d;
+  StepMetrics steps;
+  AlgorithmList algorithms;
+  std::vector<std::string> warnings;
+  nlohmann::ordered_json diagnostics;  ///< the report's side files
+  /// The particle stage's: [perturb] when active, the map, where tracks were placed on it.
+  nlohmann::ordered_json particle;
+};
+
+nlohmann::ordered_json to_json(const AlgorithmMetrics& m);
+nlohmann::ordered_json to_json(const RunMetrics& m);
+/// Throws std::runtime_error "WHERE: ..." when `j` does not have the schema.
+AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& where);
+RunMetrics run_metrics_from_json(const nlohmann::ordered_json& j, const std::string& where);
+
+/// One row of the schema table (README "metrics.json"): key, unit, meaning.
+struct SchemaRow {
+  std::string key, unit, meaning;
+};
+/// The keys of an "algorithms" entry, in the order metrics.json writes them.
+const std::vector<SchemaRow>& algorithm_schema();
+/// algorithm_schema() as a Markdown table.
+std::string schema_markdown();
+
+}  // namespace spinpdr::eval

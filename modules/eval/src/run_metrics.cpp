@@ -1,0 +1,217 @@
+#include "spinpdr/eval/run_metrics.h"
+
+#include <sstream>
+#include <stdexcept>
+
+namespace spinpdr::eval {
+namespace {
+
+using Json = nlohmann::ordered_json;
+
+template <typename T>
+Json or_null(const std::optional<T>& v) {
+  return v ? Json(*v) : Json(nullptr);
+}
+
+[[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& why) {
+  throw std::runtime_error(where + ": \"" + key + "\" " + why);
+}
+
+// A key that must be there, of type T or (for optionals) null.
+template <typename T>
+T required(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key)) fail(where, key, "is missing");
+  try {
+    return j.at(key).get<T>();
+  } catch (const nlohmann::json::exception&) {
+    fail(where, key, "has the wrong type");
+  }
+}
+
+template <typename T>
+std::optional<T> nullable(const nlohmann::json& j, const char* key, const std::string& where) {
+  if (!j.is_object() || !j.contains(key) || j.at(key).is_null()) return std::nullopt;
+  return required<T>(j, key, where);
+}
+
+}  // namespace
+
+const std::vector<SchemaRow>& algorithm_schema() {
+  static const std::vector<SchemaRow> rows = {
+      {"status", "-", "`ok`, or `error` when the algorithm could not run (then `error` says why)"},
+      {"steps", "-", "steps in its track (batch methods: those kept)"},
+      {"distance_m", "m", "distance its track walked"},
+      {"closure_error_m", "m", "distance from its first pose to its last"},
+      {"closure_pct", "%", "closure over the distance walked (`distance_source`)"},
+      {"distance_source", "-", "`ground_truth`, `waypoints` or `estimated` (its own distance)"},
+      {"ate_rmse_m", "m", "position RMSE against the ground truth after SE(2) alignment"},
+      {"final_error_m", "m", "last-pose error, the track started on the truth"},
+      {"heading_vs_reference_rad", "rad",
+       "mean heading minus `[heading] reference`'s while walking (the paper's Table 2)"},
+      {"heading_rmse_rad", "rad", "heading RMSE against the ground truth's while walking"},
+      {"waypoint_mean_m", "m", "mean distance from each surveyed waypoint"},
+      {"waypoint_p75_m", "m", "75th percentile of those distances"},
+      {"waypoint_max_m", "m", "largest of them"},
+      {"waypoint_aligned_mean_m", "m", "the same after SE(2) alignment to the waypoints"},
+      {"waypoint_aligned_p75_m", "m", "75th percentile after alignment"},
+      {"waypoint_aligned_max_m", "m", "largest after alignment"},
+      {"error", "-", "why it could not run (only with status `error`)"},
+      {"aligned_to", "-", "gyro-only methods: whose frame they start in (null: none)"},
+      {"standing_steps_dropped", "-", "batch methods: steps found while standing, left out"},
+      {"diagnostics", "-", "the estimator's own counts (e.g. fused's gate decisions)"},
+      {"wall_crossings", "-", "with a particle filter: the track's steps through walls"},
+      {"reseeds", "-", "particle-filter tracks: times the cloud died and was re-seeded"},
+  };
+  return rows;
+}
+
+std::string schema_markdown() {
+  std::ostringstream o;
+  o << "| key | unit | meaning |\n|---|---|---|\n";
+  for (const auto& r : algorithm_schema())
+    o << "| `" << r.key << "` | " << r.unit << " | " << r.meaning << " |\n";
+  return o.str();
+}
+
+Json to_json(const AlgorithmMetrics& m) {
+  Json j = {{"status", m.ok ? "ok" : "error"},
+            {"steps", m.steps},
+            {"distance_m", or_null(m.distance_m)},
+            {"closure_error_m", or_null(m.closure_error_m)},
+            {"closure_pct", or_null(m.closure_pct)},
+            {"distance_source", or_null(m.distance_source)},
+            {"ate_rmse_m", or_null(m.ate_rmse_m)},
+            {"final_error_m", or_null(m.final_error_m)},
+            {"heading_vs_reference_rad", or_null(m.heading_vs_reference_rad)},
+            {"heading_rmse_rad", or_null(m.heading_rmse_rad)},
+            {"waypoint_mean_m", or_null(m.waypoint_mean_m)},
+            {"waypoint_p75_m", or_null(m.waypoint_p75_m)},
+            {"waypoint_max_m", or_null(m.waypoint_max_m)},
+            {"waypoint_aligned_mean_m", or_null(m.waypoint_aligned_mean_m)},
+            {"waypoint_aligned_p75_m", or_null(m.waypoint_aligned_p75_m)},
+            {"waypoint_aligned_max_m", or_null(m.waypoint_aligned_max_m)}};
+  if (m.error) j["error"] = *m.error;
+  if (m.relative) j["aligned_to"] = or_null(m.aligned_to);
+  if (m.standing_steps_dropped) j["standing_steps_dropped"] = *m.standing_steps_dropped;
+  for (const auto& [key, value] : m.diagnostics) j["diagnostics"][key] = value;
+  if (m.wall_crossings) j["wall_crossings"] = *m.wall_crossings;
+  if (m.reseeds) j["reseeds"] = *m.reseeds;
+  return j;
+}
+
+AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& where) {
+  AlgorithmMetrics m;
+  const auto status = required<std::string>(j, "status", where);
+  if (status != "ok" && status != "error") fail(where, "status", "is neither ok nor error");
+  m.ok = status == "ok";
+  m.error = nullable<std::string>(j, "error", where);
+  m.steps = required<std::size_t>(j, "steps", where);
+  m.distance_m = nullable<double>(j, "distance_m", where);
+  m.closure_error_m = nullable<double>(j, "closure_error_m", where);
+  m.closure_pct = nullable<double>(j, "closure_pct", where);
+  m.distance_source = nullable<std::string>(j, "distance_source", where);
+  m.ate_rmse_m = nullable<double>(j, "ate_rmse_m", where);
+  m.final_error_m = nullable<double>(j, "final_error_m", where);
+  m.heading_vs_reference_rad = nullable<double>(j, "heading_vs_reference_rad", where);
+  m.heading_rmse_rad = nullable<double>(j, "heading_rmse_rad", where);
+  m.waypoint_mean_m = nullable<double>(j, "waypoint_mean_m", where);
+  m.waypoint_p75_m = nullable<double>(j, "waypoint_p75_m", where);
+  m.waypoint_max_m = nullable<double>(j, "waypoint_max_m", where);
+  m.waypoint_aligned_mean_m = nullable<double>(j, "waypoint_aligned_mean_m", where);
+  m.waypoint_aligned_p75_m = nullable<double>(j, "waypoint_aligned_p75_m", where);
+  m.waypoint_aligned_max_m = nullable<double>(j, "waypoint_aligned_max_m", where);
+  m.relative = j.contains("aligned_to");
+  m.aligned_to = nullable<std::string>(j, "aligned_to", where);
+  m.standing_steps_dropped = nullable<std::size_t>(j, "standing_steps_dropped", where);
+  if (j.contains("diagnostics")) {
+    const auto diagnostics = required<nlohmann::json>(j, "diagnostics", where);
+    for (const auto& [key, value] : diagnostics.items()) {
+      if (!value.is_number()) fail(where, "diagnostics", "holds a value that is no number");
+      m.diagnostics.emplace_back(key, value.get<double>());
+    }
+  }
+  m.wall_crossings = nullable<std::size_t>(j, "wall_crossings", where);
+  m.reseeds = nullable<std::size_t>(j, "reseeds", where);
+  return m;
+}
+
+void set_waypoint_errors(AlgorithmMetrics& m, const WaypointErrors& w) {
+  m.waypoint_mean_m = w.mean_m;
+  m.waypoint_p75_m = w.p75_m;
+  m.waypoint_max_m = w.max_m;
+  m.waypoint_aligned_mean_m = w.aligned_mean_m;
+  m.waypoint_aligned_p75_m = w.aligned_p75_m;
+  m.waypoint_aligned_max_m = w.aligned_max_m;
+}
+
+const AlgorithmMetrics* find(const AlgorithmList& all, const std::string& algorithm) {
+  for (const auto& [name, m] : all)
+    if (name == algorithm) return &m;
+  return nullptr;
+}
+
+AlgorithmMetrics* find(AlgorithmList& all, const std::string& algorithm) {
+  for (auto& [name, m] : all)
+    if (name == algorithm) return &m;
+  return nullptr;
+}
+
+Json to_json(const RunMetrics& m) {
+  Json steps = {{"detected", m.steps.detected},
+                {"during_spin_ignored", m.steps.during_spin_ignored},
+                {"true", or_null(m.steps.true_steps)},
+                {"error", or_null(m.steps.error)}};
+  Json algorithms = Json::object();
+  for (const auto& [name, a] : m.algorithms) algorithms[name] = to_json(a);
+  Json j = {{"run", m.run},
+            {"rawlog", m.rawlog},
+            {"samples", m.samples},
+            {"t0_s", m.t0_s},
+            {"walk_start_s", m.walk_start_s},
+            {"walk_start_source", m.walk_start_source},
+            {"ground_truth", or_null(m.ground_truth)},
+            {"waypoints", or_null(m.waypoints)},
+            {"walked_distance_m", or_null(m.walked_distance_m)},
+            {"walked_distance_source", or_null(m.walked_distance_source)},
+            {"calibration", m.calibration},
+            {"calibration_3d", m.calibration_3d},
+            {"steps", steps},
+            {"algorithms", algorithms},
+            {"warnings", m.warnings},
+            {"diagnostics", m.diagnostics}};
+  for (const auto& [key, value] : m.particle.items()) j[key] = value;
+  return j;
+}
+
+RunMetrics run_metrics_from_json(const Json& j, const std::string& where) {
+  RunMetrics m;
+  m.run = required<std::string>(j, "run", where);
+  m.rawlog = required<std::string>(j, "rawlog", where);
+  m.samples = required<std::uint64_t>(j, "samples", where);
+  m.t0_s = required<double>(j, "t0_s", where);
+  m.walk_start_s = required<double>(j, "walk_start_s", where);
+  m.walk_start_source = required<std::string>(j, "walk_start_source", where);
+  m.ground_truth = nullable<std::string>(j, "ground_truth", where);
+  m.waypoints = nullable<std::string>(j, "waypoints", where);
+  m.walked_distance_m = nullable<double>(j, "walked_distance_m", where);
+  m.walked_distance_source = nullable<std::string>(j, "walked_distance_source", where);
+  m.calibration = j.value("calibration", Json(nullptr));
+  m.calibration_3d = j.value("calibration_3d", Json(nullptr));
+  const auto steps = required<nlohmann::json>(j, "steps", where);
+  m.steps.detected = required<std::size_t>(steps, "detected", where + ": steps");
+  m.steps.during_spin_ignored =
+      required<std::size_t>(steps, "during_spin_ignored", where + ": steps");
+  m.steps.true_steps = nullable<std::size_t>(steps, "true", where + ": steps");
+  m.steps.error = nullable<long long>(steps, "error", where + ": steps");
+  const auto& algorithms = j.contains("algorithms") ? j.at("algorithms") : Json();
+  if (!algorithms.is_object()) fail(where, "algorithms", "is not an object");
+  for (const auto& [name, a] : algorithms.items())
+    m.algorithms.emplace_back(name, algorithm_metrics_from_json(a, where + ": " + name));
+  m.warnings = required<std::vector<std::string>>(j, "warnings", where);
+  m.diagnostics = j.value("diagnostics", Json(nullptr));
+  for (const char* key : {"perturb", "map", "map_start"})
+    if (j.contains(key)) m.particle[key] = j.at(key);
+  return m;
+}
+
+}  // namespace spinpdr::eval
