@@ -45,29 +45,28 @@ void install_signal_handlers() {
   sigaction(SIGTERM, &sa, nullptr);
 }
 
-std::string cell(const nlohmann::ordered_json& v, int precision) {
-  if (v.is_null()) return "-";
+std::string cell(const std::optional<double>& v, int precision) {
+  if (!v) return "-";
   std::ostringstream o;
-  o << std::fixed << std::setprecision(precision) << v.get<double>();
+  o << std::fixed << std::setprecision(precision) << *v;
   return o.str();
 }
 
 void print_summary(const batch::RunResult& r) {
   const auto& m = r.metrics;
-  std::cout << "run " << m["run"].get<std::string>() << ": " << m["samples"] << " samples, "
-            << m["steps"]["detected"] << " steps";
-  if (!m["steps"]["true"].is_null()) std::cout << " (true " << m["steps"]["true"] << ")";
+  std::cout << "run " << m.run << ": " << m.samples << " samples, " << m.steps.detected << " steps";
+  if (m.steps.true_steps) std::cout << " (true " << *m.steps.true_steps << ")";
   std::cout << "; outputs in " << r.out_dir << "\n";
   std::cout << "  " << std::left << std::setw(12) << "algorithm" << std::right << std::setw(12)
             << "distance_m" << std::setw(11) << "closure_m" << std::setw(11) << "closure_%"
             << std::setw(9) << "ate_m" << std::setw(10) << "final_m"
             << "  status\n";
-  for (const auto& [name, a] : m["algorithms"].items()) {
+  for (const auto& [name, a] : m.algorithms) {
     std::cout << "  " << std::left << std::setw(12) << name << std::right << std::setw(12)
-              << cell(a["distance_m"], 2) << std::setw(11) << cell(a["closure_error_m"], 2)
-              << std::setw(11) << cell(a["closure_pct"], 2) << std::setw(9)
-              << cell(a["ate_rmse_m"], 2) << std::setw(10) << cell(a["final_error_m"], 2) << "  "
-              << a["status"].get<std::string>() << "\n";
+              << cell(a.distance_m, 2) << std::setw(11) << cell(a.closure_error_m, 2)
+              << std::setw(11) << cell(a.closure_pct, 2) << std::setw(9) << cell(a.ate_rmse_m, 2)
+              << std::setw(10) << cell(a.final_error_m, 2) << "  " << (a.ok ? "ok" : "error")
+              << "\n";
   }
   std::cout << std::flush;
 }
@@ -173,8 +172,7 @@ int run_command(const RunArgs& args) {
     reporter.clear();
     const auto summary = batch::make_summary(args.config, result, shard);
     batch::write_summary(args.out, summary);
-    for (const auto& w :
-         batch::finish_batch(args.out, spec.runs.front().render))
+    for (const auto& w : batch::finish_batch(args.out, spec.runs.front().render))
       std::cerr << "spinpdr run: warning: " << w << "\n";
     if (!args.quiet || result.interrupted || summary.runs_failed > 0)
       std::cerr << "spinpdr run: " << summary.runs_done << " of " << summary.runs_total

@@ -71,7 +71,7 @@ TEST_F(Batch, ABadRunAmongGoodOnesIsRecordedAndTheOthersComplete) {
     EXPECT_TRUE(r.results[i].ok) << r.results[i].name << ": " << r.results[i].error;
     EXPECT_TRUE(fs::exists(out("o") + "/" + r.results[i].name + "/metrics.json"));
   }
-  EXPECT_EQ(r.results[2].metrics["run"], "w2");
+  EXPECT_EQ(eval::to_json(r.results[2].metrics)["run"], "w2");
 
   const std::string csv = spinpdr::test::read_bytes(out("o") + "/summary.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),

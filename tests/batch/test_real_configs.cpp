@@ -108,7 +108,7 @@ TEST(RealConfigs, OxfordStepCountsMeetTheGoalPerPlacement) {
   const std::set<std::string> goal = {"hand", "armband", "neckpouch", "backpocket"};
   for (const auto& run : r.results) {
     ASSERT_TRUE(run.ok) << run.name << ": " << run.error;
-    const auto& steps = run.metrics["steps"];
+    const auto steps = eval::to_json(run.metrics)["steps"];
     ASSERT_TRUE(steps["true"].is_number()) << run.name << ": no true step count";
     const double truth = steps["true"].get<double>();
     const double error_pct = 100.0 * (steps["detected"].get<double>() - truth) / truth;

@@ -139,13 +139,13 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     OfficeSeed r;
     r.seed = seed;
     const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");
-    r.pose_run = pose.metrics;
+    r.pose_run = eval::to_json(pose.metrics);
     r.pose_smooth = io::read_track(pose.out_dir + "/track_spincal_pf_smooth.txt");
     const auto truth = io::read_track(sim.files.ground_truth);
     r.pose_settled_step = convergence_step(io::read_track(pose.out_dir + "/track_spincal_pf.txt"),
                                            truth, o.converged_m);
     const auto uniform = pipeline::run(run_config(sim, sc, o, true), work_dir + "/uniform");
-    r.uniform_run = uniform.metrics;
+    r.uniform_run = eval::to_json(uniform.metrics);
     const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
     r.steps = mean.size() - 1;
     r.converged_step = convergence_step(mean, truth, o.converged_m);

@@ -44,7 +44,7 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
                                "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\nsnapshots = 3\n"
                                "[perturb]\nheading_bias_deg = 5\nstep_scale = 1.08\n"));
   const auto out = run(cfg, dir.file("out"));
-  const auto& m = out.metrics;
+  const auto m = eval::to_json(out.metrics);
   EXPECT_EQ(m["map"], map);
   EXPECT_EQ(m["perturb"]["heading_bias_deg"], 5.0);
   EXPECT_EQ(m["perturb"]["step_scale"], 1.08);
@@ -95,11 +95,11 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
 
 TEST(ParticleStage, PerturbScalesAndTurnsTheUnconstrainedTrack) {
   test::TempDir dir;
-  const auto plain = run(RunConfig::load(demo_ini("")), dir.file("a")).metrics;
-  const auto perturbed = run(RunConfig::load(demo_ini("[perturb]\nstep_scale = 1.1\n"
-                                                      "heading_bias_deg = 10\n")),
-                             dir.file("b"))
-                             .metrics;
+  const auto plain = eval::to_json(run(RunConfig::load(demo_ini("")), dir.file("a")).metrics);
+  const auto perturbed = eval::to_json(run(RunConfig::load(demo_ini("[perturb]\nstep_scale = 1.1\n"
+                                                                    "heading_bias_deg = 10\n")),
+                                           dir.file("b"))
+                                           .metrics);
   EXPECT_FALSE(plain.contains("perturb"));
   EXPECT_FALSE(plain.contains("map"));
   const double d0 = plain["algorithms"]["spincal"]["distance_m"];

@@ -41,7 +41,7 @@ TEST(Run, RealXsensWalkWithoutSpinRunsMagneticAndReportsSpincal) {
                                        "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
                                        "[heading]\nalgorithms = spincal, magnetic\n");
   const auto out = run(cfg, dir.file("out"));
-  const auto& m = out.metrics;
+  const auto m = eval::to_json(out.metrics);
   EXPECT_EQ(m["run"], "xsens_k_calibration_test1");
   EXPECT_EQ(m["samples"], 1821);
   // A straight walk of 28 steps; the paper's detector finds them all on this chest recording.
@@ -135,7 +135,7 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   // the corrected heading, which the track's poses carry.
   test::TempDir dir;
   const auto out = run_committed_loop(dir, "fused, smoothed");
-  const auto& m = out.metrics["algorithms"];
+  const auto m = eval::to_json(out.metrics)["algorithms"];
   expect_same_steps(m, "smoothed", "fused");
   ASSERT_EQ(m["smoothed"]["status"], "ok");
   EXPECT_EQ(m["smoothed"]["standing_steps_dropped"], 0);
@@ -166,7 +166,7 @@ TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
   // grid, then south: gridded is smoothed with the legs along the grid snapped onto it.
   test::TempDir dir;
   const auto out = run_committed_loop(dir, "smoothed, gridded");
-  const auto& m = out.metrics["algorithms"];
+  const auto m = eval::to_json(out.metrics)["algorithms"];
   expect_same_steps(m, "gridded", "smoothed");
   ASSERT_EQ(m["gridded"]["status"], "ok");
   const auto& d = m["gridded"]["diagnostics"];
@@ -195,7 +195,7 @@ TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
                                        "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
                                        "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
   const auto out = run(cfg, dir.file("out"));
-  const auto& m = out.metrics;
+  const auto m = eval::to_json(out.metrics);
   EXPECT_EQ(m["calibration_3d"]["source"], "before_walk");
   EXPECT_EQ(m["algorithms"]["spincal3d"]["status"], "error");
   EXPECT_EQ(m["algorithms"]["fused"]["status"], "error");
@@ -213,7 +213,7 @@ TEST(Run, FactoryFallbackRunsFusedOnTheXsensOwnCalibrationAndItsGateSeesTheDistu
                                        "[spincal3d]\nfallback = factory\n"
                                        "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
   const auto out = run(cfg, dir.file("out"));
-  const auto& m = out.metrics;
+  const auto m = eval::to_json(out.metrics);
   EXPECT_EQ(m["calibration_3d"]["source"], "factory");
   EXPECT_EQ(m["calibration_3d"]["status"], "ok");
   ASSERT_EQ(m["algorithms"]["fused"]["status"], "ok");
@@ -253,7 +253,7 @@ TEST(Run, FlatSpinThenWalkGivesSpincal3dTheSpinsEllipseAndStartsTheWalkAfterIt) 
                               "[input]\nrawlog = spin.rawlog\n[sensor]\nup_axis = +x\n"
                               "forward_axis = +z\n[heading]\nalgorithms = spincal, spincal3d\n");
   const auto out = run(cfg, dir.file("out"));
-  const auto& m = out.metrics;
+  const auto m = eval::to_json(out.metrics);
   EXPECT_EQ(m["calibration_3d"]["source"], "spin_2d");
   EXPECT_EQ(m["walk_start_source"], "walking_bout");
   const double walk_s = m["walk_start_s"].get<double>() - m["t0_s"].get<double>();
@@ -283,8 +283,8 @@ TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
   }
   const auto cfg = config_for(dir, "[input]\nrawlog = acc.rawlog\n[heading]\nalgorithms =\n");
   const auto out = run(cfg, dir.file("out"));
-  EXPECT_GT(out.metrics["steps"]["detected"].get<int>(), 15);
-  EXPECT_TRUE(out.metrics["algorithms"].empty());
+  EXPECT_GT(eval::to_json(out.metrics)["steps"]["detected"].get<int>(), 15);
+  EXPECT_TRUE(eval::to_json(out.metrics)["algorithms"].empty());
   EXPECT_TRUE(std::filesystem::exists(std::filesystem::path(out.out_dir) / "steps.csv"));
 }
 
@@ -301,7 +301,7 @@ TEST(Run, WaypointsBesideTheRawlogAreEvaluated) {
                               "[input]\nrawlog = walk.rawlog\n[sensor]\nup_axis = +z\n"
                               "forward_axis = +y\n[heading]\nalgorithms = magnetic\n");
   EXPECT_EQ(cfg.input.waypoints, dir.file("walk_waypoints.txt"));
-  const auto m = run(cfg, dir.file("out")).metrics["algorithms"]["magnetic"];
+  const auto m = eval::to_json(run(cfg, dir.file("out")).metrics)["algorithms"]["magnetic"];
   ASSERT_TRUE(m["waypoint_max_m"].is_number()) << m.dump();
   for (const char* k : {"waypoint_mean_m", "waypoint_p75_m", "waypoint_aligned_mean_m",
                         "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
@@ -323,11 +323,12 @@ TEST(Run, SourceIsImportedOnceAndCachedInTheOutputFolder) {
   const auto cached = std::filesystem::path(first.out_dir) / "oxford_hand_excerpt.rawlog";
   ASSERT_TRUE(std::filesystem::exists(cached));
   EXPECT_TRUE(std::filesystem::exists(first.out_dir + "/oxford_hand_excerpt_steps.txt"));
-  EXPECT_FALSE(first.metrics["steps"]["true"].is_null());  // the importer's true steps found
+  EXPECT_FALSE(
+      eval::to_json(first.metrics)["steps"]["true"].is_null());  // the importer's true steps found
   const auto stamp = std::filesystem::last_write_time(cached);
   const auto second = run(cfg, dir.file("out"));
   EXPECT_EQ(std::filesystem::last_write_time(cached), stamp) << "imported again";
-  EXPECT_EQ(second.metrics["steps"], first.metrics["steps"]);
+  EXPECT_EQ(eval::to_json(second.metrics)["steps"], eval::to_json(first.metrics)["steps"]);
   EXPECT_THROW(config_for(dir, "[input]\nsource = x.csv\n"), config::ConfigError);
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\nsource = x.csv\nimporter = csv\n"),
                config::ConfigError);

@@ -9,8 +9,9 @@ namespace {
 
 RunOutcome outcome(const std::string& name, double distance, std::vector<double> ranges) {
   RunOutcome r;
-  r.metrics = {
-      {"run", name}, {"walked_distance_m", distance}, {"walked_distance_source", "ground_truth"}};
+  r.metrics.run = name;
+  r.metrics.walked_distance_m = distance;
+  r.metrics.walked_distance_source = "ground_truth";
   for (double x : ranges) r.steps.push_back({0.0, 9.81 + x / 2, 9.81 - x / 2});
   return r;
 }
@@ -44,7 +45,7 @@ TEST(StepFit, OnTheWaypointPathMeansBetweenTwoPointsAtDifferentPlaces) {
 
 TEST(StepFit, AWaypointDistanceIsFittedOnlyByTheStepsOnItsPath) {
   RunOutcome r = outcome("w", 20.0, {4.0, 4.0, 9.0, 9.0, 4.0, 4.0});
-  r.metrics["walked_distance_source"] = "waypoints";
+  r.metrics.walked_distance_source = "waypoints";
   r.waypoints = {
       {0.0, 0.0, 0.0, 0}, {20.0, 10.0, 0.0, 0}, {40.0, 10.0, 0.0, 0}, {60.0, 0.0, 0.0, 0}};
   // Two steps out, two at the stand (range 9 m/s^2), two back.
@@ -58,10 +59,10 @@ TEST(StepFit, AWaypointDistanceIsFittedOnlyByTheStepsOnItsPath) {
   EXPECT_DOUBLE_EQ(f->k, 20.0 / 16.0);
   EXPECT_EQ(pool({*f, *f}).steps_off_path, 4u);
   // The same lengths as ground truth: every step counts.
-  r.metrics["walked_distance_source"] = "ground_truth";
+  r.metrics.walked_distance_source = "ground_truth";
   EXPECT_DOUBLE_EQ(fit_step_length(r, why)->k, 20.0 / 34.0);
   // No step on the path: says so rather than "no steps".
-  r.metrics["walked_distance_source"] = "waypoints";
+  r.metrics.walked_distance_source = "waypoints";
   r.waypoints = {{100.0, 0.0, 0.0, 0}, {200.0, 5.0, 0.0, 0}};
   EXPECT_FALSE(fit_step_length(r, why));
   EXPECT_NE(why.find("none of its 6 steps"), std::string::npos) << why;
@@ -73,7 +74,7 @@ TEST(StepFit, UnknownDistanceOrNoStepsSayWhy) {
   EXPECT_FALSE(fit_step_length(r, why));
   EXPECT_NE(why.find("no steps"), std::string::npos);
   r = outcome("d", 10.0, {6.0});
-  r.metrics["walked_distance_m"] = nullptr;
+  r.metrics.walked_distance_m = std::nullopt;
   EXPECT_FALSE(fit_step_length(r, why));
   EXPECT_NE(why.find("distance walked is unknown"), std::string::npos);
 }

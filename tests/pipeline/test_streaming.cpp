@@ -86,18 +86,19 @@ std::vector<std::string> data_lines(const std::string& path) {
 TEST(Run, StreamedTrackMetricsEqualTheWholeTrackOnes) {
   test::TempDir dir;
   const auto out = run_loop(dir, "");
-  const auto& m = out.metrics["algorithms"]["spincal"];
+  const auto m = eval::to_json(out.metrics)["algorithms"]["spincal"];
   const auto track = io::read_track(out.out_dir + "/track_spincal.txt");
   io::Track walking;
   for (const auto& p : io::read_track(kRawlogs + "paper_loop150_gt.txt"))
-    if (p.t_s >= out.metrics["walk_start_s"].get<double>()) walking.push_back(p);
+    if (p.t_s >= eval::to_json(out.metrics)["walk_start_s"].get<double>()) walking.push_back(p);
   const auto e = eval::compare_to_ground_truth(track, walking);
   ASSERT_TRUE(e.ate_rmse_m);
   // The track file has 17 digits; the run judged the poses before printing them.
   EXPECT_NEAR(m["ate_rmse_m"].get<double>(), *e.ate_rmse_m, 1e-9);
   EXPECT_NEAR(m["final_error_m"].get<double>(), *e.final_error_m, 1e-9);
   EXPECT_NEAR(m["closure_error_m"].get<double>(), eval::closure_error_m(track), 1e-9);
-  EXPECT_NEAR(out.metrics["walked_distance_m"].get<double>(), eval::path_length_m(walking), 1e-9);
+  EXPECT_NEAR(eval::to_json(out.metrics)["walked_distance_m"].get<double>(),
+              eval::path_length_m(walking), 1e-9);
   EXPECT_EQ(m["steps"].get<std::size_t>() + 1, track.size());
 }
 
@@ -114,10 +115,10 @@ TEST(Run, OutputSampleRateThinsTheHeadingAndAttitudeRowsToExactSamples) {
     for (const auto& line : t) ASSERT_TRUE(rows.count(line)) << f << ": " << line;
   }
   EXPECT_EQ(data_lines(all.out_dir + "/heading_madgwick.txt").size(),
-            all.metrics["samples"].get<std::size_t>());
+            eval::to_json(all.metrics)["samples"].get<std::size_t>());
   // Thinning touches the files only: the estimators saw every sample.
-  EXPECT_EQ(all.metrics["algorithms"]["madgwick"]["ate_rmse_m"],
-            thin.metrics["algorithms"]["madgwick"]["ate_rmse_m"]);
+  EXPECT_EQ(eval::to_json(all.metrics)["algorithms"]["madgwick"]["ate_rmse_m"],
+            eval::to_json(thin.metrics)["algorithms"]["madgwick"]["ate_rmse_m"]);
 }
 
 }  // namespace

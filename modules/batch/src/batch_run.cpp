@@ -90,8 +90,7 @@ BatchResult run_batch(const BatchSpec& spec, const std::string& out_dir,
       ++p.done;
       p.failed += !r.ok && !r.skipped;
       p.skipped += r.skipped;
-      if (r.ok && r.metrics.contains("samples"))
-        p.samples += r.metrics["samples"].get<std::uint64_t>();
+      if (r.ok) p.samples += r.metrics.samples;
       p.elapsed_s = std::chrono::duration<double>(Clock::now() - t0).count();
       p.stopping = stop_requested();
       if (options.on_finished) options.on_finished(r, p);

@@ -27,11 +27,10 @@ std::string csv_cell(const std::string& s) {
 
 // Six decimals: micrometres and millionths of a percent, more than any metric here is worth,
 // and the same text whether the value comes from memory or from metrics.json.
-std::string number_cell(const nlohmann::ordered_json& v) {
-  if (!v.is_number()) return "";
-  if (v.is_number_integer()) return std::to_string(v.get<long long>());
+std::string number_cell(const std::optional<double>& v) {
+  if (!v) return "";
   std::ostringstream o;
-  o << std::fixed << std::setprecision(6) << v.get<double>();
+  o << std::fixed << std::setprecision(6) << *v;
   return o.str();
 }
 
@@ -43,6 +42,16 @@ nlohmann::ordered_json read_json(const std::string& path) {
     return nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::exception& e) {
     throw io::IoError(path, std::string("not valid JSON: ") + e.what());
+  }
+}
+
+// metrics.json as the run wrote it; a file that does not have its schema is an IoError.
+eval::RunMetrics read_run_metrics(const std::string& path) {
+  const auto j = read_json(path);
+  try {
+    return eval::run_metrics_from_json(j, path);
+  } catch (const std::runtime_error& e) {
+    throw io::IoError(path, e.what() + path.size() + 2);  // without its leading "path: "
   }
 }
 
@@ -140,15 +149,12 @@ std::string summary_csv(const Summary& s, const std::string& out_dir) {
       continue;
     }
     const std::string path = out_dir + "/" + r.dir + "/metrics.json";
-    const auto m = read_json(path);
-    if (!m.contains("algorithms") || !m["algorithms"].is_object())
-      throw io::IoError(path, "no \"algorithms\" object");
-    for (const auto& [algo, a] : m["algorithms"].items()) {
-      csv << csv_cell(r.name) << ',' << csv_cell(algo);
-      for (const char* k : {"steps", "distance_m", "closure_error_m", "closure_pct", "ate_rmse_m",
-                            "waypoint_p75_m"})
-        csv << ',' << number_cell(a.contains(k) ? a[k] : nlohmann::ordered_json());
-      csv << ',' << csv_cell(a.value("status", "")) << '\n';
+    for (const auto& [algo, a] : read_run_metrics(path).algorithms) {
+      csv << csv_cell(r.name) << ',' << csv_cell(algo) << ',' << a.steps;
+      for (const auto& v :
+           {a.distance_m, a.closure_error_m, a.closure_pct, a.ate_rmse_m, a.waypoint_p75_m})
+        csv << ',' << number_cell(v);
+      csv << ',' << (a.ok ? "ok" : "error") << '\n';
     }
   }
   return csv.str();

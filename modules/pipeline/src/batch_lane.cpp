@@ -45,9 +45,9 @@ class BatchLane : public Lane {
   }
   void resolve(const LaneContext& c) override;
   double distance_m() const override { return distance_m_; }
-  void add_metrics(nlohmann::ordered_json& m) const override {
-    m["steps"] = walk_steps_ - dropped_;
-    m["standing_steps_dropped"] = dropped_;
+  void add_metrics(eval::AlgorithmMetrics& m) const override {
+    m.steps = walk_steps_ - dropped_;
+    m.standing_steps_dropped = dropped_;
   }
 
   double corrected_rad(double t_s, double provisional_rad) {

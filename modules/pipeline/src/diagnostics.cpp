@@ -36,7 +36,7 @@ void RunDiagnostics::add(const pdr::BodySample& s, const pdr::StepDetector& dete
   }
 }
 
-void RunDiagnostics::finish(nlohmann::ordered_json& metrics) {
+nlohmann::ordered_json RunDiagnostics::finish() {
   step_signal_.commit();
   spin_field_.commit();
   const auto& m = calibrations_.spin.horizontal.matrix;
@@ -51,7 +51,7 @@ void RunDiagnostics::finish(nlohmann::ordered_json& metrics) {
   // h = soft_iron (raw - center): with metrics' calibration.center and radius, all the spin
   // figure needs.
   if (calibrations_.spin.fitted) d["spin_soft_iron"] = {{m(0, 0), m(0, 1)}, {m(1, 0), m(1, 1)}};
-  metrics["diagnostics"] = d;
+  return d;
 }
 
 }  // namespace spinpdr::pipeline

@@ -7,10 +7,6 @@
 namespace spinpdr::pipeline {
 namespace {
 
-nlohmann::ordered_json or_null(const std::optional<double>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
 std::optional<double> mean_of(double sum, std::uint64_t n) {
   return n > 0 ? std::optional(sum / static_cast<double>(n)) : std::nullopt;
 }
@@ -95,62 +91,36 @@ void Lane::on_step(const StepView& s) {
   if (dr_.started()) step_pose(s, dr_.step(s.t_s, s.length_m));
 }
 
-nlohmann::ordered_json blank_metrics(std::size_t steps) {
-  nlohmann::ordered_json m = {{"status", "ok"},
-                              {"steps", steps},
-                              {"distance_m", nullptr},
-                              {"closure_error_m", nullptr},
-                              {"closure_pct", nullptr},
-                              {"distance_source", nullptr},
-                              {"ate_rmse_m", nullptr},
-                              {"final_error_m", nullptr},
-                              {"heading_vs_reference_rad", nullptr},
-                              {"heading_rmse_rad", nullptr}};
-  for (const char* k :
-       {"waypoint_mean_m", "waypoint_p75_m", "waypoint_max_m", "waypoint_aligned_mean_m",
-        "waypoint_aligned_p75_m", "waypoint_aligned_max_m"})
-    m[k] = nullptr;
-  return m;
-}
-
-nlohmann::ordered_json Lane::finish(const LaneContext& c) {
+eval::AlgorithmMetrics Lane::finish(const LaneContext& c) {
   resolve(c);
-  auto m = blank_metrics(c.walk_steps.size());
+  eval::AlgorithmMetrics m;
+  m.steps = c.walk_steps.size();
   track_.commit();
   heading_file_.commit();
   if (attitude_file_) attitude_file_->commit();
-  if (estimator_->relative())
-    m["aligned_to"] = c.aligned_to.empty() ? nlohmann::ordered_json(nullptr)
-                                           : nlohmann::ordered_json(c.aligned_to);
+  if (estimator_->relative()) {
+    m.relative = true;
+    if (!c.aligned_to.empty()) m.aligned_to = c.aligned_to;
+  }
   add_metrics(m);
-  const double closure = track_.closure_error_m();
   const auto& ref = c.reference;
   const bool known = ref.length_m > 0.0;
   const double estimated = distance_m();
   const double distance = known ? ref.length_m : estimated;
-  m["distance_m"] = estimated;
-  m["closure_error_m"] = closure;
-  m["distance_source"] = known ? ref.length_source : "estimated";
-  m["closure_pct"] = distance > 0.0 ? nlohmann::ordered_json(100.0 * closure / distance) : nullptr;
+  m.distance_m = estimated;
+  m.closure_error_m = track_.closure_error_m();
+  m.distance_source = known ? ref.length_source : "estimated";
+  if (distance > 0.0) m.closure_pct = 100.0 * *m.closure_error_m / distance;
   if (c.truth_known) {
     const auto e = track_.truth_errors();
-    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
-    m["final_error_m"] = or_null(e.final_error_m);
+    m.ate_rmse_m = e.ate_rmse_m;
+    m.final_error_m = e.final_error_m;
   }
-  if (ref.waypoints) {
-    const auto w = track_.waypoint_errors();
-    m["waypoint_mean_m"] = or_null(w.mean_m);
-    m["waypoint_p75_m"] = or_null(w.p75_m);
-    m["waypoint_max_m"] = or_null(w.max_m);
-    m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
-    m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
-    m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
-  }
-  m["heading_vs_reference_rad"] =
-      or_null(mean_of(stats_.reference_diff_sum_rad, stats_.reference_diff_n));
-  const auto mse = mean_of(stats_.truth_sq_sum_rad2, stats_.truth_n);
-  m["heading_rmse_rad"] = or_null(mse ? std::optional(std::sqrt(*mse)) : std::nullopt);
-  for (const auto& [key, value] : estimator_->diagnostics()) m["diagnostics"][key] = value;
+  if (ref.waypoints) set_waypoint_errors(m, track_.waypoint_errors());
+  m.heading_vs_reference_rad = mean_of(stats_.reference_diff_sum_rad, stats_.reference_diff_n);
+  if (const auto mse = mean_of(stats_.truth_sq_sum_rad2, stats_.truth_n))
+    m.heading_rmse_rad = std::sqrt(*mse);
+  m.diagnostics = estimator_->diagnostics();
   return m;
 }
 

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/dead_reckoning.h"
 #include "spinpdr/pdr/heading.h"
@@ -77,9 +78,9 @@ class Lane {
   /// A walking step, once the track has started.
   void on_step(const StepView& s);
   bool started() const { return dr_.started(); }
-  /// Commits the lane's files and returns its metrics.json entry; throws io::IoError when a
-  /// file cannot be written. Call once, and only when started().
-  nlohmann::ordered_json finish(const LaneContext& c);
+  /// Commits the lane's files and returns its metrics; throws io::IoError when a file cannot
+  /// be written. Call once, and only when started().
+  eval::AlgorithmMetrics finish(const LaneContext& c);
   /// The whole track, when LaneSetup::keep_track (after finish()), else null.
   const io::Track* kept_track() const { return track_.kept(); }
 
@@ -104,7 +105,7 @@ class Lane {
   virtual void resolve(const LaneContext&) {}
   /// The distance its track walked, and what it adds to the metrics (steps it left out).
   virtual double distance_m() const { return dr_.distance_m(); }
-  virtual void add_metrics(nlohmann::ordered_json& /*m*/) const {}
+  virtual void add_metrics(eval::AlgorithmMetrics& /*m*/) const {}
 
   void write_heading_row(double t_s, double psi_rad);
   TrackOutput& track() { return track_; }
@@ -121,9 +122,6 @@ class Lane {
   HeadingStats stats_;
   std::optional<double> psi_rad_;  ///< this sample's heading
 };
-
-/// The metrics.json entry of an algorithm before it is judged: every key, null.
-nlohmann::ordered_json blank_metrics(std::size_t steps);
 
 /// The lane for what make_estimator built (which must be something): a streaming lane for
 /// an estimator that knows its heading as each sample comes, a batch lane for one that knows

@@ -123,27 +123,27 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   for (Lane* l : lanes_) l->on_step(v);
 }
 
-nlohmann::ordered_json RunWriter::steps_metrics() const {
-  nlohmann::ordered_json j = {{"detected", step_events_.size()},
-                              {"during_spin_ignored", spin_steps_}};
-  j["true"] = nullptr;
-  j["error"] = nullptr;
+eval::StepMetrics RunWriter::steps_metrics() const {
+  eval::StepMetrics m;
+  m.detected = step_events_.size();
+  m.during_spin_ignored = spin_steps_;
   if (!config_.input.true_steps.empty()) {
     std::size_t n = 0;
     for (const auto& s : io::read_steps(config_.input.true_steps)) n += s.t_s >= walk_start_s_;
-    j["true"] = n;
-    j["error"] = static_cast<long long>(step_events_.size()) - static_cast<long long>(n);
+    m.true_steps = n;
+    m.error = static_cast<long long>(step_events_.size()) - static_cast<long long>(n);
   }
-  return j;
+  return m;
 }
 
-nlohmann::ordered_json RunWriter::slot_metrics(Slot& s, const LaneContext& context) {
+eval::AlgorithmMetrics RunWriter::slot_metrics(Slot& s, const LaneContext& context) {
   if (s.error.empty() && !s.lane->started())
     s.error = "no heading estimate during the walk (no magnetometer samples?)";
   if (s.error.empty()) return s.lane->finish(context);
-  auto m = blank_metrics(step_events_.size());
-  m["status"] = "error";
-  m["error"] = s.error;
+  eval::AlgorithmMetrics m;
+  m.steps = step_events_.size();
+  m.ok = false;
+  m.error = s.error;
   return m;
 }
 
@@ -180,44 +180,41 @@ void RunWriter::write_steps_csv() const {
   io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
 }
 
-nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
   const TrackReference ref = make_reference();
   const LaneContext context{ref, step_events_, walk_start_s_, truth_.has_value(), aligned_to_};
-  nlohmann::ordered_json algos = nlohmann::ordered_json::object();
+  eval::RunMetrics m;
   std::vector<std::pair<std::string, const io::Track*>> tracks;
   for (auto& s : slots_) {
-    algos[name(s.id)] = slot_metrics(s, context);
+    m.algorithms.emplace_back(name(s.id), slot_metrics(s, context));
     if (!s.error.empty())
       warnings.push_back(config_.name + ": " + name(s.id) + " cannot run: " + s.error);
     else if (s.lane->kept_track())
       tracks.emplace_back(name(s.id), s.lane->kept_track());
   }
-  const auto particle_metrics = run_particle_stage(config_, out_dir_, tracks, ref, algos, warnings);
+  m.particle = run_particle_stage(config_, out_dir_, tracks, ref, m.algorithms, warnings);
   if (acc_samples_ == 0)
     warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");
   write_steps_csv();
   const auto path_or_null = [](const std::string& p) {
-    return p.empty() ? nlohmann::ordered_json(nullptr) : nlohmann::ordered_json(p);
+    return p.empty() ? std::nullopt : std::optional(p);
   };
-  nlohmann::ordered_json m = {
-      {"run", config_.name},
-      {"rawlog", config_.input.rawlog},
-      {"samples", samples_},
-      {"t0_s", t0_s},
-      {"walk_start_s", walk_start_s_},
-      {"walk_start_source", calibrations_.walk.walk_start_source},
-      {"ground_truth", path_or_null(config_.input.ground_truth)},
-      {"waypoints", path_or_null(config_.input.waypoints)},
-      {"walked_distance_m", ref.length_m > 0.0 ? nlohmann::ordered_json(ref.length_m) : nullptr},
-      {"walked_distance_source", path_or_null(ref.length_source)},
-      {"calibration", calibrations_.spin.report},
-      {"calibration_3d", calibrations_.field.report},
-      {"steps", steps_metrics()},
-      {"algorithms", algos},
-      {"warnings", warnings}};
-  diagnostics_.finish(m);
-  for (const auto& [key, value] : particle_metrics.items()) m[key] = value;
-  io::write_file_atomically(out_dir_ + "/metrics.json", m.dump(2) + "\n");
+  m.run = config_.name;
+  m.rawlog = config_.input.rawlog;
+  m.samples = samples_;
+  m.t0_s = t0_s;
+  m.walk_start_s = walk_start_s_;
+  m.walk_start_source = calibrations_.walk.walk_start_source;
+  m.ground_truth = path_or_null(config_.input.ground_truth);
+  m.waypoints = path_or_null(config_.input.waypoints);
+  if (ref.length_m > 0.0) m.walked_distance_m = ref.length_m;
+  m.walked_distance_source = path_or_null(ref.length_source);
+  m.calibration = calibrations_.spin.report;
+  m.calibration_3d = calibrations_.field.report;
+  m.steps = steps_metrics();
+  m.warnings = warnings;
+  m.diagnostics = diagnostics_.finish();
+  io::write_file_atomically(out_dir_ + "/metrics.json", eval::to_json(m).dump(2) + "\n");
   return m;
 }
 

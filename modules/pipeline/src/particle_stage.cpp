@@ -14,10 +14,6 @@
 namespace spinpdr::pipeline {
 namespace {
 
-nlohmann::ordered_json or_null(const std::optional<double>& v) {
-  return v ? nlohmann::ordered_json(*v) : nlohmann::ordered_json(nullptr);
-}
-
 bool runs(const RunConfig& c, const std::string& algorithm) {
   const auto& a = c.heading.algorithms;
   return std::any_of(a.begin(), a.end(), [&](Algorithm x) { return name(x) == algorithm; });
@@ -101,41 +97,30 @@ void check_particle_filter(const RunConfig& c, const config::Ini& ini) {
   if (!p.mag_algorithm.empty() && !runs(c, p.mag_algorithm)) fail("mag_algorithm", p.mag_algorithm);
 }
 
-nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReference& ref) {
-  nlohmann::ordered_json m = {{"status", "ok"},
-                              {"steps", track.empty() ? 0 : track.size() - 1},
-                              {"distance_m", eval::path_length_m(track)},
-                              {"closure_error_m", eval::closure_error_m(track)},
-                              {"closure_pct", nullptr},
-                              {"distance_source", "estimated"},
-                              {"ate_rmse_m", nullptr},
-                              {"final_error_m", nullptr},
-                              {"heading_vs_reference_rad", nullptr},
-                              {"heading_rmse_rad", nullptr}};
+eval::AlgorithmMetrics track_metrics(const io::Track& track, const TrackReference& ref) {
+  eval::AlgorithmMetrics m;
+  m.steps = track.empty() ? 0 : track.size() - 1;
+  m.distance_m = eval::path_length_m(track);
+  m.closure_error_m = eval::closure_error_m(track);
+  m.distance_source = "estimated";
   const bool known = ref.length_m > 0.0;
   const double distance = known ? ref.length_m : eval::path_length_m(track);
-  if (known) m["distance_source"] = ref.length_source;
-  if (distance > 0.0) m["closure_pct"] = 100.0 * eval::closure_error_m(track) / distance;
+  if (known) m.distance_source = ref.length_source;
+  if (distance > 0.0) m.closure_pct = 100.0 * eval::closure_error_m(track) / distance;
   if (ref.truth) {
     const auto e = eval::compare_to_ground_truth(track, *ref.truth);
-    m["ate_rmse_m"] = or_null(e.ate_rmse_m);
-    m["final_error_m"] = or_null(e.final_error_m);
+    m.ate_rmse_m = e.ate_rmse_m;
+    m.final_error_m = e.final_error_m;
   }
-  const auto w =
-      ref.waypoints ? eval::waypoint_errors(track, *ref.waypoints) : eval::WaypointErrors{};
-  m["waypoint_mean_m"] = or_null(w.mean_m);
-  m["waypoint_p75_m"] = or_null(w.p75_m);
-  m["waypoint_max_m"] = or_null(w.max_m);
-  m["waypoint_aligned_mean_m"] = or_null(w.aligned_mean_m);
-  m["waypoint_aligned_p75_m"] = or_null(w.aligned_p75_m);
-  m["waypoint_aligned_max_m"] = or_null(w.aligned_max_m);
+  eval::set_waypoint_errors(
+      m, ref.waypoints ? eval::waypoint_errors(track, *ref.waypoints) : eval::WaypointErrors{});
   return m;
 }
 
 nlohmann::ordered_json run_particle_stage(
     const RunConfig& config, const std::string& out_dir,
     const std::vector<std::pair<std::string, const io::Track*>>& tracks, const TrackReference& ref,
-    nlohmann::ordered_json& algorithms, std::vector<std::string>& warnings) {
+    eval::AlgorithmList& algorithms, std::vector<std::string>& warnings) {
   nlohmann::ordered_json top = nlohmann::ordered_json::object();
   if (config.perturb.active())
     top["perturb"] = {{"heading_bias_deg", config.perturb.heading_bias_deg},
@@ -171,9 +156,9 @@ nlohmann::ordered_json run_particle_stage(
     for (const auto& [key, t] :
          {std::pair{mean_name, &r.mean}, std::pair{smooth_name, &r.smooth}}) {
       auto m = track_metrics(*t, ref);
-      m["wall_crossings"] = mapmatch::count_wall_crossings(map, *t);
-      m["reseeds"] = r.reseeds;
-      algorithms[key] = m;
+      m.wall_crossings = mapmatch::count_wall_crossings(map, *t);
+      m.reseeds = r.reseeds;
+      algorithms.emplace_back(key, std::move(m));
     }
     if (!start && !r.smooth.empty()) start = r.smooth.front().pose;
   }
@@ -183,8 +168,8 @@ nlohmann::ordered_json run_particle_stage(
     top["map_start"] = {
         {"x_m", start->x()}, {"y_m", start->y()}, {"heading_offset_deg", p.heading_offset_deg}};
   for (const auto& [name, track] : tracks)
-    if (start && track && algorithms.contains(name))
-      algorithms[name]["wall_crossings"] = mapmatch::count_wall_crossings(
+    if (eval::AlgorithmMetrics* m = start && track ? eval::find(algorithms, name) : nullptr)
+      m->wall_crossings = mapmatch::count_wall_crossings(
           map,
           eval::place_track(*track, start->x(), start->y(), p.heading_offset_deg * pdr::kDegToRad));
   return top;

@@ -90,8 +90,8 @@ void import_source(RunConfig& cfg, const std::string& out_dir, std::vector<std::
   if (fresh && !cfg.input.import_config.empty())
     fresh = fs::last_write_time(cfg.input.import_config, ec) <= cached && !ec;
   if (!fresh) {
-    const auto report = io::run_import(*cfg.input.importer, cfg.input.source, rawlog,
-                                       cfg.input.import_options);
+    const auto report =
+        io::run_import(*cfg.input.importer, cfg.input.source, rawlog, cfg.input.import_options);
     for (const auto& w : io::issue_warnings(report)) notes.push_back(w);
     for (const auto& w : report.warnings) notes.push_back(cfg.input.source + ": " + w);
   }

@@ -29,13 +29,13 @@ std::vector<bool> on_waypoint_path(const std::vector<pdr::StepEvent>& steps,
 std::optional<StepFit> fit_step_length(const RunOutcome& run, std::string& why) {
   const auto& m = run.metrics;
   StepFit f;
-  f.run = m["run"].get<std::string>();
-  if (!m["walked_distance_m"].is_number()) {
+  f.run = m.run;
+  if (!m.walked_distance_m) {
     why = f.run + ": the distance walked is unknown (no ground truth or waypoints)";
     return std::nullopt;
   }
-  f.distance_m = m["walked_distance_m"].get<double>();
-  f.distance_source = m["walked_distance_source"].get<std::string>();
+  f.distance_m = *m.walked_distance_m;
+  f.distance_source = m.walked_distance_source.value_or("");
   const bool by_waypoints = f.distance_source == "waypoints";
   const auto on_path =
       by_waypoints ? on_waypoint_path(run.steps, run.waypoints) : std::vector<bool>();

@@ -72,7 +72,8 @@ LeaveOneOut ipin_leave_one_out(const std::vector<std::string>& trials,
     const std::vector<Override> constants = {
         {"step_length", "k", exact(pooled.k)},
         {"step_length", "weinberg_k", exact(pooled.weinberg_k)}};
-    loo.runs.push_back({names[i], run_text(work_dir, names[i], run_ini_body, constants).metrics});
+    loo.runs.push_back(
+        {names[i], eval::to_json(run_text(work_dir, names[i], run_ini_body, constants).metrics)});
   }
   return loo;
 }

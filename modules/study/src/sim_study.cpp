@@ -62,7 +62,8 @@ std::vector<SeedRun> simulate_and_run(const sim::Scenario& base, const std::stri
     ini.set("input", "ground_truth", sim.files.ground_truth, "study");
     ini.set("input", "true_steps", sim.files.steps, "study");
     const auto cfg = pipeline::RunConfig::load(ini);
-    out.push_back({seed, pipeline::run(cfg, (fs::path(work_dir) / "out").string()).metrics});
+    out.push_back(
+        {seed, eval::to_json(pipeline::run(cfg, (fs::path(work_dir) / "out").string()).metrics)});
   }
   return out;
 }

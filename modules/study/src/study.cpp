@@ -27,7 +27,7 @@ RecordingRun import_and_run(io::ImportFormat format, const std::string& input,
   const auto outcome = pipeline::run(cfg, (fs::path(work_dir) / "out").string());
   std::string why;
   auto fit = pipeline::fit_step_length(outcome, why);
-  return {name, outcome.metrics, outcome.steps, std::move(fit)};
+  return {name, eval::to_json(outcome.metrics), outcome.steps, std::move(fit)};
 }
 
 std::vector<std::string> files_in(const std::string& dir, const std::string& suffix) {

@@ -29,7 +29,7 @@ void apply_sets(config::Ini& ini, const std::vector<std::string>& texts);
 /// what was loaded from that INI, once.
 struct RunSpec {
   std::string name;
-  config::Ini ini;  ///< defaults < global sections < [run.NAME] < --set; for --dry-run
+  config::Ini ini;               ///< defaults < global sections < [run.NAME] < --set; for --dry-run
   pipeline::RunConfig config;    ///< loaded from `ini`, named `name`
   render::RenderOptions render;  ///< its [render]
 };

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spinpdr/batch/batch_config.h"
+#include "spinpdr/eval/run_metrics.h"
 
 namespace spinpdr::batch {
 
@@ -20,8 +21,8 @@ struct RunResult {
   /// Not run: its input file is missing and the batch has skip_missing (then !ok, and
   /// `error` says which file). A skipped run is not a failed one.
   bool skipped = false;
-  std::string error;               ///< one line naming the file and place, when !ok
-  nlohmann::ordered_json metrics;  ///< metrics.json, when ok
+  std::string error;         ///< one line naming the file and place, when !ok
+  eval::RunMetrics metrics;  ///< metrics.json, when ok
   std::vector<std::string> warnings;
   std::string out_dir;   ///< OUT/<name>
   double seconds = 0.0;  ///< wall time of the run, for progress only

@@ -24,8 +24,8 @@ class RunDiagnostics {
                  const pdr::StepDetectionParams& step_detection, double step_signal_walk_s);
   /// Every sample the run's second pass sees, after the step detector has taken it.
   void add(const pdr::BodySample& sample, const pdr::StepDetector& detector);
-  /// Commits both files and adds metrics["diagnostics"].
-  void finish(nlohmann::ordered_json& metrics);
+  /// Commits both files and returns metrics.json's "diagnostics".
+  nlohmann::ordered_json finish();
 
  private:
   const Calibrations& calibrations_;

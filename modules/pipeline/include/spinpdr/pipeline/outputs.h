@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/step_detector.h"
@@ -34,7 +35,7 @@ class RunWriter {
   void add(const pdr::BodySample& sample);
   /// Writes every output and returns the metrics (also in metrics.json). Appends to
   /// `warnings` a line for every algorithm that could not run and for a missing accelerometer.
-  nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
+  eval::RunMetrics finish(double t0_s, std::vector<std::string>& warnings);
   /// The walking steps detected so far.
   const std::vector<pdr::StepEvent>& step_events() const { return step_events_; }
   const std::optional<std::vector<io::Waypoint>>& waypoints() const { return waypoints_; }
@@ -51,8 +52,8 @@ class RunWriter {
   TrackReference make_reference();
   void write_steps_csv() const;
   void align_relative_lanes();
-  nlohmann::ordered_json slot_metrics(Slot& s, const LaneContext& context);
-  nlohmann::ordered_json steps_metrics() const;
+  eval::AlgorithmMetrics slot_metrics(Slot& s, const LaneContext& context);
+  eval::StepMetrics steps_metrics() const;
 
   const RunConfig& config_;
   std::string out_dir_;

@@ -5,6 +5,7 @@
 #include <utility>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pipeline/run_config.h"
 
@@ -30,16 +31,16 @@ void check_particle_filter(const RunConfig& config, const config::Ini& ini);
 /// `<algo>_pf` and `<algo>_pf_smooth` to `algorithms` with the usual metric keys plus
 /// `wall_crossings` and `reseeds`, and `wall_crossings` to every unconstrained track (placed
 /// in the map at the start pose, or at the first smoothed pose when the start is unknown).
-/// Returns the top-level metrics to add (`map`, `perturb`), empty when there is none.
-/// `tracks` are the unconstrained tracks by algorithm, `[perturb]` already applied.
+/// Returns the top-level metrics to add (`map`, `perturb`, `map_start`), empty when there is
+/// none. `tracks` are the unconstrained tracks by algorithm, `[perturb]` already applied.
 nlohmann::ordered_json run_particle_stage(
     const RunConfig& config, const std::string& out_dir,
     const std::vector<std::pair<std::string, const io::Track*>>& tracks,
-    const TrackReference& reference, nlohmann::ordered_json& algorithms,
+    const TrackReference& reference, eval::AlgorithmList& algorithms,
     std::vector<std::string>& warnings);
 
-/// The usual metric keys of a track (closure, ATE and final error against the truth,
-/// waypoint errors; heading comparisons null).
-nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReference& reference);
+/// The usual metrics of a track (closure, ATE and final error against the truth, waypoint
+/// errors; heading comparisons null).
+eval::AlgorithmMetrics track_metrics(const io::Track& track, const TrackReference& reference);
 
 }  // namespace spinpdr::pipeline

@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/run_config.h"
@@ -12,7 +13,7 @@ namespace spinpdr::pipeline {
 
 struct RunOutcome {
   std::string out_dir;                  ///< OUT/<run name>
-  nlohmann::ordered_json metrics;       ///< what metrics.json holds
+  eval::RunMetrics metrics;             ///< what metrics.json holds
   std::vector<std::string> warnings;    ///< one line each, naming the file where there is one
   std::vector<pdr::StepEvent> steps;    ///< the walking steps, for step-length fitting
   std::vector<io::Waypoint> waypoints;  ///< the run's surveyed points, if it has them
