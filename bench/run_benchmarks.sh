@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# bench/run_benchmarks.sh [--rounds N] [--no-10h]
+# bench/run_benchmarks.sh [--rounds N] [--no-10h] [--baseline BUILD_DIR]
 #
 # Prints one Markdown table of spinpdr's performance figures (README "Performance"):
 #   - IMU samples/s of each heading algorithm's update() (bench_heading, Google Benchmark);
@@ -12,6 +12,10 @@
 #     simulator's ground-truth track beside it (the rawlog streamed alone), and the 1-hour one
 #     with it (the run loads the whole track for its ATE).
 # Needs a Release build in build/ (or SPINPDR_BUILD_DIR) with bench_heading (libbenchmark-dev).
+#
+# --baseline BUILD_DIR: the same figures from another build (an earlier commit's, with its
+# spinpdr and bench_heading), measured in the same rounds, taken in turns with this build's,
+# and a last column with this build's figure over the baseline's (for times: > 1 is slower).
 set -euo pipefail
 
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,16 +23,23 @@ BUILD="${SPINPDR_BUILD_DIR:-$ROOT/build}"
 BIN="$BUILD/bin"
 ROUNDS=3
 TEN_HOURS=1
+BASE=""
 while (($#)); do
   case "$1" in
     --rounds) ROUNDS="$2"; shift 2 ;;
     --no-10h) TEN_HOURS=0; shift ;;
-    *) echo "usage: bench/run_benchmarks.sh [--rounds N] [--no-10h]" >&2; exit 2 ;;
+    --baseline) BASE="$2/bin"; shift 2 ;;
+    *) echo "usage: bench/run_benchmarks.sh [--rounds N] [--no-10h] [--baseline BUILD_DIR]" >&2; exit 2 ;;
   esac
 done
 for exe in spinpdr bare_read_loop bench_heading; do
   [[ -x "$BIN/$exe" ]] || { echo "run_benchmarks.sh: $BIN/$exe missing: build first" >&2; exit 1; }
 done
+if [[ -n "$BASE" ]]; then
+  for exe in spinpdr bench_heading; do
+    [[ -x "$BASE/$exe" ]] || { echo "run_benchmarks.sh: $BASE/$exe missing" >&2; exit 1; }
+  done
+fi
 log() { printf 'run_benchmarks.sh: %s\n' "$*" >&2; }
 
 TMP="$(mktemp -d "${TMPDIR:-/tmp}/spinpdr-bench.XXXXXX")"
@@ -41,10 +52,12 @@ run_ini() {  # name rawlog
 }
 median() { sort -g | awk '{v[NR]=$1} END {print v[int((NR+1)/2)]}'; }
 # Runs spinpdr run on an INI; prints "elapsed_s peak_rss_kB".
-timed_run() {
-  /usr/bin/time -f '%e %M' -o "$TMP/time.txt" "$BIN/spinpdr" run "$TMP/$1.ini" --out "$TMP/out" --quiet \
-    >/dev/null 2>"$TMP/run_stderr.txt" || { cat "$TMP/run_stderr.txt" >&2; exit 1; }
+timed_run() {  # name [bin folder]
+  /usr/bin/time -f '%e %M' -o "$TMP/time.txt" "${2:-$BIN}/spinpdr" run "$TMP/$1.ini" \
+    --out "$TMP/out" --quiet >/dev/null 2>"$TMP/run_stderr.txt" \
+    || { cat "$TMP/run_stderr.txt" >&2; exit 1; }
   cat "$TMP/time.txt"
+  rm -rf "$TMP/out"
 }
 
 log "simulating the 1-hour walk"
@@ -54,6 +67,7 @@ samples_1h=""
 : >"$TMP/bare.txt"
 : >"$TMP/bare_process.txt"
 : >"$TMP/run.txt"
+: >"$TMP/base_run.txt"
 for ((r = 1; r <= ROUNDS; ++r)); do
   log "round $r of $ROUNDS: bare MRPT loop, spinpdr run"
   # The loop's own clock (after its process has loaded MRPT), and the whole process timed as
@@ -65,17 +79,17 @@ for ((r = 1; r <= ROUNDS; ++r)); do
   echo "$s" >>"$TMP/bare.txt"
   cat "$TMP/bare_time.txt" >>"$TMP/bare_process.txt"
   timed_run long_1h >>"$TMP/run.txt"
+  [[ -z "$BASE" ]] || timed_run long_1h "$BASE" >>"$TMP/base_run.txt"
 done
 bare_s="$(median <"$TMP/bare.txt")"
 bare_process_s="$(median <"$TMP/bare_process.txt")"
 run_s="$(awk '{print $1}' "$TMP/run.txt" | median)"
 rss_1h_gt_kB="$(awk '{print $2}' "$TMP/run.txt" | sort -g | tail -1)"
 mb_1h="$(du -m "$TMP/long_1h.rawlog" | cut -f1)"
-rm -rf "$TMP/out"
 log "spinpdr run on the 1-hour rawlog without its ground truth"
 rm "$TMP/long_1h_gt.txt"
 read -r _ rss_1h_kB < <(timed_run long_1h)
-rm -rf "$TMP/out"
+[[ -z "$BASE" ]] || read -r _ base_rss_1h_kB < <(timed_run long_1h "$BASE")
 
 if ((TEN_HOURS)); then
   log "simulating the 10-hour walk (160 laps)"
@@ -85,13 +99,39 @@ if ((TEN_HOURS)); then
   run_ini long_10h "$TMP/long_10h.rawlog"
   log "spinpdr run on the 10-hour rawlog"
   read -r run10_s rss_10h_kB < <(timed_run long_10h)
+  [[ -z "$BASE" ]] || read -r base_run10_s base_rss_10h_kB < <(timed_run long_10h "$BASE")
   mb_10h="$(du -m "$TMP/long_10h.rawlog" | cut -f1)"
-  rm -rf "$TMP/out"
 fi
 
 log "bench_heading (Google Benchmark)"
 "$BIN/bench_heading" --benchmark_format=csv --benchmark_min_time=0.5 2>/dev/null \
   | grep '^"heading/' >"$TMP/heading.csv"
+if [[ -n "$BASE" ]]; then
+  "$BASE/bench_heading" --benchmark_format=csv --benchmark_min_time=0.5 2>/dev/null \
+    | grep '^"heading/' >"$TMP/base_heading.csv"
+  # The baseline's figures side by side, one table row each.
+  base_run_s="$(awk '{print $1}' "$TMP/base_run.txt" | median)"
+  base_rss_1h_gt_kB="$(awk '{print $2}' "$TMP/base_run.txt" | sort -g | tail -1)"
+  echo "| figure | this build | baseline | this / baseline |"
+  echo "|---|---:|---:|---:|"
+  awk -F, 'NR == FNR {gsub(/"/, "", $1); base[$1] = $4; next}
+    {gsub(/"/, "", $1); n = $1; sub(/^heading\//, "", n);
+     if ($1 in base) printf "| %s update() [ns/sample] | %.0f | %.0f | %.3f |\n", n, $4, base[$1], $4 / base[$1]}' \
+    "$TMP/base_heading.csv" "$TMP/heading.csv"
+  row() { awk -v n="$1" -v a="$2" -v b="$3" 'BEGIN {printf "| %s | %.2f | %.2f | %.3f |\n", n, a, b, a / b}'; }
+  row "\`spinpdr run\`, 1-hour rawlog, median of $ROUNDS [s]" "$run_s" "$base_run_s"
+  row "peak RSS, 1-hour rawlog [MB]" "$(awk -v k="$rss_1h_kB" 'BEGIN {print k / 1024}')" \
+    "$(awk -v k="$base_rss_1h_kB" 'BEGIN {print k / 1024}')"
+  row "peak RSS, 1-hour rawlog with its ground truth [MB]" \
+    "$(awk -v k="$rss_1h_gt_kB" 'BEGIN {print k / 1024}')" \
+    "$(awk -v k="$base_rss_1h_gt_kB" 'BEGIN {print k / 1024}')"
+  if ((TEN_HOURS)); then
+    row "\`spinpdr run\`, 10-hour rawlog [s]" "$run10_s" "$base_run10_s"
+    row "peak RSS, 10-hour rawlog [MB]" "$(awk -v k="$rss_10h_kB" 'BEGIN {print k / 1024}')" \
+      "$(awk -v k="$base_rss_10h_kB" 'BEGIN {print k / 1024}')"
+  fi
+  echo
+fi
 
 echo "| figure | value | goal |"
 echo "|---|---:|---|"
