@@ -23,8 +23,10 @@ set(CMAKE_ARCHIVE_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib)
 
 # Every third-party dependency is found here, once. MRPT comes in per module through its
 # imported targets, so its headers arrive as system includes and our -Wall -Wextra stays clean.
-foreach(_mrpt_module IN ITEMS mrpt-system mrpt-io mrpt-img mrpt-serialization mrpt-config mrpt-math
-                              mrpt-poses mrpt-obs mrpt-maps mrpt-bayes)
+# The installed package finds the same list (cmake/spinpdrConfig.cmake.in).
+set(SPINPDR_MRPT_MODULES mrpt-system mrpt-io mrpt-img mrpt-serialization mrpt-config mrpt-math
+                         mrpt-poses mrpt-obs mrpt-maps mrpt-bayes)
+foreach(_mrpt_module IN LISTS SPINPDR_MRPT_MODULES)
   find_package(${_mrpt_module} REQUIRED)
 endforeach()
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -47,6 +49,7 @@ include(cmake/SpinpdrSanitize.cmake)
 
 add_subdirectory(modules)
 add_subdirectory(app/spinpdr)
+include(cmake/SpinpdrInstall.cmake)
 
 if(SPINPDR_BUILD_TESTS)
   find_package(GTest REQUIRED)

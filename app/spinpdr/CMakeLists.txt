@@ -3,3 +3,4 @@ target_link_libraries(spinpdr PRIVATE spinpdr::io spinpdr::config spinpdr::pipel
                                       mrpt::system CLI11::CLI11)
 target_compile_definitions(spinpdr PRIVATE SPINPDR_VERSION="${PROJECT_VERSION}")
 spinpdr_warnings(spinpdr)
+install(TARGETS spinpdr RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
