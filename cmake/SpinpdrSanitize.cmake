@@ -14,7 +14,11 @@ endif()
 if(NOT SPINPDR_SANITIZE STREQUAL "")
   # Frame pointers for readable stacks; UBSan findings abort instead of printing and going on,
   # so that a test or fuzz run fails on the first one.
-  add_compile_options(-fsanitize=${SPINPDR_SANITIZE} -fno-omit-frame-pointer
-                      -fno-sanitize-recover=all -g)
-  add_link_options(-fsanitize=${SPINPDR_SANITIZE})
+  # Named, because whatever links the instrumented static libraries needs them too (the
+  # install test's build of examples/ against the installed package).
+  set(SPINPDR_SANITIZE_COMPILE_OPTIONS -fsanitize=${SPINPDR_SANITIZE} -fno-omit-frame-pointer
+                                       -fno-sanitize-recover=all -g)
+  set(SPINPDR_SANITIZE_LINK_OPTIONS -fsanitize=${SPINPDR_SANITIZE})
+  add_compile_options(${SPINPDR_SANITIZE_COMPILE_OPTIONS})
+  add_link_options(${SPINPDR_SANITIZE_LINK_OPTIONS})
 endif()

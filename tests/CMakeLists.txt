@@ -115,3 +115,19 @@ add_subdirectory(render)
 add_subdirectory(report)
 add_subdirectory(mapmatch)
 add_subdirectory(badinput)
+
+# The installed package as another CMake project meets it: `cmake --install` of this build
+# into a folder of its own, then examples/pdr_basic built against it and run.
+string(JOIN " " _sanitize_cxx_flags ${SPINPDR_SANITIZE_COMPILE_OPTIONS})
+string(JOIN " " _sanitize_linker_flags ${SPINPDR_SANITIZE_LINK_OPTIONS})
+add_test(NAME install.example_builds_against_package
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/install/example_builds.sh
+                 --build-dir=${PROJECT_BINARY_DIR} --source-dir=${PROJECT_SOURCE_DIR}
+                 --work-dir=${CMAKE_CURRENT_BINARY_DIR}/install_example
+                 "--generator=${CMAKE_GENERATOR}" --make-program=${CMAKE_MAKE_PROGRAM}
+                 --compiler=${CMAKE_CXX_COMPILER} --config=$<CONFIG>
+                 "--cxx-flags=${_sanitize_cxx_flags}" "--linker-flags=${_sanitize_linker_flags}"
+                 --werror=${SPINPDR_WERROR})
+# Two CMake configures and one compile against MRPT's headers: about half a minute alone.
+set_tests_properties(install.example_builds_against_package PROPERTIES TIMEOUT 300
+                     LABELS install)
