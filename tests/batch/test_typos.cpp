@@ -113,41 +113,37 @@ std::string expected(const std::string& path, int line, const Typo& t) {
 const std::vector<std::vector<SetOverride>> kSelections = {
     {}, {parse_set("heading.algorithms=magnetic"), parse_set("heading.reference=magnetic")}};
 
+// Writes `text` with `line` added to [section] as config_ini/NAME and expects the typo `t`
+// to fail the load on that line, whichever algorithms run.
+void expect_fails_at_load(const Layout& layout, const std::string& name, std::string text,
+                          const std::string& section, const std::string& line, const Typo& t) {
+  SCOPED_TRACE("[" + t.section + "] " + t.typo + " in [" + section + "] of " + name);
+  const int at = insert_in_section(text, section, line);
+  const std::string path = layout.write(name, text);
+  for (const auto& sets : kSelections)
+    EXPECT_EQ(load_error(path, sets), expected(path, at, t)) << "selection " << sets.size();
+}
+
 TEST(Typos, InEverySectionOfASingleRunFailAtLoadWhateverRuns) {
   const Layout layout;
-  for (const auto& t : typos()) {
-    std::string text = single_run_text();
-    const int line = insert_in_section(text, t.section, t.typo + " = " + t.value);
-    const std::string path = layout.write("single.ini", text);
-    for (const auto& sets : kSelections)
-      EXPECT_EQ(load_error(path, sets), expected(path, line, t)) << "selection " << sets.size();
-  }
+  for (const auto& t : typos())
+    expect_fails_at_load(layout, "single.ini", single_run_text(), t.section,
+                         t.typo + " = " + t.value, t);
 }
 
 TEST(Typos, InEverySectionOfABatchFailAtLoadWhateverRuns) {
   const Layout layout;
   std::vector<Typo> all = typos();
   all.push_back({"batch", "skip_missng", "skip_missing", "false"});
-  for (const auto& t : all) {
-    std::string text = demo_text();
-    const int line = insert_in_section(text, t.section, t.typo + " = " + t.value);
-    const std::string path = layout.write("demo.ini", text);
-    for (const auto& sets : kSelections)
-      EXPECT_EQ(load_error(path, sets), expected(path, line, t)) << "selection " << sets.size();
-  }
+  for (const auto& t : all)
+    expect_fails_at_load(layout, "demo.ini", demo_text(), t.section, t.typo + " = " + t.value, t);
 }
 
 TEST(Typos, InTheLastRunsOwnSectionFailBeforeTheFirstRunStarts) {
   const Layout layout;
-  for (const auto& t : typos()) {
-    if (t.section == "batch") continue;
-    std::string text = demo_text();
-    const int line = insert_in_section(text, "run.xsens_k_calibration_test1",
-                                       t.section + "." + t.typo + " = " + t.value);
-    const std::string path = layout.write("demo.ini", text);
-    for (const auto& sets : kSelections)
-      EXPECT_EQ(load_error(path, sets), expected(path, line, t)) << "selection " << sets.size();
-  }
+  for (const auto& t : typos())
+    expect_fails_at_load(layout, "demo.ini", demo_text(), "run.xsens_k_calibration_test1",
+                         t.section + "." + t.typo + " = " + t.value, t);
 }
 
 // Through the command line: exit 1, the message, and nothing written.
