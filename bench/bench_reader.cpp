@@ -55,7 +55,7 @@ std::size_t write_rawlog(const std::string& path, const Args& a, bool compress) 
   std::mt19937_64 rng(42);
   std::normal_distribution<double> noise(0.0, 1.0);
   spinpdr::io::RawlogWriter w(path, {compress, 1, "IMU"});
-  spinpdr::io::ImuSample s;
+  spinpdr::core::ImuSample s;
   s.has_acc = s.has_gyr = s.has_mag = true;
   for (std::size_t i = 0; i < n; ++i) {
     s.t_s = 1700000000.0 + static_cast<double>(i) / a.rate_hz;
@@ -70,7 +70,7 @@ std::size_t write_rawlog(const std::string& path, const Args& a, bool compress) 
 
 std::size_t spinpdr_reader(const std::string& path) {
   spinpdr::io::ImuReader r(path);
-  spinpdr::io::ImuSample s;
+  spinpdr::core::ImuSample s;
   double checksum = 0;  // keeps the loop from being optimised away
   while (r.next(s)) checksum += s.acc_mps2.z();
   if (checksum == 0.123) std::cerr << "";

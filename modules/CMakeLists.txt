@@ -1,3 +1,4 @@
+add_subdirectory(core)
 add_subdirectory(stats)
 add_subdirectory(config)
 add_subdirectory(io)

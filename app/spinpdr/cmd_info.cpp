@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "commands.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/rawlog_info.h"
 
 namespace spinpdr::app {

@@ -1,6 +1,5 @@
 spinpdr_add_module(io
   SOURCES
-    src/errors.cpp
     src/rawlog_reader.cpp
     src/length_guard.cpp
     src/imu_reader.cpp
@@ -14,6 +13,7 @@ spinpdr_add_module(io
     src/import_ipin.cpp
     src/import.cpp
   PUBLIC_DEPS
+    spinpdr::core
     Eigen3::Eigen
     mrpt::obs
     mrpt::serialization

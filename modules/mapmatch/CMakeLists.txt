@@ -6,6 +6,7 @@ spinpdr_add_module(mapmatch
     src/params.cpp
     src/particle_filter.cpp
   PUBLIC_DEPS
+    spinpdr::core
     spinpdr::io
     spinpdr::config
     mrpt::maps

@@ -17,7 +17,7 @@ spinpdr_add_module(pdr
     src/turn_check.cpp
     src/walk_start.cpp
   PUBLIC_DEPS
-    spinpdr::io
+    spinpdr::core
     spinpdr::config
     spinpdr::stats
     mrpt::poses

@@ -16,6 +16,7 @@ spinpdr_add_module(sim
     src/meta.cpp
     src/simulate.cpp
   PUBLIC_DEPS
+    spinpdr::core
     spinpdr::io
     spinpdr::config
     Eigen3::Eigen

@@ -19,7 +19,7 @@
 namespace {
 
 namespace fs = std::filesystem;
-using spinpdr::io::ImuSample;
+using spinpdr::core::ImuSample;
 
 constexpr double kRate_hz = 100.0;
 constexpr double kStart_s = 1700000000.0;

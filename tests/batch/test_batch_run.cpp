@@ -10,7 +10,7 @@
 #include "spinpdr/batch/batch_run.h"
 #include "spinpdr/batch/merge.h"
 #include "spinpdr/batch/summary.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "test_support.h"
 
 namespace spinpdr::batch {
@@ -149,7 +149,7 @@ TEST_F(Batch, MergeRefusesDuplicatesMissingShardsAndExistingFolders) {
     try {
       merge_outputs(dirs, to);
       ADD_FAILURE() << "merged; expected an error containing: " << fragment;
-    } catch (const io::IoError& e) {
+    } catch (const core::IoError& e) {
       EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
     }
   };

@@ -8,8 +8,8 @@
 namespace spinpdr::eval {
 namespace {
 
-io::Track square(double side_m, int per_side, double t0 = 0.0) {
-  io::Track t;
+core::Track square(double side_m, int per_side, double t0 = 0.0) {
+  core::Track t;
   double x = 0, y = 0, time = t0;
   t.push_back({time, {x, y, 0.0}});
   for (int s = 0; s < 4; ++s) {
@@ -27,12 +27,12 @@ TEST(Metrics, PathLengthAndClosure) {
   const auto t = square(10.0, 5);
   EXPECT_NEAR(path_length_m(t), 40.0, 1e-9);
   EXPECT_NEAR(closure_error_m(t), 0.0, 1e-9);
-  io::Track open = {{0, {0, 0, 0}}, {1, {3, 4, 0}}};
+  core::Track open = {{0, {0, 0, 0}}, {1, {3, 4, 0}}};
   EXPECT_DOUBLE_EQ(closure_error_m(open), 5.0);
 }
 
 TEST(Metrics, InterpolatesPositionAndHeadingAlongTheShortArc) {
-  io::Track t = {{0.0, {0, 0, M_PI - 0.1}}, {2.0, {2, 4, -M_PI + 0.1}}};
+  core::Track t = {{0.0, {0, 0, M_PI - 0.1}}, {2.0, {2, 4, -M_PI + 0.1}}};
   const auto p = interpolate(t, 1.0);
   ASSERT_TRUE(p);
   EXPECT_NEAR(p->x(), 1.0, 1e-12);
@@ -43,7 +43,7 @@ TEST(Metrics, InterpolatesPositionAndHeadingAlongTheShortArc) {
 
 TEST(Metrics, AteIsZeroForARigidlyMovedCopyAndFinalErrorSeesTheRotation) {
   const auto truth = square(10.0, 5);
-  io::Track est;
+  core::Track est;
   const double rot = 0.3;
   for (const auto& p : truth) {
     const double x = std::cos(rot) * p.pose.x() - std::sin(rot) * p.pose.y() + 7.0;
@@ -65,7 +65,7 @@ TEST(Metrics, AteOfAScaledTrackIsTheKnownRms) {
   // A 10% scale error on a square of side 10 cannot be aligned away: the RMS over the matched
   // points is computed independently below.
   const auto truth = square(10.0, 5);
-  io::Track est;
+  core::Track est;
   for (const auto& p : truth) est.push_back({p.t_s, {1.1 * p.pose.x(), 1.1 * p.pose.y(), 0.0}});
   const auto e = compare_to_ground_truth(est, truth);
   ASSERT_TRUE(e.ate_rmse_m);
@@ -89,8 +89,8 @@ TEST(Metrics, NoOverlapInTimeGivesNoFigures) {
 TEST(Metrics, WaypointErrorsStartAtTheFirstWaypointAndAlign) {
   // The truth walks east along y = 0 past waypoints every 10 s; the estimate is the same walk
   // rotated by 10 deg about its own start, which starts at the origin instead of (100, 50).
-  std::vector<io::Waypoint> wps;
-  io::Track est;
+  std::vector<core::Waypoint> wps;
+  core::Track est;
   const double rot = 10.0 * M_PI / 180.0;
   for (int k = 0; k <= 10; ++k) {
     const double t = 10.0 * k, x = 10.0 * k;
@@ -161,7 +161,7 @@ TEST(Metrics, WaypointAccumulatorTakesWaypointsInTimeOrderAndInterpolates) {
 
 TEST(Metrics, PlaceTrackMovesTheStartAndTurnsAboutIt) {
   // Two metres east from (1, 1), placed on (5, 5) and turned a quarter left: two metres north.
-  const io::Track t = {{0.0, {1.0, 1.0, 0.0}}, {1.0, {2.0, 1.0, 0.0}}, {2.0, {3.0, 1.0, 0.1}}};
+  const core::Track t = {{0.0, {1.0, 1.0, 0.0}}, {1.0, {2.0, 1.0, 0.0}}, {2.0, {3.0, 1.0, 0.1}}};
   const auto p = place_track(t, 5.0, 5.0, M_PI / 2);
   ASSERT_EQ(p.size(), 3u);
   EXPECT_NEAR(p[0].pose.x(), 5.0, 1e-12);

@@ -21,7 +21,7 @@ constexpr const char* kDefaultCsvIni =
 void import_one(const std::string& path, const std::string& ini_text) {
   io::ImportReport report;
   std::uint64_t n = 0;
-  io::SampleSink sink(report, [&](const io::ImuSample&) { ++n; });
+  io::SampleSink sink(report, [&](const core::ImuSample&) { ++n; });
 #if SPINPDR_FUZZ_FORMAT == 0
   const auto ini = config::Ini::parse(ini_text, "fuzz.ini", "/nonexistent");
   io::import_csv(path, io::load_csv_options(ini), sink, report);

@@ -11,7 +11,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   const std::string& path = file.write(data, size);
   spinpdr::fuzz::expect_clean_errors([&] {
     spinpdr::io::ImuReader reader(path);
-    spinpdr::io::ImuSample s;
+    spinpdr::core::ImuSample s;
     while (reader.next(s)) {
     }
     if (reader.samples_read() == 0) (void)reader.no_imu_message();

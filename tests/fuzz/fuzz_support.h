@@ -12,7 +12,7 @@
 #include <string>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::fuzz {
 
@@ -44,7 +44,7 @@ template <class F>
 void expect_clean_errors(F&& f) {
   try {
     f();
-  } catch (const io::IoError& e) {
+  } catch (const core::IoError& e) {
     if (std::string(e.what()).find('\n') != std::string::npos) {
       std::fprintf(stderr, "IoError message spans lines: %s\n", e.what());
       std::abort();

@@ -30,10 +30,10 @@ void write_lines(const std::string& path, const std::vector<std::string>& lines,
   write_bytes(path, text);
 }
 
-std::vector<io::ImuSample> read_rawlog(const std::string& path, std::string* label) {
+std::vector<core::ImuSample> read_rawlog(const std::string& path, std::string* label) {
   io::ImuReader reader(path);
-  std::vector<io::ImuSample> out;
-  io::ImuSample s;
+  std::vector<core::ImuSample> out;
+  core::ImuSample s;
   while (reader.next(s)) out.push_back(s);
   EXPECT_FALSE(reader.damage()) << *reader.damage();
   if (label) *label = reader.sensor_label();

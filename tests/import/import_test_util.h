@@ -2,8 +2,8 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/core/imu_sample.h"
 #include "spinpdr/io/import.h"
-#include "spinpdr/io/imu_sample.h"
 #include "test_support.h"
 
 namespace spinpdr::test {
@@ -16,7 +16,7 @@ std::vector<std::string> read_lines(const std::string& path);
 void write_lines(const std::string& path, const std::vector<std::string>& lines,
                  bool final_newline = true);
 /// Every IMU sample of a rawlog, in order; the sensor label into *label when given.
-std::vector<io::ImuSample> read_rawlog(const std::string& path, std::string* label = nullptr);
+std::vector<core::ImuSample> read_rawlog(const std::string& path, std::string* label = nullptr);
 /// Imports `input` to dir/out.rawlog and returns the report.
 io::ImportReport import_into(const TempDir& dir, io::ImportFormat format, const std::string& input,
                              const io::ImportOptions& options = {});

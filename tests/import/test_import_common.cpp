@@ -4,7 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "import_test_util.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -71,8 +71,8 @@ TEST(SplitFields, KeepsEmptyFieldsOrMergesBlanks) {
 TEST(SampleSink, DropsNonIncreasingTimesAndCountsThem) {
   ImportReport report;
   std::vector<double> written;
-  SampleSink sink(report, [&](const ImuSample& s) { written.push_back(s.t_s); });
-  ImuSample s;
+  SampleSink sink(report, [&](const core::ImuSample& s) { written.push_back(s.t_s); });
+  core::ImuSample s;
   s.has_acc = true;
   for (const auto& [t, line] : std::vector<std::pair<double, int>>{
            {1.0, 1}, {1.01, 2}, {1.01, 3}, {1.005, 4}, {1.02, 5}, {1.5, 6}}) {
@@ -123,7 +123,7 @@ TEST(LineReader, MissingFileIsAnIoErrorNamingIt) {
   try {
     LineReader in("/no/such/walk.csv");
     FAIL() << "no exception";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_STREQ(e.what(), "/no/such/walk.csv: no such file");
   }
 }

@@ -9,7 +9,8 @@
 #include <map>
 
 #include "import_test_util.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 namespace {
@@ -200,7 +201,7 @@ TEST(IpinImport, NoInertialRecordsIsAnError) {
   try {
     test::import_into(dir, ImportFormat::kIpin, dir.file("posi.txt"));
     FAIL() << "no exception";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(
         std::string(e.what()).find("posi.txt: no inertial records (ACCE, GYRO, MAGN) in 3 lines"),
         std::string::npos)

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "import_test_util.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 namespace {

@@ -7,7 +7,7 @@
 
 #include "import_test_util.h"
 #include "spinpdr/config/ini.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -44,7 +44,7 @@ TEST(RunImport, RefusesToWriteOverTheInput) {
   try {
     run_import(ImportFormat::kXsens, dir.file("walk.rawlog"), dir.file("walk.rawlog"), {});
     FAIL() << "no exception";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(
         std::string(e.what()).find("walk.rawlog: is the input file: refusing to overwrite it"),
         std::string::npos)
@@ -54,7 +54,7 @@ TEST(RunImport, RefusesToWriteOverTheInput) {
   // Nor over it as the side file of the output.
   fs::copy_file(test::data_file("oxford_hand_excerpt.csv"), dir.file("w_steps.txt"));
   EXPECT_THROW(run_import(ImportFormat::kOxford, dir.file("w_steps.txt"), dir.file("w.rawlog"), {}),
-               IoError);
+               core::IoError);
   EXPECT_EQ(files_in(dir), (std::vector<std::string>{"w_steps.txt", "walk.rawlog"}));
 }
 
@@ -62,7 +62,7 @@ TEST(RunImport, MissingInputNamesThePath) {
   try {
     run_import(ImportFormat::kOxford, "/no/such/walk.csv", "/tmp/never.rawlog", {});
     FAIL() << "no exception";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_STREQ(e.what(), "/no/such/walk.csv: no such file");
   }
 }
@@ -81,7 +81,7 @@ TEST(RunImport, AFailedSideFileTakesTheNewRawlogWithIt) {
   fs::create_directory(dir.file("out_waypoints.txt/keep"));
   EXPECT_THROW(
       test::import_into(dir, ImportFormat::kIpin, test::data_file("ipin_a5_trial01_excerpt.txt")),
-      IoError);
+      core::IoError);
   EXPECT_EQ(files_in(dir), std::vector<std::string>{"out_waypoints.txt"});
 }
 
@@ -91,7 +91,7 @@ TEST(RunImport, AFailedRawlogLeavesNoSideFile) {
   fs::create_directory(dir.file("out.rawlog/keep"));
   EXPECT_THROW(
       test::import_into(dir, ImportFormat::kOxford, test::data_file("oxford_hand_excerpt.csv")),
-      IoError);
+      core::IoError);
   EXPECT_EQ(files_in(dir), std::vector<std::string>{"out.rawlog"});
 }
 

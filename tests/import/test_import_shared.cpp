@@ -8,6 +8,7 @@
 
 #include "import_test_util.h"
 #include "spinpdr/config/ini.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 namespace {

@@ -7,7 +7,7 @@
 #include <sstream>
 
 #include "import_test_util.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -133,7 +133,7 @@ TEST(XsensImport, AFileWithoutSampleTimeFineIsRejected) {
   try {
     test::import_into(dir, ImportFormat::kXsens, dir.file("x.txt"));
     FAIL() << "no exception";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("x.txt:1: no SampleTimeFine column"), std::string::npos)
         << e.what();
   }

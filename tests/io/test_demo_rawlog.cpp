@@ -17,7 +17,7 @@ const std::string kDemo =
 TEST(DemoRawlog, HoldsTheXsensWalkAt100Hz) {
   ASSERT_TRUE(std::filesystem::exists(kDemo)) << "missing committed rawlog " << kDemo;
   ImuReader r(kDemo);
-  ImuSample s, first;
+  core::ImuSample s, first;
   std::size_t n = 0;
   double t_last = 0;
   while (r.next(s)) {
@@ -44,7 +44,7 @@ TEST(DemoRawlog, MatchesTheSharedRecordingSampleForSample) {
   std::string line;
   std::getline(in, line);
   ImuReader r(kDemo);
-  ImuSample s;
+  core::ImuSample s;
   std::size_t n = 0;
   while (std::getline(in, line)) {
     ASSERT_TRUE(r.next(s)) << "rawlog ends at sample " << n;

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <string>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/rawlog_reader.h"
 #include "spinpdr/io/rawlog_writer.h"
@@ -44,7 +44,7 @@ TEST(LengthGuard, StopsAtAHugeSensorLabelAndKeepsWhatCameBefore) {
   const auto path = dir.file("damaged.rawlog");
   test::write_bytes(path, with_label_length(plain_walk(dir, 50), 20, 0x80000000u));
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   while (r.next(s)) {
   }
   EXPECT_EQ(r.samples_read(), 20u);
@@ -62,7 +62,7 @@ TEST(LengthGuard, AHugeLabelInTheFirstObjectIsNotARawlog) {
   try {
     RawlogReader r(path);
     FAIL() << "no error";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("not an MRPT rawlog (its first object cannot be read: "
                                          "CObservationIMU declares a sensor label of 4294967295"),
               std::string::npos)
@@ -80,7 +80,7 @@ TEST(LengthGuard, ALongButPlausibleLabelIsRead) {
     w.commit();
   }
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   while (r.next(s)) {
   }
   EXPECT_EQ(r.samples_read(), 3u);
@@ -106,7 +106,7 @@ void expect_refused(const std::string& path, const std::string& bytes,
   try {
     RawlogReader r(path);
     FAIL() << "no error";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
   }
 }
@@ -138,7 +138,7 @@ TEST(RawlogReaderErrors, ARejectedFileIsClosed) {
   const auto path = dir.file("text.rawlog");
   test::write_bytes(path, "this is text, not MRPT serialization\n");
   const int before = open_descriptors();
-  for (int i = 0; i < 20; ++i) EXPECT_THROW(RawlogReader r(path), IoError);
+  for (int i = 0; i < 20; ++i) EXPECT_THROW(RawlogReader r(path), core::IoError);
   EXPECT_EQ(open_descriptors(), before);
 }
 
@@ -171,7 +171,7 @@ TEST(RawlogReaderErrors, ADataPresentByteThatIsNotABool) {
   for (int k = 0; k < 3; ++k) bytes[flags + mrpt::obs::IMU_MAG_X + k] = '\xf9';
   test::write_bytes(path, bytes);
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   ASSERT_TRUE(r.next(s));
   ASSERT_TRUE(r.next(s));
   EXPECT_TRUE(s.has_mag);
@@ -202,7 +202,7 @@ TEST(LengthGuard, FindsTheLabelBehindADamagedPoseName) {
   bytes[at2 + std::string("mrpt::poses::CPose").size() + 1] = 'X';
   test::write_bytes(path, bytes);
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   while (r.next(s)) {
   }
   EXPECT_EQ(r.samples_read(), 4u);
@@ -246,7 +246,7 @@ TEST(LengthGuard, FindsTheLabelBehindADamagedClassName) {
   bytes[at + 5] = ';';
   test::write_bytes(path, bytes);
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   while (r.next(s)) {
   }
   EXPECT_EQ(r.samples_read(), 6u);

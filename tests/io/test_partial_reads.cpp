@@ -8,7 +8,7 @@
 #include <new>
 #include <string>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/rawlog_reader.h"
 #include "test_support.h"
 
@@ -52,7 +52,7 @@ TEST(PartialReads, ACountCutByTheEndOfTheFileAllocatesNothingBig) {
   g_counting = true;
   try {
     RawlogReader r(path);
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     message = e.what();
   }
   g_counting = false;

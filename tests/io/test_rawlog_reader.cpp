@@ -11,7 +11,7 @@
 
 #include <random>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/rawlog_writer.h"
 #include "test_support.h"
@@ -32,7 +32,7 @@ std::string expect_io_error(const std::string& path) {
   try {
     ImuReader r(path);
     ADD_FAILURE() << "no error for " << path;
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_EQ(std::string(e.what()).rfind(path + ": ", 0), 0u) << e.what();
     EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << "not one line: " << e.what();
     return e.what();
@@ -54,7 +54,7 @@ void truncated_at_half(bool compress) {
 
   const auto want = test::make_samples(n, 11);
   ImuReader r(cut);
-  ImuSample s;
+  core::ImuSample s;
   std::size_t i = 0;
   while (r.next(s)) {
     ASSERT_EQ(s.acc_mps2, want[i].acc_mps2) << "sample " << i;
@@ -101,7 +101,7 @@ TEST(RawlogReader, GzipCutOnAnObjectBoundaryIsStillReportedTruncated) {
   test::write_bytes(path, bytes);
 
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   int count = 0;
   while (r.next(s)) ++count;
   EXPECT_EQ(count, 5);
@@ -116,7 +116,7 @@ TEST(RawlogReader, DamageInTheMiddleStopsWithAWarning) {
   for (std::size_t k = bytes.size() / 2; k < bytes.size() / 2 + 64; ++k) bytes[k] = '\x5a';
   test::write_bytes(path, bytes);
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   std::size_t count = 0;
   while (r.next(s)) ++count;
   EXPECT_GT(count, 400u);
@@ -178,7 +178,7 @@ TEST(RawlogReader, ReadsImuInsideActionsAndSensoryFrames) {
     w.commit();
   }
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   std::size_t i = 0;
   while (r.next(s)) {
     ASSERT_EQ(s.gyr_radps, samples[i].gyr_radps);
@@ -210,7 +210,7 @@ TEST(ImuReader, LaserAndOdometryOnlyReportsNoImuAndWhatItHas) {
     w.commit();
   }
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   EXPECT_FALSE(r.next(s));
   EXPECT_EQ(r.samples_read(), 0u);
   EXPECT_EQ(r.no_imu_message(), path +
@@ -234,7 +234,7 @@ TEST(ImuReader, ReadsOneSensorLabelAndCountsTheOthers) {
     w.commit();
   }
   ImuReader first(path);
-  ImuSample s;
+  core::ImuSample s;
   std::size_t n = 0;
   while (first.next(s)) ++n;
   EXPECT_EQ(first.sensor_label(), "WAIST");
@@ -261,7 +261,7 @@ TEST(ImuReader, FieldsAbsentInTheObservationAreFlaggedAbsent) {
     w.commit();
   }
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   ASSERT_TRUE(r.next(s));
   EXPECT_TRUE(s.has_acc);
   EXPECT_FALSE(s.has_gyr);
@@ -274,8 +274,8 @@ TEST(Errors, BriefMessageTakesTheInnermostMrptMessage) {
       "==== MRPT exception ====\nMessage:  outer context\nOriginal exception:\n"
       "==== MRPT exception ====\nMessage:  the real cause (Perhaps it's a gz-compressed "
       "stream? Use a GZ-stream for reading)\nLocation: x.cpp:3: [f]\nCall stack backtrace:\n";
-  EXPECT_EQ(brief_message(stacked), "the real cause");
-  EXPECT_EQ(brief_message("  plain words\nsecond line"), "plain words");
+  EXPECT_EQ(core::brief_message(stacked), "the real cause");
+  EXPECT_EQ(core::brief_message("  plain words\nsecond line"), "plain words");
 }
 
 }  // namespace

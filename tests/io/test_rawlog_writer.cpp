@@ -5,7 +5,7 @@
 
 #include <filesystem>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/rawlog_reader.h"
 #include "test_support.h"
@@ -13,7 +13,7 @@
 namespace spinpdr::io {
 namespace {
 
-void expect_bitwise_equal(const ImuSample& want, const ImuSample& got, std::size_t i) {
+void expect_bitwise_equal(const core::ImuSample& want, const core::ImuSample& got, std::size_t i) {
   // EXPECT_EQ on doubles compares exactly: the format stores IEEE doubles as they are.
   ASSERT_EQ(want.t_s, got.t_s) << "sample " << i;
   for (int k = 0; k < 3; ++k) {
@@ -38,7 +38,7 @@ void round_trip(bool compress) {
   }
   ImuReader r(path);
   EXPECT_EQ(r.rawlog().compressed(), compress);
-  ImuSample got;
+  core::ImuSample got;
   std::size_t i = 0;
   while (r.next(got)) {
     ASSERT_LT(i, samples.size());
@@ -105,7 +105,7 @@ TEST(RawlogWriter, ReplacesAnOldOutputOnlyOnCommit) {
   EXPECT_EQ(test::read_bytes(path), "old contents");
   w.commit();
   ImuReader r(path);
-  ImuSample s;
+  core::ImuSample s;
   EXPECT_TRUE(r.next(s));
 }
 
@@ -114,7 +114,7 @@ TEST(RawlogWriter, UnwritableFolderIsAnErrorNamingThePath) {
   try {
     RawlogWriter w(path);
     FAIL() << "no error for an unwritable path";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_EQ(e.path(), path);
     EXPECT_NE(std::string(e.what()).find(path + ": cannot be written"), std::string::npos)
         << e.what();

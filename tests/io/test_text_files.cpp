@@ -9,7 +9,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "test_support.h"
 
 namespace spinpdr::io {
@@ -17,7 +17,7 @@ namespace {
 
 TEST(TextFiles, TrackRoundTripsExactly) {
   test::TempDir dir;
-  const Track track = {{1.25, {0.1, -2.0, 0.3}}, {2.5, {1.0 / 3.0, 4.0, -3.0}}};
+  const core::Track track = {{1.25, {0.1, -2.0, 0.3}}, {2.5, {1.0 / 3.0, 4.0, -3.0}}};
   write_track(dir.file("t.txt"), track, "made by a test\nsecond line");
   const auto back = read_track(dir.file("t.txt"));
   ASSERT_EQ(back.size(), 2u);
@@ -50,15 +50,15 @@ TEST(TextFiles, MalformedLinesAreErrorsWithFileAndLine) {
   try {
     read_track(p);
     FAIL() << "no error";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find(p + ":3: 'x' is not a finite number"), std::string::npos)
         << e.what();
   }
   test::write_bytes(p, "1 0 0 0\n1 0 0 0\n");
-  EXPECT_THROW(read_track(p), IoError);  // time must increase
+  EXPECT_THROW(read_track(p), core::IoError);  // time must increase
   test::write_bytes(p, "1 0 0\n");
-  EXPECT_THROW(read_track(p), IoError);
-  EXPECT_THROW(read_track(dir.file("missing.txt")), IoError);
+  EXPECT_THROW(read_track(p), core::IoError);
+  EXPECT_THROW(read_track(dir.file("missing.txt")), core::IoError);
 }
 
 TEST(TextFiles, NumbersTakeALeadingPlusAndRejectPartWordsAndNonFinite) {
@@ -72,7 +72,7 @@ TEST(TextFiles, NumbersTakeALeadingPlusAndRejectPartWordsAndNonFinite) {
   EXPECT_EQ(t[0].pose.y(), 0.5);
   for (const char* bad : {"1 2 3 4x\n", "1 2 3 nan\n", "1 2 3 inf\n", "1 2 3 1e999\n"}) {
     test::write_bytes(p, bad);
-    EXPECT_THROW(read_track(p), IoError) << bad;
+    EXPECT_THROW(read_track(p), core::IoError) << bad;
   }
 }
 
@@ -100,13 +100,13 @@ TEST(TextFiles, TrackReaderGivesWhatReadTrackGivesPoseByPose) {
   test::write_bytes(p, "# c\n\n1 0 0 0\n2 1 0 0.5\n  # indented comment\n3 2 1 1\n");
   TrackReader r(p);
   std::vector<double> times;
-  for (TimedPose pose; r.next(pose);) times.push_back(pose.t_s);
+  for (core::TimedPose pose; r.next(pose);) times.push_back(pose.t_s);
   EXPECT_EQ(times, (std::vector<double>{1, 2, 3}));
   test::write_bytes(p, "1 0 0 0\n0.5 0 0 0\n");
   TrackReader back(p);
-  TimedPose pose;
+  core::TimedPose pose;
   EXPECT_TRUE(back.next(pose));
-  EXPECT_THROW(back.next(pose), IoError);  // time does not increase, at line 2
+  EXPECT_THROW(back.next(pose), core::IoError);  // time does not increase, at line 2
 }
 
 TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
@@ -126,7 +126,7 @@ TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
   try {
     read_waypoints(dir.file("w.txt"));
     ADD_FAILURE() << "a waypoint earlier than the one before was accepted";
-  } catch (const IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("w.txt:5: time goes back"), std::string::npos) << e.what();
   }
 }
@@ -140,7 +140,7 @@ TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {
   for (const auto& e : std::filesystem::directory_iterator(dir.path()))
     files += e.is_regular_file();
   EXPECT_EQ(files, 1u);
-  EXPECT_THROW(write_file_atomically("/nonexistent-spinpdr/a.json", "x"), IoError);
+  EXPECT_THROW(write_file_atomically("/nonexistent-spinpdr/a.json", "x"), core::IoError);
 }
 
 TEST(TextFiles, AtomicTextFileAppearsOnlyOnCommit) {

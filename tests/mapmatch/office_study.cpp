@@ -65,7 +65,7 @@ pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& s
   return pipeline::RunConfig::load(ini);
 }
 
-long convergence_step(const io::Track& estimate, const io::Track& truth, double within_m) {
+long convergence_step(const core::Track& estimate, const core::Track& truth, double within_m) {
   long last_bad = -1;
   for (std::size_t k = 0; k < estimate.size(); ++k) {
     const auto t = eval::interpolate(truth, estimate[k].t_s);
@@ -80,7 +80,7 @@ long convergence_step(const io::Track& estimate, const io::Track& truth, double 
 // spreads evenly over the run's `steps`: its step and the share of its weight within
 // `within_m` of the truth (NaN without it).
 std::pair<long, double> weight_near_truth(const std::string& path, std::size_t steps, int count,
-                                          long step, const io::Track& truth, double within_m) {
+                                          long step, const core::Track& truth, double within_m) {
   long pick = -1, picked_step = -1;
   for (int i = 0; i < count; ++i) {
     const long at = std::lround(static_cast<double>(i) * static_cast<double>(steps) / (count - 1));

@@ -9,7 +9,7 @@
 #include <utility>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 
 namespace spinpdr::mapmatch {
 
@@ -31,7 +31,7 @@ struct OfficeSeed {
   std::uint64_t seed = 0;
   nlohmann::ordered_json pose_run;     ///< metrics.json with the known start
   nlohmann::ordered_json uniform_run;  ///< metrics.json with the uniform start
-  io::Track pose_smooth;               ///< the smoothed track of the known-start run
+  core::Track pose_smooth;             ///< the smoothed track of the known-start run
   std::size_t steps = 0;
   /// First step after which the uniform-start weighted mean stays within converged_m of the
   /// truth for the rest of the walk (20 steps at least); -1 if it never does.

@@ -135,7 +135,7 @@ TEST(SegmentBlocked, UsesTheMapsOriginAndResolution) {
 TEST(CountWallCrossings, CountsEverySegmentThroughAWall) {
   auto m = empty_map(20, 5);
   for (int y = 0; y < 5; ++y) block(m, 10, y);
-  io::Track t;
+  core::Track t;
   for (const double x : {2.0, 8.0, 12.0, 14.0, 9.0, 5.0}) t.push_back({0.0, {x, 2.5, 0.0}});
   EXPECT_EQ(count_wall_crossings(m, t), 2u);
 }

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <filesystem>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/map_file.h"
 #include "test_support.h"
@@ -121,7 +121,7 @@ TEST(MapBuild, BadOutputsAreRefusedAndLeaveNothing) {
     try {
       save_map_yaml(grid, out, protect);
       ADD_FAILURE() << "no error for " << out;
-    } catch (const io::IoError& e) {
+    } catch (const core::IoError& e) {
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
     }
   };
@@ -149,7 +149,7 @@ TEST(MapBuild, BadSimplemapsAreOneLineErrorsNamingThem) {
     try {
       build_grid_from_simplemap(path, 0.05);
       ADD_FAILURE() << "no error for " << path;
-    } catch (const io::IoError& e) {
+    } catch (const core::IoError& e) {
       EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << e.what();
       EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
       EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos) << e.what();

@@ -6,7 +6,7 @@
 
 #include <filesystem>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "test_support.h"
 

@@ -33,7 +33,7 @@ OccupancyBitmap l_corridor() {
 
 struct Walk {
   std::vector<StepInput> steps;  ///< what PDR reports
-  io::Track truth;               ///< where the walker was, start first
+  core::Track truth;             ///< where the walker was, start first
 };
 
 // The true walk along the corridor's centre line (0.7 m steps), reported by a PDR whose
@@ -66,7 +66,7 @@ FilterParams params(int particles, int seed) {
   return p;
 }
 
-double distance(const Estimate& e, const io::TimedPose& p) {
+double distance(const Estimate& e, const core::TimedPose& p) {
   return std::hypot(e.x_m - p.pose.x(), e.y_m - p.pose.y());
 }
 

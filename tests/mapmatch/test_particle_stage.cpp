@@ -8,6 +8,7 @@
 #include <fstream>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/pipeline/run.h"
 #include "test_support.h"
 

@@ -12,7 +12,7 @@
 #include <random>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/walk_start.h"
 
 namespace spinpdr::pdr {
@@ -63,7 +63,7 @@ TEST(FieldGate, RejectsANormOrDipOffItsCalibration) {
 TEST(HeadingFilter, PredictsCorrectsAndGates) {
   HeadingFilterState s{3.0, 0.01};
   predict_heading(s, 0.5, 1.0, 0.02);
-  EXPECT_NEAR(s.psi_rad, wrap_pi(3.5), 1e-12);  // wraps
+  EXPECT_NEAR(s.psi_rad, core::wrap_pi(3.5), 1e-12);  // wraps
   EXPECT_NEAR(s.variance_rad2, 0.03, 1e-12);
   // Equal variances: halfway, across the wrap.
   HeadingFilterState c{M_PI - 0.1, 0.01};
@@ -98,11 +98,12 @@ TEST(FusedHeading, GateRejectsAnAnomalyAndTheGyroCarriesTheHeading) {
     if (in_anomaly) {
       ++inside;
       rejected_inside += !fused.last_field_undisturbed();
-      worst_inside = std::max(worst_inside, std::abs(wrap_pi(*fused.heading_rad() - body.psi)));
+      worst_inside =
+          std::max(worst_inside, std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)));
       worst_magnetic =
-          std::max(worst_magnetic, std::abs(wrap_pi(*magnetic.heading_rad() - body.psi)));
+          std::max(worst_magnetic, std::abs(core::wrap_pi(*magnetic.heading_rad() - body.psi)));
     }
-    body.psi = wrap_pi(body.psi + rate * kDt);  // the rate holds until the next sample
+    body.psi = core::wrap_pi(body.psi + rate * kDt);  // the rate holds until the next sample
   }
   EXPECT_EQ(rejected_inside, inside);  // every anomalous sample gated off
   // ... and the diagnostics count them: the anomaly holds 1000 of the 4001 samples.
@@ -119,7 +120,7 @@ TEST(FusedHeading, GateRejectsAnAnomalyAndTheGyroCarriesTheHeading) {
   // The gyro is exact here (rectangle rule on a constant rate): only the filter's small
   // corrections before the anomaly remain.
   EXPECT_LT(worst_inside, 0.5 * kDeg);
-  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
+  EXPECT_LT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
 }
 
 TEST(FusedHeading, DipOnlyAnomalyIsRejectedToo) {
@@ -152,16 +153,16 @@ TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
   // Averaging 0.2 deg/s white noise over tau = 2 s at 100 Hz leaves about
   // 0.2 / sqrt(2 * 2 * 100) = 0.01 deg/s; the window start (1 s) costs nothing after 29 s.
   EXPECT_LT((fused.gyro_bias_radps() - body.bias_radps).norm(), 0.05 * kDeg);
-  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
+  EXPECT_LT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 0.5 * kDeg);
   // Then the magnetometer goes away and the sensor turns at 0.5 rad/s for 20 s: with the
   // bias left in, the heading would be 100 deg off (5 deg/s x 20 s); with it removed, exact.
   for (int i = 1; i <= 2000; ++i) {
-    body.psi = wrap_pi(body.psi + 0.5 * kDt);
+    body.psi = core::wrap_pi(body.psi + 0.5 * kDt);
     auto s = body.sample(30.0 + i * kDt, 0.5, kField);
     s.has_mag = false;
     fused.update(s);
   }
-  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
+  EXPECT_LT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
 }
 
 // A turn in place that starts smoothly from rest, as people and the simulator's spin do
@@ -190,7 +191,7 @@ TEST(FusedHeading, ATurnStartingAndEndingSmoothlyLeavesNoBias) {
   double worst_radps = 0.0;
   for (int i = 0; i <= 2000; ++i) {
     const double t = i * kDt, rate = rate_at(t);
-    body.psi = wrap_pi(body.psi + rate * kDt);
+    body.psi = core::wrap_pi(body.psi + rate * kDt);
     auto s = body.sample(t, rate, kField);
     for (int k = 0; k < 3; ++k) {
       s.gyr_radps[k] += gyro_noise(rng);
@@ -317,9 +318,9 @@ TEST(FusedHeading, ReacquiresAfterTheGyroWentWrong) {
     s.has_mag = false;
     fused.update(s);
   }
-  EXPECT_GT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 80.0 * kDeg);
+  EXPECT_GT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 80.0 * kDeg);
   for (int i = 1; i <= 700; ++i) fused.update(body.sample(5.1 + i * kDt, 0.0, kField));
-  EXPECT_LT(std::abs(wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
+  EXPECT_LT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
 }
 
 TEST(FusedParams, LoadsAndRejects) {

@@ -9,7 +9,7 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -20,7 +20,7 @@ constexpr double kDeg = M_PI / 180.0;
 void walk(std::vector<StepHeading>& steps, int count, double psi_deg) {
   for (int i = 0; i < count; ++i) {
     const double t = steps.empty() ? 100.0 : steps.back().t_s + 0.5;
-    steps.push_back({t, wrap_pi(psi_deg * kDeg), 0.7});
+    steps.push_back({t, core::wrap_pi(psi_deg * kDeg), 0.7});
   }
 }
 
@@ -59,7 +59,7 @@ TEST(SnapToGrid, FindsTheGridFromTheWalkAndPutsEachStraightStretchOnIt) {
   EXPECT_EQ(snap.t_s.size(), 36u);
   for (std::size_t i = 0; i < steps.size(); ++i) {
     if (!straight[i] || i / 12 == 3) continue;
-    const double corrected = wrap_pi(steps[i].psi_rad + snap.at(steps[i].t_s));
+    const double corrected = core::wrap_pi(steps[i].psi_rad + snap.at(steps[i].t_s));
     EXPECT_NEAR(std::remainder(corrected - *snap.grid_rad, M_PI / 2.0), 0.0, 1e-12) << i;
   }
   // The off-grid leg takes the correction between the knots either side of it (the last

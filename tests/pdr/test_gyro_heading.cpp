@@ -4,7 +4,7 @@
 
 #include <cmath>
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/attitude.h"
 
 namespace spinpdr::pdr {
@@ -28,7 +28,7 @@ TEST(RotationVector, ConstantRateIntegratesExactly) {
   ASSERT_TRUE(q);
   const Eigen::Quaterniond want(Eigen::AngleAxisd(6.0, Eigen::Vector3d::UnitZ()));
   EXPECT_LT(q->angularDistance(want), 1e-6);
-  EXPECT_NEAR(wrap_pi(*h.heading_rad() - 6.0), 0.0, 1e-6);
+  EXPECT_NEAR(core::wrap_pi(*h.heading_rad() - 6.0), 0.0, 1e-6);
 }
 
 TEST(RotationVector, ConingTermVanishesOnOneAxis) {
@@ -88,7 +88,7 @@ TEST(RotationVector, DriftEqualsBiasTimesTime) {
   RotationVectorHeading h;
   for (int i = 0; i <= 10000; ++i) h.update(still(i * 0.01, {0, 0, 0.01}));
   const double start = heading_of(Eigen::Quaterniond::Identity(), Eigen::Vector3d::UnitX());
-  EXPECT_NEAR(wrap_pi(*h.heading_rad() - start), 1.0, 1e-9);
+  EXPECT_NEAR(core::wrap_pi(*h.heading_rad() - start), 1.0, 1e-9);
 }
 
 TEST(RotationVector, AlignHeadingSetsTheCurrentHeading) {

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/angles.h"
 #include "spinpdr/pdr/dead_reckoning.h"
 
@@ -25,7 +26,7 @@ TEST(Heading, FieldFormulaRecoversEveryHeading) {
     for (int k = -18; k < 18; ++k) {
       const double psi = k * 10.0 * M_PI / 180.0;
       const auto m = field_facing(psi, 20.0, decl);
-      EXPECT_NEAR(wrap_pi(heading_from_field_rad(m.x(), m.y(), decl) - psi), 0.0, 1e-12)
+      EXPECT_NEAR(core::wrap_pi(heading_from_field_rad(m.x(), m.y(), decl) - psi), 0.0, 1e-12)
           << "psi " << psi << " decl " << decl_deg;
     }
   }
@@ -51,9 +52,7 @@ TEST(Heading, MagneticHeadingAppliesTheCalibration) {
   EXPECT_FALSE(h.heading_rad());
 }
 
-TEST(Angles, WrapAndCircularMean) {
-  EXPECT_NEAR(wrap_pi(3 * M_PI), M_PI, 1e-12);
-  EXPECT_NEAR(wrap_pi(-M_PI), M_PI, 1e-12);
+TEST(Angles, CircularMean) {
   CircularMean m;
   m.add(M_PI - 0.1);
   m.add(-M_PI + 0.1);
@@ -73,7 +72,7 @@ TEST(Angles, WrapAndCircularMean) {
 
 TEST(DeadReckoning, SquareWalkClosesAndSumsDistance) {
   DeadReckoning dr;
-  io::Track track = {dr.start(0.0, 0.0)};
+  core::Track track = {dr.start(0.0, 0.0)};
   double t = 0.0;
   for (int side = 0; side < 4; ++side) {
     for (int k = 0; k < 10; ++k) {

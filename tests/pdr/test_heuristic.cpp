@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -45,7 +46,7 @@ TEST(Heuristic, RemovesGyroDriftOnARectilinearWalk) {
   HeuristicHeading hde(p);
   double worst = 0.0;
   walk_square(hde, 0.5 * kDeg, [&](double, double truth, const HeadingEstimator& h) {
-    worst = std::max(worst, std::abs(wrap_pi(*h.heading_rad() - truth)));
+    worst = std::max(worst, std::abs(core::wrap_pi(*h.heading_rad() - truth)));
   });
   // Stride sway alone is +-3 deg; the residual pull lags the bias by about a degree.
   EXPECT_LT(worst, 6.0 * kDeg) << worst / kDeg << " deg";
@@ -53,7 +54,7 @@ TEST(Heuristic, RemovesGyroDriftOnARectilinearWalk) {
   RotationVectorHeading gyro;
   double gyro_final = 0.0;
   walk_square(gyro, 0.5 * kDeg, [&](double, double truth, const HeadingEstimator& h) {
-    gyro_final = std::abs(wrap_pi(*h.heading_rad() - truth));
+    gyro_final = std::abs(core::wrap_pi(*h.heading_rad() - truth));
   });
   EXPECT_GT(gyro_final, 60.0 * kDeg);
 }
@@ -62,7 +63,7 @@ TEST(Heuristic, LeavesAnUnbiasedGyroAlone) {
   HeuristicHeading hde(HeuristicParams{});
   double worst = 0.0;
   walk_square(hde, 0.0, [&](double, double truth, const HeadingEstimator& h) {
-    worst = std::max(worst, std::abs(wrap_pi(*h.heading_rad() - truth)));
+    worst = std::max(worst, std::abs(core::wrap_pi(*h.heading_rad() - truth)));
   });
   // The 3 deg sway, plus the pull from 1 s block means that do not span whole sway cycles
   // (3 deg x |sin(pi f T) / (pi f T)| = 1 deg at f = 0.9 Hz, T = 1 s).

@@ -8,7 +8,7 @@
 #include <cmath>
 #include <random>
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -182,7 +182,7 @@ double converge(MargHeading::Kind kind, double gain, double seconds) {
     s.t_s = i * 0.01;
     h.update(s);
   }
-  return wrap_pi(*h.heading_rad() - psi_true);
+  return core::wrap_pi(*h.heading_rad() - psi_true);
 }
 
 TEST(Madgwick, ConvergesToTheTrueHeadingFromAWrongStart) {
@@ -204,7 +204,8 @@ TEST(Marg, LevelledStartFacesTheMeasuredHeading) {
     const Eigen::Matrix3d r = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).toRotationMatrix();
     const auto q = marg_levelled_attitude({0, 0, 9.81}, r.transpose() * field_enu);
     const double decl = std::atan2(3.0, 20.0);
-    EXPECT_NEAR(wrap_pi(marg_heading_rad(q, Eigen::Vector3d::UnitX(), decl) - psi), 0.0, 1e-12);
+    EXPECT_NEAR(core::wrap_pi(marg_heading_rad(q, Eigen::Vector3d::UnitX(), decl) - psi), 0.0,
+                1e-12);
   }
 }
 

@@ -33,7 +33,7 @@ TEST(Mounting, EveryPerpendicularPairIsARotation) {
 
 TEST(Mounting, PaperChestMountMapsSensorXUpAndZForward) {
   const auto r = body_from_sensor("+x", "+z");
-  io::ImuSample s;
+  core::ImuSample s;
   s.acc_mps2 = {9.81, 0.0, 0.0};
   s.mag_uT = {-40.0, 5.0, 20.0};
   s.has_acc = s.has_mag = true;

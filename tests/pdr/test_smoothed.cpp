@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -22,7 +22,7 @@ constexpr double kT0 = 1.7e9;  // a UNIX clock: the fit must not lose the drift 
 std::vector<OffsetSample> line_samples(double offset, double drift, double seconds) {
   std::vector<OffsetSample> v;
   for (double dt = 0.0; dt <= seconds; dt += 0.1)
-    v.push_back({kT0 + dt, wrap_pi(offset + drift * dt)});
+    v.push_back({kT0 + dt, core::wrap_pi(offset + drift * dt)});
   return v;
 }
 
@@ -39,7 +39,7 @@ TEST(FitOffsetLine, OffsetsAcrossPlusMinusPiAreOneLine) {
   const auto line = fit_offset_line(line_samples(M_PI - 0.01, 0.0005, 100.0), 10.0 * kDeg, true);
   ASSERT_TRUE(line);
   EXPECT_NEAR(line->drift_radps, 0.0005, 1e-9);
-  EXPECT_NEAR(wrap_pi(line->at(kT0 + 100.0) - (M_PI + 0.04)), 0.0, 1e-9);
+  EXPECT_NEAR(core::wrap_pi(line->at(kT0 + 100.0) - (M_PI + 0.04)), 0.0, 1e-9);
 }
 
 TEST(FitOffsetLine, HuberWeightsHoldOffADisturbedShare) {
@@ -111,14 +111,14 @@ WalkErrors level_walk(const SmoothedParams& params, double walking_bias_dps, dou
         body_to_world.inverse() * (Eigen::AngleAxisd(turn, Eigen::Vector3d::UnitZ()) * kField);
     smoothed.update(s);
     if (walking && smoothed.heading_rad()) walked.push_back({s.t_s, *smoothed.heading_rad(), psi});
-    psi = wrap_pi(psi + rate * dt);
+    psi = core::wrap_pi(psi + rate * dt);
   }
   smoothed.finish(kT0 + walk_start);
   WalkErrors e;
   for (const auto& [t, p, truth] : walked) {
-    e.provisional_rad = std::max(e.provisional_rad, std::abs(wrap_pi(p - truth)));
+    e.provisional_rad = std::max(e.provisional_rad, std::abs(core::wrap_pi(p - truth)));
     e.corrected_rad =
-        std::max(e.corrected_rad, std::abs(wrap_pi(p + smoothed.correction_rad(t) - truth)));
+        std::max(e.corrected_rad, std::abs(core::wrap_pi(p + smoothed.correction_rad(t) - truth)));
   }
   e.kept = smoothed.diagnostics()[0].second;
   return e;

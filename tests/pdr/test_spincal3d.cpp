@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -46,10 +46,11 @@ TEST(TiltCompensation, RecoversTheHeadingOfATiltedSensor) {
         const auto psi = tilt_compensated_heading_rad(h, up, declination);
         ASSERT_TRUE(psi);
         // Exact geometry: only rounding separates the two.
-        EXPECT_NEAR(wrap_pi(*psi - psi_deg * kDeg), 0.0, 1e-9)
+        EXPECT_NEAR(core::wrap_pi(*psi - psi_deg * kDeg), 0.0, 1e-9)
             << psi_deg << " " << pitch_deg << " " << roll_deg;
         const double flat = heading_from_field_rad(h.x(), h.y(), declination);
-        worst_flat_error = std::max(worst_flat_error, std::abs(wrap_pi(flat - psi_deg * kDeg)));
+        worst_flat_error =
+            std::max(worst_flat_error, std::abs(core::wrap_pi(flat - psi_deg * kDeg)));
       }
   // Without compensation a 50 deg pitch under a 64 deg dip is tens of degrees wrong: the test
   // would notice a compensation that did nothing.
@@ -103,11 +104,11 @@ TEST(TiltCompensatedHeading, CalibratesAndCompensatesAStillTiltedSensor) {
     est.update(s);
   }
   ASSERT_TRUE(est.heading_rad());
-  EXPECT_NEAR(wrap_pi(*est.heading_rad() - 2.0), 0.0, 1e-9);
+  EXPECT_NEAR(core::wrap_pi(*est.heading_rad() - 2.0), 0.0, 1e-9);
   // Without the calibration the same readings are far off.
   TiltCompensatedHeading raw(Spincal3dParams{}, FieldCalibration{}, 0.0);
   raw.update(s);
-  EXPECT_GT(std::abs(wrap_pi(*raw.heading_rad() - 2.0)), 5.0 * kDeg);
+  EXPECT_GT(std::abs(core::wrap_pi(*raw.heading_rad() - 2.0)), 5.0 * kDeg);
   est.reset();
   EXPECT_FALSE(est.heading_rad());
 }

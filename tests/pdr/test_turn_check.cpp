@@ -8,7 +8,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/fused.h"
 
 namespace spinpdr::pdr {
@@ -24,7 +24,7 @@ TEST(TurnConsistency, AFieldThatTurnsWithTheGyroHasNoMismatch) {
   double worst = 0.0;
   for (int i = 0; i <= 2000; ++i) {
     const double gyro = 0.5 * i * kDt;
-    worst = std::max(worst, check.update(i * kDt, wrap_pi(gyro + 1.0), gyro));
+    worst = std::max(worst, check.update(i * kDt, core::wrap_pi(gyro + 1.0), gyro));
   }
   EXPECT_LT(worst, 1e-9);  // rounding only
 }
@@ -93,11 +93,11 @@ Walk walk_through_the_bump(const FusedParams& p) {
       ++w.before_bump;
       w.used_before_bump += fused.last_field_used();
     }
-    const double err = std::abs(wrap_pi(*fused.heading_rad() - psi));
+    const double err = std::abs(core::wrap_pi(*fused.heading_rad() - psi));
     w.worst_rad = std::max(w.worst_rad, err);
     if (t >= bump.start_s && t <= bump.start_s + 8.0)
       w.worst_in_bump_rad = std::max(w.worst_in_bump_rad, err);
-    psi = wrap_pi(psi + rate * kDt);  // the rate holds until the next sample
+    psi = core::wrap_pi(psi + rate * kDt);  // the rate holds until the next sample
   }
   return w;
 }

@@ -9,7 +9,7 @@
 #include <fstream>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/io/rawlog_writer.h"
 #include "spinpdr/io/text_files.h"
@@ -73,7 +73,7 @@ TEST(Run, UnreadableRawlogAndBadConfigAreErrors) {
   test::TempDir dir;
   test::write_bytes(dir.file("text.rawlog"), "not a rawlog\n");
   const auto cfg = config_for(dir, "[input]\nrawlog = text.rawlog\n");
-  EXPECT_THROW(run(cfg, dir.file("out")), io::IoError);
+  EXPECT_THROW(run(cfg, dir.file("out")), core::IoError);
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[heading]\nalgorithms = spinkal\n"),
                config::ConfigError);
   EXPECT_THROW(config_for(dir, "[input]\nrawlog = a.rawlog\n[step_detektion]\n"),
@@ -235,7 +235,7 @@ TEST(Run, FlatSpinThenWalkGivesSpincal3dTheSpinsEllipseAndStartsTheWalkAfterIt) 
       const double t = i * 0.01;
       const double rate = t < 16.0 ? 2.0 * M_PI * 4.0 / 16.0 : 0.0;
       const double psi = t < 16.0 ? rate * t : 0.0;  // 4 turns end facing east again
-      io::ImuSample s;
+      core::ImuSample s;
       s.t_s = 1000.0 + t;
       s.has_acc = s.has_gyr = s.has_mag = true;
       const double bounce = t >= 20.0 ? 3.0 * std::sin(2.0 * M_PI * 1.8 * (t - 20.0)) : 0.0;
@@ -272,7 +272,7 @@ TEST(Run, AccelerometerOnlyRecordingIsAStepsOnlyRun) {
   {
     io::RawlogWriter w(dir.file("acc.rawlog"));
     for (int i = 0; i < 1000; ++i) {
-      io::ImuSample s;
+      core::ImuSample s;
       s.t_s = 100.0 + i * 0.01;
       s.has_acc = true;
       s.acc_mps2 = {0.0, 0.0, 9.81 + 3.0 * std::sin(2.0 * M_PI * 1.8 * s.t_s)};

@@ -9,8 +9,8 @@
 namespace spinpdr::pipeline {
 namespace {
 
-io::ImuSample at(double t_s) {
-  io::ImuSample s;
+core::ImuSample at(double t_s) {
+  core::ImuSample s;
   s.t_s = t_s;
   s.has_acc = true;
   s.acc_mps2 = {0.0, 0.0, 9.81};

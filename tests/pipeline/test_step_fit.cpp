@@ -31,7 +31,7 @@ TEST(StepFit, ConstantsMakeTheStepsAddUpToTheDistance) {
 TEST(StepFit, OnTheWaypointPathMeansBetweenTwoPointsAtDifferentPlaces) {
   // Out 10 m, a stand from t = 20 to 40 s, back; steps before, at the stand, at a waypoint's
   // own time and after the end.
-  const std::vector<io::Waypoint> w = {
+  const std::vector<core::Waypoint> w = {
       {40.0, 10.0, 0.0, 0}, {0.0, 0.0, 0.0, 0}, {20.0, 10.0, 0.0, 0}, {60.0, 0.0, 0.0, 0}};
   std::vector<pdr::StepEvent> steps;
   for (double t : {-1.0, 0.0, 10.0, 20.0, 30.0, 39.9, 40.0, 59.9, 60.0, 70.0})

@@ -20,8 +20,8 @@ namespace {
 
 const std::string kRawlogs = std::string(SPINPDR_SOURCE_DIR) + "/rawlogs/";
 
-io::Track wiggly_track() {
-  io::Track t;
+core::Track wiggly_track() {
+  core::Track t;
   for (int k = 0; k < 2000; ++k) {
     const double s = 0.01 * k;
     t.push_back(
@@ -48,7 +48,7 @@ TEST(TruthStream, InterpolatesAsTheWholeTrackDoesForwardAndSlightlyBack) {
   }
   EXPECT_THROW(stream.at(110.0), std::logic_error);  // more than history_s back
   EXPECT_FALSE(stream.at(200.0));                    // after its end
-  io::Track walking;
+  core::Track walking;
   for (const auto& p : truth)
     if (p.t_s >= 105.0) walking.push_back(p);
   EXPECT_NEAR(stream.walking_length_m(), eval::path_length_m(walking), 1e-9);
@@ -88,7 +88,7 @@ TEST(Run, StreamedTrackMetricsEqualTheWholeTrackOnes) {
   const auto out = run_loop(dir, "");
   const auto& m = out.metrics["algorithms"]["spincal"];
   const auto track = io::read_track(out.out_dir + "/track_spincal.txt");
-  io::Track walking;
+  core::Track walking;
   for (const auto& p : io::read_track(kRawlogs + "paper_loop150_gt.txt"))
     if (p.t_s >= out.metrics["walk_start_s"].get<double>()) walking.push_back(p);
   const auto e = eval::compare_to_ground_truth(track, walking);

@@ -14,7 +14,7 @@ pdr::BodySample at(double t_s) {
   return s;
 }
 
-io::Track truth_track() {
+core::Track truth_track() {
   // Through +/-pi between 1 and 2 s: 3.0 rad to -3.0 rad is a turn of 0.283 rad, not 6 rad.
   return {{0.0, mrpt::poses::CPose2D(0, 0, 0.0)},
           {1.0, mrpt::poses::CPose2D(1, 0, 3.0)},

@@ -17,8 +17,8 @@ RenderOptions small() {
 }
 
 // A 10 m square walked counter-clockwise from the origin, a pose every 0.5 m.
-io::Track square(double offset_m = 0.0) {
-  io::Track t;
+core::Track square(double offset_m = 0.0) {
+  core::Track t;
   double time = 0.0;
   const auto add = [&](double x, double y) {
     t.push_back({time, {x + offset_m, y, 0.0}});

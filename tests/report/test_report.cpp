@@ -11,7 +11,7 @@
 #include <sstream>
 
 #include "report_fixture.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/render/image.h"
 #include "test_support.h"
 
@@ -211,13 +211,13 @@ TEST(Report, BadSummaryNamesTheFile) {
   try {
     write_report(dir.path().string(), small());
     FAIL() << "no error";
-  } catch (const io::IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("summary.json: not valid JSON"), std::string::npos)
         << e.what();
   }
   test::write_bytes(dir.file("summary.json"), "{\"batch\": {}}");
-  EXPECT_THROW(write_report(dir.path().string(), small()), io::IoError);
-  EXPECT_THROW(write_report(dir.file("nothing"), small()), io::IoError);
+  EXPECT_THROW(write_report(dir.path().string(), small()), core::IoError);
+  EXPECT_THROW(write_report(dir.file("nothing"), small()), core::IoError);
 }
 
 }  // namespace

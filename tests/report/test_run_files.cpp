@@ -4,6 +4,7 @@
 #include <string>
 
 #include "run_files.h"
+#include "spinpdr/io/text_files.h"
 #include "test_support.h"
 
 namespace spinpdr::report::detail {
@@ -30,7 +31,7 @@ TEST(RunFiles, ThinnedColumnsKeepEveryKthRowAndTheLast) {
 
 TEST(RunFiles, ThinnedTrackKeepsItsEnds) {
   test::TempDir dir;
-  io::Track t;
+  core::Track t;
   for (int i = 0; i < 250; ++i) t.push_back({1.0 * i, {0.1 * i, 0.0, 0.0}});
   io::write_track(dir.file("t.txt"), t);
   const auto thin = read_track_thinned(dir.file("t.txt"), 100);
@@ -41,7 +42,7 @@ TEST(RunFiles, ThinnedTrackKeepsItsEnds) {
 }
 
 TEST(RunFiles, PdrTracksAreDrawnFromTheParticleFiltersStartAndItsOwnTracksAsTheyAre) {
-  const io::Track t = {{0.0, {0.0, 0.0, 0.0}}, {1.0, {1.0, 0.0, 0.0}}};
+  const core::Track t = {{0.0, {0.0, 0.0, 0.0}}, {1.0, {1.0, 0.0, 0.0}}};
   nlohmann::ordered_json m;
   m["map_start"] = {{"x_m", 8.0}, {"y_m", 0.8}, {"heading_offset_deg", 90.0}};
   const auto pdr = placed_for_map(m, "spincal", t);

@@ -6,6 +6,7 @@
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/imu_reader.h"
+#include "spinpdr/io/text_files.h"
 #include "test_support.h"
 
 namespace spinpdr::sim::test {
@@ -36,7 +37,7 @@ const SimRun& simulated(const std::string& name, const std::vector<std::string>&
   slot->files = report.files;
   slot->meta = report.meta;
   io::ImuReader reader(report.files.rawlog);
-  io::ImuSample s;
+  core::ImuSample s;
   while (reader.next(s)) slot->samples.push_back(s);
   slot->truth = io::read_track(report.files.ground_truth);
   slot->steps = io::read_steps(report.files.steps);

@@ -7,8 +7,8 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/imu_sample.h"
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/imu_sample.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/sim/scenario.h"
 #include "spinpdr/sim/simulate.h"
 
@@ -23,9 +23,9 @@ Scenario load(const std::string& name, const std::vector<std::string>& overrides
 struct SimRun {
   SimFiles files;
   nlohmann::json meta;
-  std::vector<io::ImuSample> samples;  ///< as read back from the rawlog
-  io::Track truth;
-  std::vector<io::TrueStep> steps;
+  std::vector<core::ImuSample> samples;  ///< as read back from the rawlog
+  core::Track truth;
+  std::vector<core::TrueStep> steps;
 };
 /// Runs the named scenario once per test process (with the overrides) and caches the result.
 const SimRun& simulated(const std::string& name, const std::vector<std::string>& overrides = {});

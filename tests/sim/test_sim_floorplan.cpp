@@ -6,7 +6,7 @@
 #include <filesystem>
 
 #include "sim_test_util.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/sim/floorplan.h"
 #include "spinpdr/sim/route.h"
 #include "test_support.h"
@@ -105,12 +105,12 @@ TEST(FloorPlanRoute, ReadsRosMapServerYaml) {
   EXPECT_EQ(back.getSizeX(), g.getSizeX());
   EXPECT_GT(back.getPos(5.0, 6.0), 0.6);
   EXPECT_LT(back.getPos(10.0, 3.0), 0.4);
-  EXPECT_THROW(load_occupancy_grid(dir.file("none.gridmap.gz")), io::IoError);
+  EXPECT_THROW(load_occupancy_grid(dir.file("none.gridmap.gz")), core::IoError);
   try {
     load_occupancy_grid(dir.file("rooms.yaml").substr(0, dir.file("rooms.yaml").size() - 4) +
                         "png");
     FAIL() << "a PNG was read as a gridmap";
-  } catch (const io::IoError& e) {
+  } catch (const core::IoError& e) {
     EXPECT_NE(std::string(e.what()).find("not an occupancy grid"), std::string::npos) << e.what();
   }
 }

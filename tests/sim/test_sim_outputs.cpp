@@ -11,6 +11,7 @@
 
 #include "sim_test_util.h"
 #include "spinpdr/io/imu_reader.h"
+#include "spinpdr/io/text_files.h"
 #include "test_support.h"
 
 namespace spinpdr::sim {
@@ -122,7 +123,7 @@ TEST(CommittedRawlog, MatchesTheDocumentedCommand) {
   if (!std::filesystem::exists(base + ".rawlog")) GTEST_SKIP() << base << ".rawlog missing";
   const auto& fresh = test::simulated("paper_loop150");
   io::ImuReader reader(base + ".rawlog");
-  io::ImuSample s;
+  core::ImuSample s;
   std::size_t k = 0;
   for (; reader.next(s); ++k) {
     ASSERT_LT(k, fresh.samples.size());

@@ -22,7 +22,7 @@ struct StepCheck {
 // Each true step must have one detection within [-0.05, +0.15] s (the 5 Hz filter delays
 // the peak by about 50 ms); a detection matching nothing is an extra step.
 StepCheck check(const std::vector<double>& t, const std::vector<double>& norm, double rate_hz,
-                const std::vector<io::TrueStep>& truth, double walk_start, double walk_end) {
+                const std::vector<core::TrueStep>& truth, double walk_start, double walk_end) {
   StepCheck c;
   const auto found = test::detect_steps(t, norm, rate_hz);
   c.detected = found.size();
@@ -118,7 +118,7 @@ TEST(PaperStepDetector, FindsEveryStepOfTheOneHourWalk) {
     t.push_back(s.imu.t_s);
     norm.push_back(s.imu.acc_mps2.norm());
   });
-  std::vector<io::TrueStep> truth;
+  std::vector<core::TrueStep> truth;
   for (const auto& s : world.walker->gait().steps()) truth.push_back({s.t_s, s.length_m});
   EXPECT_NEAR(t.back() - t.front(), 3600.0, 30.0);
   const auto c =

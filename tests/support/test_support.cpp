@@ -26,10 +26,10 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ec);
 }
 
-std::vector<io::ImuSample> make_samples(std::size_t n, unsigned seed, double rate_hz) {
+std::vector<core::ImuSample> make_samples(std::size_t n, unsigned seed, double rate_hz) {
   std::mt19937_64 rng(seed);
   std::normal_distribution<double> noise(0.0, 1.0);
-  std::vector<io::ImuSample> out(n);
+  std::vector<core::ImuSample> out(n);
   const double t0_s = 1700000000.0;
   for (std::size_t i = 0; i < n; ++i) {
     auto& s = out[i];
@@ -42,10 +42,10 @@ std::vector<io::ImuSample> make_samples(std::size_t n, unsigned seed, double rat
   return out;
 }
 
-io::ImuSample as_stored(const io::ImuSample& s) {
-  io::ImuSample r = s;
+core::ImuSample as_stored(const core::ImuSample& s) {
+  core::ImuSample r = s;
   r.t_s = mrpt::Clock::toDouble(mrpt::Clock::fromDouble(s.t_s));
-  r.mag_uT = (s.mag_uT / io::kMicroteslaPerGauss) * io::kMicroteslaPerGauss;
+  r.mag_uT = (s.mag_uT / core::kMicroteslaPerGauss) * core::kMicroteslaPerGauss;
   return r;
 }
 

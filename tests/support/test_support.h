@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 
 namespace spinpdr::test {
 
@@ -23,11 +23,11 @@ class TempDir {
 
 /// Deterministic IMU samples at 100 Hz from a fixed UNIX start, all three sensors present,
 /// with noise so that no two samples are alike.
-std::vector<io::ImuSample> make_samples(std::size_t n, unsigned seed, double rate_hz = 100.0);
+std::vector<core::ImuSample> make_samples(std::size_t n, unsigned seed, double rate_hz = 100.0);
 
 /// What a sample reads back as after a trip through a rawlog: MRPT keeps timestamps in 100 ns
 /// ticks and the magnetometer in gauss, everything else bit for bit.
-io::ImuSample as_stored(const io::ImuSample& s);
+core::ImuSample as_stored(const core::ImuSample& s);
 
 void write_bytes(const std::string& path, const std::string& bytes);
 std::string read_bytes(const std::string& path);

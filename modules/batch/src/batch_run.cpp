@@ -7,7 +7,7 @@
 #include <optional>
 #include <thread>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/pipeline/run.h"
 
 namespace spinpdr::batch {
@@ -35,7 +35,7 @@ RunResult run_one(const RunSpec& spec, std::size_t index, const std::string& out
       r.out_dir = outcome.out_dir;
     }
   } catch (const std::exception& e) {
-    r.error = io::brief_message(e.what());
+    r.error = core::brief_message(e.what());
   }
   r.seconds = std::chrono::duration<double>(Clock::now() - t0).count();
   return r;

@@ -7,7 +7,7 @@
 #include <map>
 #include <set>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::batch {
 namespace {
@@ -33,32 +33,32 @@ std::vector<Placed> place_runs(const std::vector<Source>& sources) {
   for (const auto& s : sources) {
     const std::string where = s.dir + "/summary.json";
     if (s.summary.config != first.summary.config)
-      throw io::IoError(where, "is from " + s.summary.config + ", " + first.dir +
-                                   "/summary.json from " + first.summary.config +
-                                   ": merge outputs of one batch INI");
+      throw core::IoError(where, "is from " + s.summary.config + ", " + first.dir +
+                                     "/summary.json from " + first.summary.config +
+                                     ": merge outputs of one batch INI");
     if (s.summary.shard.has_value() != sharded)
-      throw io::IoError(where, "mixes sharded and unsharded outputs");
+      throw core::IoError(where, "mixes sharded and unsharded outputs");
     if (!sharded) continue;
     if (s.summary.shard->count != first.summary.shard->count)
-      throw io::IoError(where, "is shard " + s.summary.shard->text() + ", " + first.dir +
-                                   " is shard " + first.summary.shard->text());
+      throw core::IoError(where, "is shard " + s.summary.shard->text() + ", " + first.dir +
+                                     " is shard " + first.summary.shard->text());
     if (!shards.insert(s.summary.shard->index).second)
-      throw io::IoError(where, "shard " + s.summary.shard->text() + " is given twice");
+      throw core::IoError(where, "shard " + s.summary.shard->text() + " is given twice");
   }
   if (sharded)
     for (int k = 0; k < first.summary.shard->count; ++k)
       if (!shards.count(k))
-        throw io::IoError(first.dir, "shard " + std::to_string(k) + "/" +
-                                         std::to_string(first.summary.shard->count) +
-                                         " is missing from the merge");
+        throw core::IoError(first.dir, "shard " + std::to_string(k) + "/" +
+                                           std::to_string(first.summary.shard->count) +
+                                           " is missing from the merge");
   std::vector<Placed> placed;
   std::map<std::string, std::string> seen;  // run name -> input dir
   for (const auto& s : sources) {
     for (std::size_t i = 0; i < s.summary.runs.size(); ++i) {
       const auto& r = s.summary.runs[i];
       if (seen.count(r.name))
-        throw io::IoError(s.dir + "/summary.json", "run '" + r.name + "' is also in " +
-                                                       seen[r.name] + ": refusing to merge");
+        throw core::IoError(s.dir + "/summary.json", "run '" + r.name + "' is also in " +
+                                                         seen[r.name] + ": refusing to merge");
       seen[r.name] = s.dir;
       const std::size_t order = sharded ? static_cast<std::size_t>(s.summary.shard->index) +
                                               i * static_cast<std::size_t>(s.summary.shard->count)
@@ -90,12 +90,12 @@ void transfer(const fs::path& from, const fs::path& to, bool move) {
   fs::copy(from, tmp, fs::copy_options::recursive, ec);
   if (ec) {
     fs::remove_all(tmp, ec);
-    throw io::IoError(from.string(), "cannot be copied to " + to.string() + ": " + ec.message());
+    throw core::IoError(from.string(), "cannot be copied to " + to.string() + ": " + ec.message());
   }
   fs::rename(tmp, to, ec);
   if (ec) {
     fs::remove_all(tmp, ec);
-    throw io::IoError(to.string(), "cannot be written: " + ec.message());
+    throw core::IoError(to.string(), "cannot be written: " + ec.message());
   }
   if (move) fs::remove_all(from, ec);
 }
@@ -104,20 +104,20 @@ void transfer(const fs::path& from, const fs::path& to, bool move) {
 
 Summary merge_outputs(const std::vector<std::string>& dirs, const std::string& out,
                       const MergeOptions& options) {
-  if (dirs.empty()) throw io::IoError(out, "nothing to merge");
+  if (dirs.empty()) throw core::IoError(out, "nothing to merge");
   std::vector<Source> sources;
   for (const auto& d : dirs) sources.push_back({d, read_summary(d)});
   const auto placed = place_runs(sources);
 
   std::error_code ec;
   fs::create_directories(out, ec);
-  if (ec) throw io::IoError(out, "cannot create the output folder: " + ec.message());
+  if (ec) throw core::IoError(out, "cannot create the output folder: " + ec.message());
   for (const auto& p : placed) {
     const fs::path from = fs::path(p.from_dir) / p.run.dir;
     const fs::path to = fs::path(out) / p.run.dir;
     if (fs::exists(to, ec) && !same_place(from, to))
-      throw io::IoError(to.string(),
-                        "exists already: refusing to overwrite it with " + from.string());
+      throw core::IoError(to.string(),
+                          "exists already: refusing to overwrite it with " + from.string());
   }
   Summary merged;
   merged.config = sources.front().summary.config;

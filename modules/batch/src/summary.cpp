@@ -5,7 +5,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/map_file.h"
 #include "spinpdr/report/report.h"
@@ -38,22 +38,22 @@ std::string number_cell(const nlohmann::ordered_json& v) {
 // Ordered: summary.csv lists the algorithms in the order metrics.json has them.
 nlohmann::ordered_json read_json(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
-  if (!in) throw io::IoError(path, "cannot be read");
+  if (!in) throw core::IoError(path, "cannot be read");
   try {
     return nlohmann::ordered_json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw io::IoError(path, std::string("not valid JSON: ") + e.what());
+    throw core::IoError(path, std::string("not valid JSON: ") + e.what());
   }
 }
 
 template <typename T>
 T field(const nlohmann::json& j, const char* key, const std::string& where) {
   if (!j.is_object() || !j.contains(key))
-    throw io::IoError(where, std::string("no \"") + key + "\"");
+    throw core::IoError(where, std::string("no \"") + key + "\"");
   try {
     return j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    throw io::IoError(where, std::string("\"") + key + "\" has the wrong type");
+    throw core::IoError(where, std::string("\"") + key + "\" has the wrong type");
   }
 }
 
@@ -108,7 +108,7 @@ Summary summary_from_json(const nlohmann::json& j, const std::string& where) {
     try {
       s.shard = parse_shard(shard.get<std::string>());
     } catch (const std::exception&) {
-      throw io::IoError(where, "\"shard\" is not null or \"K/N\"");
+      throw core::IoError(where, "\"shard\" is not null or \"K/N\"");
     }
   }
   for (const auto& r : field<nlohmann::json>(j, "runs", where)) {
@@ -116,7 +116,7 @@ Summary summary_from_json(const nlohmann::json& j, const std::string& where) {
     run.name = field<std::string>(r, "name", where);
     const auto status = field<std::string>(r, "status", where);
     if (status != "ok" && status != "error" && status != "skipped")
-      throw io::IoError(where, "run '" + run.name + "': status must be ok, error or skipped");
+      throw core::IoError(where, "run '" + run.name + "': status must be ok, error or skipped");
     run.ok = status == "ok";
     run.skipped = status == "skipped";
     if (!run.ok) run.error = field<std::string>(r, "error", where);
@@ -142,7 +142,7 @@ std::string summary_csv(const Summary& s, const std::string& out_dir) {
     const std::string path = out_dir + "/" + r.dir + "/metrics.json";
     const auto m = read_json(path);
     if (!m.contains("algorithms") || !m["algorithms"].is_object())
-      throw io::IoError(path, "no \"algorithms\" object");
+      throw core::IoError(path, "no \"algorithms\" object");
     for (const auto& [algo, a] : m["algorithms"].items()) {
       csv << csv_cell(r.name) << ',' << csv_cell(algo);
       for (const char* k : {"steps", "distance_m", "closure_error_m", "closure_pct", "ate_rmse_m",
@@ -158,7 +158,7 @@ void write_summary(const std::string& out_dir, const Summary& s) {
   const std::string csv = summary_csv(s, out_dir);  // reads the runs first: fails before writing
   std::error_code ec;
   std::filesystem::create_directories(out_dir, ec);  // a shard may have no run at all
-  if (ec) throw io::IoError(out_dir, "cannot create the output folder: " + ec.message());
+  if (ec) throw core::IoError(out_dir, "cannot create the output folder: " + ec.message());
   io::write_file_atomically(out_dir + "/summary.json", to_json(s).dump(2) + "\n");
   io::write_file_atomically(out_dir + "/summary.csv", csv);
 }

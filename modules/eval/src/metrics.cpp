@@ -8,8 +8,8 @@
 
 namespace spinpdr::eval {
 
-io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad) {
-  io::Track out;
+core::Track place_track(const core::Track& track, double x0_m, double y0_m, double offset_rad) {
+  core::Track out;
   if (track.empty()) return out;
   const mrpt::poses::CPose2D start = track.front().pose;
   const double c = std::cos(offset_rad), s = std::sin(offset_rad);
@@ -29,7 +29,7 @@ bool is_map_filtered(const std::string& algorithm) {
   return false;
 }
 
-double path_length_m(const io::Track& track) {
+double path_length_m(const core::Track& track) {
   double d = 0.0;
   for (std::size_t i = 1; i < track.size(); ++i)
     d += std::hypot(track[i].pose.x() - track[i - 1].pose.x(),
@@ -37,18 +37,18 @@ double path_length_m(const io::Track& track) {
   return d;
 }
 
-double closure_error_m(const io::Track& track) {
+double closure_error_m(const core::Track& track) {
   if (track.size() < 2) return 0.0;
   return std::hypot(track.back().pose.x() - track.front().pose.x(),
                     track.back().pose.y() - track.front().pose.y());
 }
 
-std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t_s) {
+std::optional<mrpt::poses::CPose2D> interpolate(const core::Track& track, double t_s) {
   if (track.empty() || t_s < track.front().t_s || t_s > track.back().t_s) return std::nullopt;
   return interpolate_in(track.begin(), track.end(), t_s);
 }
 
-mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,
+mrpt::poses::CPose2D interpolate_between(const core::TimedPose& lo, const core::TimedPose& hi,
                                          double t_s) {
   const double u = (t_s - lo.t_s) / (hi.t_s - lo.t_s);
   const double dphi = std::remainder(hi.pose.phi() - lo.pose.phi(), 2.0 * M_PI);
@@ -112,7 +112,7 @@ TrackErrors TrackErrorAccumulator::result() const {
   return e;
 }
 
-TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth) {
+TrackErrors compare_to_ground_truth(const core::Track& estimate, const core::Track& truth) {
   TrackErrorAccumulator acc;
   for (const auto& p : estimate)
     if (const auto g = interpolate(truth, p.t_s))
@@ -134,18 +134,18 @@ void summarise(const std::vector<double>& e, std::optional<double>& mean,
 
 }  // namespace
 
-WaypointAccumulator::WaypointAccumulator(std::vector<io::Waypoint> waypoints) {
+WaypointAccumulator::WaypointAccumulator(std::vector<core::Waypoint> waypoints) {
   std::stable_sort(waypoints.begin(), waypoints.end(),
-                   [](const io::Waypoint& a, const io::Waypoint& b) { return a.t_s < b.t_s; });
+                   [](const core::Waypoint& a, const core::Waypoint& b) { return a.t_s < b.t_s; });
   s_.waypoints = std::move(waypoints);
 }
 
-void WaypointAccumulator::add(const io::TimedPose& p) {
+void WaypointAccumulator::add(const core::TimedPose& p) {
   // As interpolate(): a waypoint takes the first pose at or after its time, interpolated from
   // the pose before unless the times are equal; waypoints before the first pose never match.
   auto& w = s_.waypoints;
   for (; s_.next < w.size() && w[s_.next].t_s <= p.t_s; ++s_.next) {
-    const io::Waypoint& wp = w[s_.next];
+    const core::Waypoint& wp = w[s_.next];
     Eigen::Vector2d at(p.pose.x(), p.pose.y());
     if (wp.t_s != p.t_s) {
       if (!s_.last) continue;
@@ -177,8 +177,8 @@ WaypointErrors WaypointAccumulator::result() const {
   return w;
 }
 
-WaypointErrors waypoint_errors(const io::Track& estimate,
-                               const std::vector<io::Waypoint>& waypoints) {
+WaypointErrors waypoint_errors(const core::Track& estimate,
+                               const std::vector<core::Waypoint>& waypoints) {
   WaypointAccumulator acc(waypoints);
   for (const auto& p : estimate) acc.add(p);
   return acc.result();

@@ -5,8 +5,9 @@
 #include <filesystem>
 #include <functional>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/rawlog_writer.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 namespace {
@@ -53,8 +54,8 @@ void commit_both(RawlogWriter& writer, const SideFile* side) {
     std::error_code ignored;
     fs::remove(side->tmp, ignored);
     fs::remove(writer.path(), ignored);
-    throw IoError(side->path, "cannot be moved into place (" + ec.message() + "); removed " +
-                                  writer.path() + " rather than leave it without it");
+    throw core::IoError(side->path, "cannot be moved into place (" + ec.message() + "); removed " +
+                                        writer.path() + " rather than leave it without it");
   }
 }
 
@@ -77,17 +78,17 @@ void warn_stale(const std::string& output, const SideFile* side, ImportReport& r
 
 void check_paths(const std::string& input, const std::string& output) {
   std::error_code ec;
-  if (!fs::exists(input, ec)) throw IoError(input, "no such file");
-  if (fs::is_directory(input, ec)) throw IoError(input, "is a directory");
+  if (!fs::exists(input, ec)) throw core::IoError(input, "no such file");
+  if (fs::is_directory(input, ec)) throw core::IoError(input, "is a directory");
   for (const char* suffix : {"", "_waypoints.txt", "_steps.txt"}) {
     const auto p = *suffix ? side_file_path(output, suffix) : output;
-    if (same_file(input, p)) throw IoError(p, "is the input file: refusing to overwrite it");
+    if (same_file(input, p)) throw core::IoError(p, "is the input file: refusing to overwrite it");
   }
 }
 
 struct GroundTruth {
-  std::vector<Waypoint> waypoints;
-  std::vector<TrueStep> steps;
+  std::vector<core::Waypoint> waypoints;
+  std::vector<core::TrueStep> steps;
 };
 
 // The side file of an import, if its format has one; the ground truth is copied into the
@@ -178,7 +179,7 @@ ImportReport run_import(ImportFormat format, const std::string& input, const std
                                 o.xsens.sensor_label, o.oxford.sensor_label};
   r.sensor_label = labels[static_cast<int>(format)];
   RawlogWriter writer(output, {true, o.gzip_level, r.sensor_label});
-  SampleSink sink(r, [&](const ImuSample& s) { writer.write(s); });
+  SampleSink sink(r, [&](const core::ImuSample& s) { writer.write(s); });
   GroundTruth truth;
   switch (format) {
     case ImportFormat::kCsv:
@@ -194,7 +195,7 @@ ImportReport run_import(ImportFormat format, const std::string& input, const std
       truth.steps = import_oxford(input, o.oxford, sink, r);
       break;
   }
-  if (r.samples == 0) throw IoError(input, no_samples_message(r));
+  if (r.samples == 0) throw core::IoError(input, no_samples_message(r));
   const auto side = side_file(format, truth, r);
   commit_both(writer, side ? &*side : nullptr);
   if (side) r.side_file = side->path;

@@ -9,7 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -90,7 +90,7 @@ std::string format_import_report(const ImportReport& r) {
 SampleSink::SampleSink(ImportReport& report, Write write)
     : report_(report), write_(std::move(write)) {}
 
-bool SampleSink::push(const ImuSample& s, int line) {
+bool SampleSink::push(const core::ImuSample& s, int line) {
   if (report_.t_last_s && !(s.t_s > *report_.t_last_s)) {
     std::ostringstream why;
     why << std::setprecision(15) << "t = " << s.t_s << " s after " << *report_.t_last_s << " s";
@@ -180,15 +180,15 @@ void split_fields(std::string_view line, char delimiter, bool merge_blanks,
 
 LineReader::LineReader(const std::string& path) : path_(path) {
   std::error_code ec;
-  if (!std::filesystem::exists(path, ec)) throw IoError(path, "no such file");
-  if (std::filesystem::is_directory(path, ec)) throw IoError(path, "is a directory");
+  if (!std::filesystem::exists(path, ec)) throw core::IoError(path, "no such file");
+  if (std::filesystem::is_directory(path, ec)) throw core::IoError(path, "is a directory");
   in_.open(path, std::ios::binary);
-  if (!in_) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+  if (!in_) throw core::IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
 }
 
 bool LineReader::next(std::string& line) {
   if (!std::getline(in_, line)) {
-    if (in_.bad()) throw IoError(path_, "read error after line " + std::to_string(line_));
+    if (in_.bad()) throw core::IoError(path_, "read error after line " + std::to_string(line_));
     return false;
   }
   ++line_;

@@ -4,7 +4,7 @@
 #include <stdexcept>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -137,7 +137,7 @@ CellStatus read_sensor(const std::vector<std::string_view>& f, const std::array<
 
 // Parses one data row into a sample; records the problem and returns false for a bad row.
 bool parse_row(const std::vector<std::string_view>& f, const Columns& c, const CsvImportOptions& o,
-               ImuSample& s, const LineReader& in, ImportReport& report) {
+               core::ImuSample& s, const LineReader& in, ImportReport& report) {
   auto status = parse_time_s(f[c.time], o.time_decimals, s.t_s);
   const char* bad_field = "time";
   const CsvSensor* sensors[3] = {&o.acc, &o.gyr, &o.mag};
@@ -241,7 +241,7 @@ void import_csv(const std::string& path, const CsvImportOptions& o, SampleSink& 
   bool have_columns = false;
   Columns c;
   std::size_t expected = 0;
-  ImuSample s;
+  core::ImuSample s;
   while (in.next(line)) {
     if (is_comment(line, o.comment_prefix)) continue;
     split_fields(line, o.delimiter, o.merge_blanks, f);

@@ -10,7 +10,7 @@
 #include <sstream>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -163,8 +163,9 @@ int choose_timeline(const IpinImportOptions& o, const std::array<IpinStream, 3>&
   for (int k = 0; k < 3; ++k) {
     if (o.timeline != kStreamNames[k]) continue;
     if (s[k].size() < 2)
-      throw IoError(path, std::string("[ipin] timeline = ") + kStreamNames[k] +
-                              " but the file has " + std::to_string(s[k].size()) + " such records");
+      throw core::IoError(path, std::string("[ipin] timeline = ") + kStreamNames[k] +
+                                    " but the file has " + std::to_string(s[k].size()) +
+                                    " such records");
     return k;
   }
   int best = kGyr;
@@ -192,7 +193,7 @@ std::string merge(const IpinLog& log, const IpinImportOptions& o, double origin_
       ++outside;
       continue;
     }
-    ImuSample s;
+    core::ImuSample s;
     s.t_s = origin_s + t_app;
     Eigen::Vector3d* values[3] = {&s.acc_mps2, &s.gyr_radps, &s.mag_uT};
     bool* flags[3] = {&s.has_acc, &s.has_gyr, &s.has_mag};
@@ -214,8 +215,8 @@ std::string merge(const IpinLog& log, const IpinImportOptions& o, double origin_
   return note.str();
 }
 
-std::vector<Waypoint> to_waypoints(const std::vector<Posi>& posi, double origin_s) {
-  std::vector<Waypoint> out;
+std::vector<core::Waypoint> to_waypoints(const std::vector<Posi>& posi, double origin_s) {
+  std::vector<core::Waypoint> out;
   if (posi.empty()) return out;
   const GeographicLib::LocalCartesian enu(posi.front().lat_deg, posi.front().lon_deg, 0.0);
   for (const auto& p : posi) {
@@ -305,14 +306,14 @@ std::optional<double> parse_java_date(const std::string& text) {
   return static_cast<double>(timegm(&tm)) - 60.0 * offset_min;
 }
 
-std::vector<Waypoint> import_ipin(const std::string& path, const IpinImportOptions& o,
-                                  SampleSink& sink, ImportReport& report) {
+std::vector<core::Waypoint> import_ipin(const std::string& path, const IpinImportOptions& o,
+                                        SampleSink& sink, ImportReport& report) {
   LineReader in(path);
   const IpinLog log = read_log(in, report);
   const auto& s = log.streams;
   if (s[kAcc].size() + s[kGyr].size() + s[kMag].size() == 0) return {};
   if (s[kAcc].size() < 2 && s[kGyr].size() < 2 && s[kMag].size() < 2)
-    throw IoError(path, "fewer than two records in every inertial stream (ACCE, GYRO, MAGN)");
+    throw core::IoError(path, "fewer than two records in every inertial stream (ACCE, GYRO, MAGN)");
   const double origin_s = log.origin_unix_s.value_or(0.0);
   if (!log.origin_unix_s)
     report.warnings.push_back(path +

@@ -3,7 +3,7 @@
 #include <algorithm>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -18,7 +18,7 @@ constexpr double kMaxSteps_per_s = 5.0;
 constexpr long long kMaxStepJumpCap = 100000;  // whatever the time says
 
 // Parses a row; false (with the problem recorded) for a bad one.
-bool parse_row(const std::vector<std::string_view>& f, ImuSample& s, long long& truth,
+bool parse_row(const std::vector<std::string_view>& f, core::ImuSample& s, long long& truth,
                const LineReader& in, ImportReport& report) {
   if (f.size() != kFields) {
     report.malformed.add(in.line_number(),
@@ -56,16 +56,16 @@ OxfordImportOptions load_oxford_options(const config::Ini& ini) {
   return o;
 }
 
-std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportOptions&,
-                                    SampleSink& sink, ImportReport& report) {
+std::vector<core::TrueStep> import_oxford(const std::string& path, const OxfordImportOptions&,
+                                          SampleSink& sink, ImportReport& report) {
   LineReader in(path);
   std::string line;
   std::vector<std::string_view> f;
-  std::vector<TrueStep> steps;
+  std::vector<core::TrueStep> steps;
   std::optional<long long> counted;  // ground-truth count at the previous accepted sample
   double last_t_s = 0.0;             // that sample's time
   LineIssue backwards;
-  ImuSample s;
+  core::ImuSample s;
   while (in.next(line)) {
     if (trim_cell(line).empty()) continue;
     split_fields(line, ',', false, f);

@@ -4,7 +4,7 @@
 #include <sstream>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -37,7 +37,7 @@ XsensColumns find_columns(const std::string& header, const std::string& where) {
   c.packet = index_of("PacketCounter");
   c.time = index_of("SampleTimeFine");
   if (c.time < 0)
-    throw IoError(where, "no SampleTimeFine column in the header (not an MTi export?)");
+    throw core::IoError(where, "no SampleTimeFine column in the header (not an MTi export?)");
   const char* prefixes[3] = {"Acc_", "Gyr_", "Mag_"};
   bool any = false;
   for (int k = 0; k < 3; ++k) {
@@ -47,13 +47,14 @@ XsensColumns find_columns(const std::string& header, const std::string& where) {
     if (!all) c.group[k] = {-1, -1, -1};
     any = any || all;
   }
-  if (!any) throw IoError(where, "no Acc_X/Y/Z, Gyr_X/Y/Z or Mag_X/Y/Z columns in the header");
+  if (!any)
+    throw core::IoError(where, "no Acc_X/Y/Z, Gyr_X/Y/Z or Mag_X/Y/Z columns in the header");
   return c;
 }
 
 // Reads the sensor groups of a row; the problem (if any) goes to the report.
 bool read_groups(const std::vector<std::string_view>& f, const XsensColumns& c,
-                 const XsensImportOptions& o, ImuSample& s, const LineReader& in,
+                 const XsensImportOptions& o, core::ImuSample& s, const LineReader& in,
                  ImportReport& report) {
   Eigen::Vector3d* values[3] = {&s.acc_mps2, &s.gyr_radps, &s.mag_uT};
   bool* flags[3] = {&s.has_acc, &s.has_gyr, &s.has_mag};
@@ -118,7 +119,7 @@ void import_xsens(const std::string& path, const XsensImportOptions& o, SampleSi
   TickUnwrapper ticks;
   PacketTracker packets;
   std::optional<std::int64_t> first_tick;
-  ImuSample s;
+  core::ImuSample s;
   while (in.next(line)) {
     const auto t = trim_cell(line);
     if (t.empty() || t.rfind("//", 0) == 0) continue;
@@ -148,7 +149,7 @@ void import_xsens(const std::string& path, const XsensImportOptions& o, SampleSi
     if (sink.push(s, in.line_number()) && c->packet >= 0) packets.next(packet);
   }
   report.lines = static_cast<std::uint64_t>(in.line_number());
-  if (!c) throw IoError(path, "no header line (expected PacketCounter,SampleTimeFine,...)");
+  if (!c) throw core::IoError(path, "no header line (expected PacketCounter,SampleTimeFine,...)");
   std::ostringstream note;
   note << "time: SampleTimeFine (100 us ticks, unwrapped at 2^32) from 0 at the first sample; "
        << "magnetometer scaled by " << o.mag_scale_uT << " uT per normalised unit";

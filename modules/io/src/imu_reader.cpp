@@ -30,7 +30,7 @@ std::string label_of(const mrpt::serialization::CSerializable& obj) {
 ImuReader::ImuReader(const std::string& path, ImuReaderOptions options)
     : reader_(path), label_(std::move(options.sensor_label)), label_fixed_(!label_.empty()) {}
 
-bool ImuReader::next(ImuSample& out) {
+bool ImuReader::next(core::ImuSample& out) {
   using mrpt::obs::CObservationIMU;
   static_assert(
       mrpt::obs::IMU_WY == mrpt::obs::IMU_WZ + 1 && mrpt::obs::IMU_WX == mrpt::obs::IMU_WZ + 2,
@@ -60,7 +60,7 @@ bool ImuReader::next(ImuSample& out) {
     }
     out.has_mag = has3(imu, mrpt::obs::IMU_MAG_X);
     out.mag_uT = out.has_mag
-                     ? Eigen::Vector3d(get3(imu, mrpt::obs::IMU_MAG_X) * kMicroteslaPerGauss)
+                     ? Eigen::Vector3d(get3(imu, mrpt::obs::IMU_MAG_X) * core::kMicroteslaPerGauss)
                      : Eigen::Vector3d::Zero();
     ++samples_;
     return true;

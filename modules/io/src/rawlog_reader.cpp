@@ -13,7 +13,7 @@
 #include <string_view>
 
 #include "length_guard.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -91,11 +91,11 @@ void check_readable(const std::string& path) {
   namespace fs = std::filesystem;
   std::error_code ec;
   const auto st = fs::status(path, ec);
-  if (!fs::exists(st)) throw IoError(path, "no such file");
-  if (fs::is_directory(st)) throw IoError(path, "is a directory, not a rawlog file");
+  if (!fs::exists(st)) throw core::IoError(path, "no such file");
+  if (fs::is_directory(st)) throw core::IoError(path, "is a directory, not a rawlog file");
   std::ifstream probe(path, std::ios::binary);
-  if (!probe) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
-  if (fs::file_size(path, ec) == 0) throw IoError(path, "empty file (0 bytes), not a rawlog");
+  if (!probe) throw core::IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+  if (fs::file_size(path, ec) == 0) throw core::IoError(path, "empty file (0 bytes), not a rawlog");
 }
 
 bool has_gzip_magic(const std::string& path) {
@@ -170,11 +170,11 @@ struct RawlogReader::State {
       stop_reason = "gzip stream: " + archive->zlib_error();
       damage = path + ": truncated or damaged " + after + ": " + stop_reason;
     } else if (archive->consumed() > last_good_end) {
-      stop_reason = brief_message(what);
+      stop_reason = core::brief_message(what);
       damage = path + ": truncated or damaged " + after + ": the file ends inside object " +
                std::to_string(objects + 1) + " (" + stop_reason + ")";
     } else if (!at_eof) {
-      stop_reason = brief_message(what);
+      stop_reason = core::brief_message(what);
       damage = path + ": damaged " + after + ": " + stop_reason;
     }
   }
@@ -209,15 +209,16 @@ RawlogReader::RawlogReader(const std::string& path) : s_(std::make_unique<State>
   check_readable(path);
   s_->compressed = has_gzip_magic(path);
   s_->file = gzopen(path.c_str(), "rb");
-  if (!s_->file) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+  if (!s_->file)
+    throw core::IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
   gzbuffer(s_->file, 256 * 1024);
   s_->archive = std::make_unique<GzArchive>(s_->file);
   s_->prefetched = s_->read_top_level();
   if (!s_->prefetched && s_->damage && s_->objects == 0) {
-    throw IoError(path,
-                  "not an MRPT rawlog (its first object cannot be read: " + s_->stop_reason + ")");
+    throw core::IoError(
+        path, "not an MRPT rawlog (its first object cannot be read: " + s_->stop_reason + ")");
   }
-  if (!s_->prefetched && s_->objects == 0) throw IoError(path, "contains no objects");
+  if (!s_->prefetched && s_->objects == 0) throw core::IoError(path, "contains no objects");
 }
 
 RawlogReader::~RawlogReader() = default;

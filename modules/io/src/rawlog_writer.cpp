@@ -10,7 +10,7 @@
 #include <cstring>
 #include <filesystem>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 
@@ -59,7 +59,7 @@ std::string temporary_name(const std::string& path) {
 
 }  // namespace
 
-void fill_observation(const ImuSample& sample, mrpt::obs::CObservationIMU& obs) {
+void fill_observation(const core::ImuSample& sample, mrpt::obs::CObservationIMU& obs) {
   using namespace mrpt::obs;
   obs.dataIsPresent.fill(false);
   obs.rawMeasurements.fill(0.0);
@@ -75,9 +75,9 @@ void fill_observation(const ImuSample& sample, mrpt::obs::CObservationIMU& obs) 
     obs.set(IMU_WZ, sample.gyr_radps.z());
   }
   if (sample.has_mag) {
-    obs.set(IMU_MAG_X, sample.mag_uT.x() / kMicroteslaPerGauss);
-    obs.set(IMU_MAG_Y, sample.mag_uT.y() / kMicroteslaPerGauss);
-    obs.set(IMU_MAG_Z, sample.mag_uT.z() / kMicroteslaPerGauss);
+    obs.set(IMU_MAG_X, sample.mag_uT.x() / core::kMicroteslaPerGauss);
+    obs.set(IMU_MAG_Y, sample.mag_uT.y() / core::kMicroteslaPerGauss);
+    obs.set(IMU_MAG_Z, sample.mag_uT.z() / core::kMicroteslaPerGauss);
   }
 }
 
@@ -87,7 +87,7 @@ RawlogWriter::RawlogWriter(const std::string& path, RawlogWriterOptions options)
       options.compress ? "wb" + std::to_string(std::clamp(options.gzip_level, 1, 9)) : "wbT";
   stream_->file = gzopen(tmp_path_.c_str(), mode.c_str());
   if (!stream_->file)
-    throw IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
+    throw core::IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
   gzbuffer(stream_->file, 256 * 1024);
   imu_.sensorLabel = options.imu_sensor_label;
 }
@@ -101,35 +101,36 @@ RawlogWriter::~RawlogWriter() {
 }
 
 void RawlogWriter::write(const mrpt::serialization::CSerializable& object) {
-  if (!stream_) throw IoError(path_, "write after commit");
+  if (!stream_) throw core::IoError(path_, "write after commit");
   try {
     *stream_ << object;
   } catch (const std::exception& e) {
-    const std::string why = stream_->error.empty() ? brief_message(e.what()) : stream_->error;
-    throw IoError(path_, "write failed after " + std::to_string(objects_) + " objects: " + why);
+    const std::string why = stream_->error.empty() ? core::brief_message(e.what()) : stream_->error;
+    throw core::IoError(path_,
+                        "write failed after " + std::to_string(objects_) + " objects: " + why);
   }
   ++objects_;
 }
 
-void RawlogWriter::write(const ImuSample& sample) {
+void RawlogWriter::write(const core::ImuSample& sample) {
   fill_observation(sample, imu_);
   write(static_cast<const mrpt::serialization::CSerializable&>(imu_));
 }
 
 void RawlogWriter::commit() {
-  if (!stream_) throw IoError(path_, "commit called twice");
+  if (!stream_) throw core::IoError(path_, "commit called twice");
   const bool closed = stream_->close();
   const std::string why = stream_->error;
   stream_.reset();
   std::error_code ec;
   if (!closed) {
     std::filesystem::remove(tmp_path_, ec);
-    throw IoError(path_, "write failed: " + why);
+    throw core::IoError(path_, "write failed: " + why);
   }
   std::filesystem::rename(tmp_path_, path_, ec);
   if (ec) {
     std::filesystem::remove(tmp_path_, ec);
-    throw IoError(path_, "cannot be moved into place: " + ec.message());
+    throw core::IoError(path_, "cannot be moved into place: " + ec.message());
   }
 }
 

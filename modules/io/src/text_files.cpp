@@ -12,7 +12,7 @@
 #include <iomanip>
 #include <sstream>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
 namespace {
@@ -31,9 +31,9 @@ std::string place(const std::string& path, int line_no) {
 
 // Opens a text file to read; throws IoError naming it.
 void open_text(std::ifstream& in, const std::string& path) {
-  if (!std::filesystem::exists(path)) throw IoError(path, "no such file");
+  if (!std::filesystem::exists(path)) throw core::IoError(path, "no such file");
   in.open(path);
-  if (!in) throw IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
+  if (!in) throw core::IoError(path, std::string("cannot be opened: ") + std::strerror(errno));
 }
 
 // Reads the numbers of the next data line of `in` into `v` ('#' comment lines and blank lines
@@ -57,8 +57,8 @@ bool next_row(std::istream& in, const std::string& path, int& line_no, std::stri
       double x = 0.0;
       const auto r = std::from_chars(word + (*word == '+' ? 1 : 0), p, x);
       if (r.ptr != p || r.ec != std::errc() || !std::isfinite(x))
-        throw IoError(place(path, line_no),
-                      "'" + std::string(word, p) + "' is not a finite number");
+        throw core::IoError(place(path, line_no),
+                            "'" + std::string(word, p) + "' is not a finite number");
       v.push_back(x);
     }
     return true;
@@ -69,8 +69,8 @@ bool next_row(std::istream& in, const std::string& path, int& line_no, std::stri
 void check_count(const std::vector<double>& v, std::size_t expected, bool optional_last,
                  const std::string& where) {
   if (v.size() != expected && !(optional_last && v.size() + 1 == expected))
-    throw IoError(where, "expected " + std::to_string(expected) + " numbers, found " +
-                             std::to_string(v.size()));
+    throw core::IoError(where, "expected " + std::to_string(expected) + " numbers, found " +
+                                   std::to_string(v.size()));
 }
 
 // Calls `row` with the numbers of every data line; throws "file:line: ..." for a line that is
@@ -105,7 +105,7 @@ void write_numbers(std::ostream& out, std::initializer_list<double> values, int 
 AtomicTextFile::AtomicTextFile(const std::string& path)
     : path_(path), tmp_(path + ".tmp-" + std::to_string(::getpid())) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
-  if (!out_) throw IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
+  if (!out_) throw core::IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
 }
 
 AtomicTextFile::~AtomicTextFile() {
@@ -120,12 +120,12 @@ void AtomicTextFile::commit() {
   std::error_code ec;
   if (!out_) {
     std::filesystem::remove(tmp_, ec);
-    throw IoError(path_, "write failed");
+    throw core::IoError(path_, "write failed");
   }
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) {
     std::filesystem::remove(tmp_, ec);
-    throw IoError(path_, "cannot be moved into place: " + ec.message());
+    throw core::IoError(path_, "cannot be moved into place: " + ec.message());
   }
   committed_ = true;
 }
@@ -134,20 +134,20 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
   {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw IoError(path, std::string("cannot be written: ") + std::strerror(errno));
+    if (!out) throw core::IoError(path, std::string("cannot be written: ") + std::strerror(errno));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
     if (!out) {
       std::error_code ec;
       std::filesystem::remove(tmp, ec);
-      throw IoError(path, "write failed");
+      throw core::IoError(path, "write failed");
     }
   }
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw IoError(path, "cannot be moved into place: " + ec.message());
+    throw core::IoError(path, "cannot be moved into place: " + ec.message());
   }
 }
 
@@ -160,7 +160,7 @@ TrackWriter::TrackWriter(const std::string& path, Format format, const std::stri
     o << "# t x y z qx qy qz qw\n";
 }
 
-void TrackWriter::add(const TimedPose& p) {
+void TrackWriter::add(const core::TimedPose& p) {
   auto& o = file_.stream();
   if (format_ == Format::txt) {
     write_numbers(o, {p.t_s, p.pose.x(), p.pose.y(), p.pose.phi()}, 17);
@@ -170,13 +170,13 @@ void TrackWriter::add(const TimedPose& p) {
   write_numbers(o, {p.t_s, p.pose.x(), p.pose.y(), 0.0, 0.0, 0.0, std::sin(h), std::cos(h)}, 17);
 }
 
-void write_track(const std::string& path, const Track& track, const std::string& comment) {
+void write_track(const std::string& path, const core::Track& track, const std::string& comment) {
   TrackWriter w(path, TrackWriter::Format::txt, comment);
   for (const auto& p : track) w.add(p);
   w.commit();
 }
 
-void write_track_tum(const std::string& path, const Track& track) {
+void write_track_tum(const std::string& path, const core::Track& track) {
   TrackWriter w(path, TrackWriter::Format::tum);
   for (const auto& p : track) w.add(p);
   w.commit();
@@ -186,26 +186,26 @@ TrackReader::TrackReader(const std::string& path) : path_(path) {
   open_text(in_, path_);
 }
 
-bool TrackReader::next(TimedPose& pose) {
+bool TrackReader::next(core::TimedPose& pose) {
   if (!next_row(in_, path_, line_no_, line_, row_)) return false;
   // The place only for an error: building it for every row was a fifth of reading a 100 Hz
   // ground truth.
   if (row_.size() != 4) check_count(row_, 4, false, place(path_, line_no_));
   if (last_t_s_ && row_[0] <= *last_t_s_)
-    throw IoError(place(path_, line_no_), "time does not increase");
+    throw core::IoError(place(path_, line_no_), "time does not increase");
   last_t_s_ = row_[0];
   pose = {row_[0], mrpt::poses::CPose2D(row_[1], row_[2], row_[3])};
   return true;
 }
 
-Track read_track(const std::string& path) {
-  Track track;
+core::Track read_track(const std::string& path) {
+  core::Track track;
   TrackReader reader(path);
-  for (TimedPose p; reader.next(p);) track.push_back(p);
+  for (core::TimedPose p; reader.next(p);) track.push_back(p);
   return track;
 }
 
-void write_steps(const std::string& path, const std::vector<TrueStep>& steps,
+void write_steps(const std::string& path, const std::vector<core::TrueStep>& steps,
                  const std::string& comment) {
   std::ostringstream o;
   o << comment_block(comment) << "# t_s length_m\n" << std::setprecision(17);
@@ -217,15 +217,15 @@ void write_steps(const std::string& path, const std::vector<TrueStep>& steps,
   write_file_atomically(path, o.str());
 }
 
-std::vector<TrueStep> read_steps(const std::string& path) {
-  std::vector<TrueStep> steps;
+std::vector<core::TrueStep> read_steps(const std::string& path) {
+  std::vector<core::TrueStep> steps;
   read_rows(path, 2, true, [&](const std::vector<double>& v, const std::string&) {
     steps.push_back({v[0], v.size() > 1 ? std::optional<double>(v[1]) : std::nullopt});
   });
   return steps;
 }
 
-void write_waypoints(const std::string& path, const std::vector<Waypoint>& waypoints,
+void write_waypoints(const std::string& path, const std::vector<core::Waypoint>& waypoints,
                      const std::string& comment) {
   std::ostringstream o;
   o << comment_block(comment) << "# t x y floor\n" << std::setprecision(17);
@@ -234,14 +234,14 @@ void write_waypoints(const std::string& path, const std::vector<Waypoint>& waypo
   write_file_atomically(path, o.str());
 }
 
-std::vector<Waypoint> read_waypoints(const std::string& path) {
-  std::vector<Waypoint> out;
+std::vector<core::Waypoint> read_waypoints(const std::string& path) {
+  std::vector<core::Waypoint> out;
   read_rows(path, 4, false, [&](const std::vector<double>& v, const std::string& where) {
-    if (v[3] != std::floor(v[3])) throw IoError(where, "floor must be a whole number");
+    if (v[3] != std::floor(v[3])) throw core::IoError(where, "floor must be a whole number");
     // Each user of the file walks it in time order (the path, the fit, the errors); one time
     // twice is allowed.
     if (!out.empty() && v[0] < out.back().t_s)
-      throw IoError(where, "time goes back from the waypoint before");
+      throw core::IoError(where, "time goes back from the waypoint before");
     out.push_back({v[0], v[1], v[2], static_cast<int>(v[3])});
   });
   return out;

@@ -103,7 +103,7 @@ bool segment_blocked(const OccupancyBitmap& map, double x0_m, double y0_m, doubl
   return false;
 }
 
-std::size_t count_wall_crossings(const OccupancyBitmap& map, const io::Track& track) {
+std::size_t count_wall_crossings(const OccupancyBitmap& map, const core::Track& track) {
   std::size_t n = 0;
   for (std::size_t i = 1; i < track.size(); ++i)
     n += segment_blocked(map, track[i - 1].pose.x(), track[i - 1].pose.y(), track[i].pose.x(),

@@ -10,7 +10,7 @@
 #include <filesystem>
 
 #include "serialised_file.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/map_file.h"
 
@@ -48,12 +48,12 @@ void write_png(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& p
   std::error_code ec;
   if (!img.saveToFile(tmp)) {
     std::filesystem::remove(tmp, ec);
-    throw io::IoError(png_path, "cannot be written");
+    throw core::IoError(png_path, "cannot be written");
   }
   std::filesystem::rename(tmp, png_path, ec);
   if (ec) {
     std::filesystem::remove(tmp, ec);
-    throw io::IoError(png_path, "cannot be moved into place: " + ec.message());
+    throw core::IoError(png_path, "cannot be moved into place: " + ec.message());
   }
 }
 
@@ -67,7 +67,7 @@ bool same_file(const std::string& a, const std::string& b) {
 mrpt::maps::COccupancyGridMap2D build_grid_from_simplemap(const std::string& path,
                                                           double resolution_m) {
   if (!(resolution_m >= 1e-3 && resolution_m <= 10.0))
-    throw io::IoError(
+    throw core::IoError(
         path, "grid resolution " + std::to_string(resolution_m) + " m is outside [0.001, 10]");
   const auto simplemap = detail::read_serialised<mrpt::maps::CSimpleMap>(path, "an MRPT simplemap");
   // A small grid around the origin; inserting laser scans grows it to whatever they cover.
@@ -76,11 +76,11 @@ mrpt::maps::COccupancyGridMap2D build_grid_from_simplemap(const std::string& pat
   try {
     grid.loadFromSimpleMap(simplemap);
   } catch (const std::exception& e) {
-    throw io::IoError(path, "cannot build a grid: " + io::brief_message(e.what()));
+    throw core::IoError(path, "cannot build a grid: " + core::brief_message(e.what()));
   }
   if (grid.isEmpty())
-    throw io::IoError(path, "holds no observation that builds an occupancy grid (" +
-                                std::to_string(simplemap.size()) + " poses)");
+    throw core::IoError(path, "holds no observation that builds an occupancy grid (" +
+                                  std::to_string(simplemap.size()) + " poses)");
   return grid;
 }
 
@@ -88,10 +88,10 @@ void save_map_yaml(const mrpt::maps::COccupancyGridMap2D& grid, const std::strin
                    const std::string& protect) {
   const std::filesystem::path yaml(yaml_path);
   if (yaml.extension() != ".yaml")
-    throw io::IoError(yaml_path, "a ROS map_server map needs a name ending in .yaml");
+    throw core::IoError(yaml_path, "a ROS map_server map needs a name ending in .yaml");
   const auto png = (yaml.parent_path() / (yaml.stem().string() + ".png")).string();
   for (const auto& out : {yaml_path, png})
-    if (same_file(out, protect)) throw io::IoError(out, "is the source map: not overwritten");
+    if (same_file(out, protect)) throw core::IoError(out, "is the source map: not overwritten");
   std::error_code ec;
   const bool png_existed = std::filesystem::exists(png, ec);
   write_png(grid, png);

@@ -5,7 +5,7 @@
 #include "serialised_file.h"
 #include "spinpdr/config/ini.h"
 #include "spinpdr/config/section.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::mapmatch {
 namespace {
@@ -27,12 +27,12 @@ mrpt::maps::COccupancyGridMap2D load_image_ini(const std::string& path) {
   s.get("origin_y_m", origin_y_m);
   s.finish();
   if (image.empty() || resolution_m <= 0.0)
-    throw io::IoError(path, "[map] needs image and resolution_m");
+    throw core::IoError(path, "[map] needs image and resolution_m");
   mrpt::maps::COccupancyGridMap2D grid;
   // MRPT wants the pixel (x from the left, y from the bottom) that lands on the world origin.
   const mrpt::math::TPoint2D origin_px(-origin_x_m / resolution_m, -origin_y_m / resolution_m);
   if (!grid.loadFromBitmapFile(image, static_cast<float>(resolution_m), origin_px))
-    throw io::IoError(image, "cannot read the map image (named in " + path + ")");
+    throw core::IoError(image, "cannot read the map image (named in " + path + ")");
   return grid;
 }
 
@@ -40,7 +40,7 @@ mrpt::maps::COccupancyGridMap2D load_image_ini(const std::string& path) {
 
 mrpt::maps::COccupancyGridMap2D load_map(const std::string& path) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw io::IoError(path, "no such map file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw core::IoError(path, "no such map file");
   if (ends_with(path, ".ini")) return load_image_ini(path);
   if (ends_with(path, ".yaml") || ends_with(path, ".yml")) {
     mrpt::maps::COccupancyGridMap2D grid;
@@ -49,17 +49,17 @@ mrpt::maps::COccupancyGridMap2D load_map(const std::string& path) {
     try {
       ok = grid.loadFromROSMapServerYAML(path);
     } catch (const std::exception& e) {
-      why += ": " + io::brief_message(e.what());
+      why += ": " + core::brief_message(e.what());
     }
-    if (!ok) throw io::IoError(path, why);
+    if (!ok) throw core::IoError(path, why);
     return grid;
   }
   if (ends_with(path, ".gridmap") || ends_with(path, ".gridmap.gz"))
     return detail::read_serialised<mrpt::maps::COccupancyGridMap2D>(path, "an MRPT occupancy grid");
   if (is_simplemap(path)) return build_grid_from_simplemap(path, kSimplemapResolution_m);
-  throw io::IoError(path,
-                    "unknown map format (.gridmap, .gridmap.gz, .simplemap, .simplemap.gz, "
-                    ".yaml or .ini)");
+  throw core::IoError(path,
+                      "unknown map format (.gridmap, .gridmap.gz, .simplemap, .simplemap.gz, "
+                      ".yaml or .ini)");
 }
 
 bool is_simplemap(const std::string& path) {

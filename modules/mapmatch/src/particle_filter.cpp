@@ -342,8 +342,8 @@ void ParticleFilter::resample_if_needed() {
   std::fill(s.w.begin(), s.w.end(), 1.0 / static_cast<double>(n));
 }
 
-io::Track ParticleFilter::mean_track() const {
-  io::Track t;
+core::Track ParticleFilter::mean_track() const {
+  core::Track t;
   for (const auto& e : state_.estimates) t.push_back({e.t_s, {e.x_m, e.y_m, e.phi_rad}});
   return t;
 }
@@ -391,10 +391,10 @@ std::uint32_t ParticleFilter::representative_final() const {
   return best;
 }
 
-io::Track ParticleFilter::smoothed() const {
+core::Track ParticleFilter::smoothed() const {
   const auto& s = state_;
   const std::size_t layers = s.estimates.size();
-  io::Track t(layers);
+  core::Track t(layers);
   if (layers == 0) return t;
   std::uint32_t idx = representative_final();
   std::size_t next_reseed = s.best_before_reseed.size();

@@ -6,25 +6,25 @@
 #include <filesystem>
 #include <string>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::mapmatch::detail {
 
-/// Reads `T` from `path` (gzip or plain); io::IoError naming the file when it is missing or
+/// Reads `T` from `path` (gzip or plain); core::IoError naming the file when it is missing or
 /// does not hold a `what` ("an MRPT simplemap").
 template <class T>
 T read_serialised(const std::string& path, const std::string& what) {
   std::error_code ec;
-  if (!std::filesystem::is_regular_file(path, ec)) throw io::IoError(path, "no such map file");
+  if (!std::filesystem::is_regular_file(path, ec)) throw core::IoError(path, "no such map file");
   T object;
   try {
     mrpt::io::CFileGZInputStream in;  // reads plain files too
-    if (!in.open(path)) throw io::IoError(path, "cannot open");
+    if (!in.open(path)) throw core::IoError(path, "cannot open");
     mrpt::serialization::archiveFrom(in) >> object;
-  } catch (const io::IoError&) {
+  } catch (const core::IoError&) {
     throw;
   } catch (const std::exception& e) {
-    throw io::IoError(path, "not " + what + ": " + io::brief_message(e.what()));
+    throw core::IoError(path, "not " + what + ": " + core::brief_message(e.what()));
   }
   return object;
 }

@@ -9,7 +9,7 @@ mrpt::poses::CPose2D advance(const mrpt::poses::CPose2D& pose, double length_m, 
           psi_rad};
 }
 
-io::TimedPose DeadReckoning::start(double t_s, double psi_rad) {
+core::TimedPose DeadReckoning::start(double t_s, double psi_rad) {
   state_ = State{};
   state_.started = true;
   state_.pose = {t_s, mrpt::poses::CPose2D(0.0, 0.0, psi_rad)};
@@ -17,7 +17,7 @@ io::TimedPose DeadReckoning::start(double t_s, double psi_rad) {
   return state_.pose;
 }
 
-io::TimedPose DeadReckoning::step(double t_s, double length_m) {
+core::TimedPose DeadReckoning::step(double t_s, double length_m) {
   if (!state_.step_heading.empty()) state_.last_heading_rad = state_.step_heading.mean_rad();
   state_.step_heading.clear();
   state_.pose = {t_s, advance(state_.pose.pose, length_m, state_.last_heading_rad)};

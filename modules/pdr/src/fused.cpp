@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 FusedParams FusedParams::load(const config::Ini& ini) {
@@ -35,7 +35,7 @@ bool field_undisturbed(double norm_uT, double dip_rad, const FieldReference& ref
                        const FusedParams& p) {
   if (!(ref.norm_uT > 0.0)) return false;
   const bool norm_ok = std::abs(norm_uT / ref.norm_uT - 1.0) * 100.0 <= p.max_norm_deviation_pct;
-  const bool dip_ok = std::abs(dip_rad - ref.dip_rad) <= p.max_dip_deviation_deg * kDegToRad;
+  const bool dip_ok = std::abs(dip_rad - ref.dip_rad) <= p.max_dip_deviation_deg * core::kDegToRad;
   return norm_ok && dip_ok;
 }
 
@@ -105,22 +105,22 @@ const Eigen::Vector3d& StillnessDetector::centre_gyr_radps() const {
 }
 
 void predict_heading(HeadingFilterState& s, double rate_radps, double dt_s, double q) {
-  s.psi_rad = wrap_pi(s.psi_rad + rate_radps * dt_s);
+  s.psi_rad = core::wrap_pi(s.psi_rad + rate_radps * dt_s);
   s.variance_rad2 += q * dt_s;
 }
 
 bool within_gate(const HeadingFilterState& s, double measured_rad, double r, double gate_sigma) {
-  const double innovation = wrap_pi(measured_rad - s.psi_rad);
+  const double innovation = core::wrap_pi(measured_rad - s.psi_rad);
   return gate_sigma <= 0.0 ||
          innovation * innovation <= gate_sigma * gate_sigma * (s.variance_rad2 + r);
 }
 
 bool correct_heading(HeadingFilterState& s, double measured_rad, double r, double gate_sigma) {
   if (!within_gate(s, measured_rad, r, gate_sigma)) return false;
-  const double innovation = wrap_pi(measured_rad - s.psi_rad);
+  const double innovation = core::wrap_pi(measured_rad - s.psi_rad);
   const double total = s.variance_rad2 + r;
   const double gain = s.variance_rad2 / total;
-  s.psi_rad = wrap_pi(s.psi_rad + gain * innovation);
+  s.psi_rad = core::wrap_pi(s.psi_rad + gain * innovation);
   s.variance_rad2 *= 1.0 - gain;
   return true;
 }
@@ -137,8 +137,8 @@ FusedHeading::State FusedHeading::initial_state() const {
   // The rest of the state starts from its member initialisers.
   return State(GravityFilter(params_.gravity_tau_s),
                StillnessDetector(params_.still_window_s, params_.still_acc_std_mps2,
-                                 params_.still_gyr_std_dps * kDegToRad,
-                                 params_.still_max_rate_dps * kDegToRad),
+                                 params_.still_gyr_std_dps * core::kDegToRad,
+                                 params_.still_max_rate_dps * core::kDegToRad),
                TurnConsistency(params_.turn_window_s, params_.turn_smoothing_s));
 }
 
@@ -169,7 +169,7 @@ void FusedHeading::update(const BodySample& s) {
       const double rate = still ? 0.0 : w.dot(*up);
       st.gyro_psi_rad += rate * dt;  // the turn gate's reference, filter or not
       if (st.filter) {
-        const double sigma_rw = params_.heading_noise_deg_per_sqrt_s * kDegToRad;
+        const double sigma_rw = params_.heading_noise_deg_per_sqrt_s * core::kDegToRad;
         const double sigma_rate = params_.rate_noise_pct / 100.0 * w.norm();
         predict_heading(*st.filter, rate, dt, sigma_rw * sigma_rw + sigma_rate * sigma_rate);
       }
@@ -189,8 +189,8 @@ void FusedHeading::correct(const BodySample& s, const Eigen::Vector3d& up) {
   st.last_magnetic_rad = *psi;
   if (!st.filter) st.filter = HeadingFilterState{*psi, M_PI * M_PI};
   st.mag_undisturbed += st.last_undisturbed;
-  if (params_.turn_window_s > 0.0 &&
-      st.turn.update(s.t_s, *psi, st.gyro_psi_rad) > params_.max_turn_mismatch_deg * kDegToRad)
+  if (params_.turn_window_s > 0.0 && st.turn.update(s.t_s, *psi, st.gyro_psi_rad) >
+                                         params_.max_turn_mismatch_deg * core::kDegToRad)
     st.last_mismatch_t_s = s.t_s;
   else
     ++st.mag_turn_ok;
@@ -209,8 +209,8 @@ void FusedHeading::process(const Pending& p) {
   // No mismatch from turn_holdoff_s before this field to now, turn_holdoff_s after it.
   const bool turn_ok = st.last_mismatch_t_s < p.t_s - params_.turn_holdoff_s;
   // The field of then, turned on by what the gyro turned since: a heading of now.
-  const double psi = wrap_pi(p.psi_rad + (st.gyro_psi_rad - p.gyro_psi_rad));
-  const double r = params_.mag_noise_deg * kDegToRad;
+  const double psi = core::wrap_pi(p.psi_rad + (st.gyro_psi_rad - p.gyro_psi_rad));
+  const double r = params_.mag_noise_deg * core::kDegToRad;
   const double gate = params_.innovation_gate_sigma;
   if (turn_ok && correct_heading(*st.filter, psi, r * r, gate)) {
     st.last_used = true;
@@ -251,7 +251,7 @@ std::vector<std::pair<std::string, double>> FusedHeading::diagnostics() const {
           {"mag_turn_ok_pct", 100.0 * static_cast<double>(st.mag_turn_ok) / n},
           {"mag_used_pct", 100.0 * static_cast<double>(st.mag_used) / n},
           {"still_s", st.still_s},
-          {"gyro_bias_dps", st.bias_radps.norm() / kDegToRad}};
+          {"gyro_bias_dps", st.bias_radps.norm() / core::kDegToRad}};
 }
 
 }  // namespace spinpdr::pdr

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pdr {
@@ -39,13 +40,13 @@ double GridSnap::at(double t) const {
 
 std::vector<bool> straight_steps(const std::vector<StepHeading>& steps, const GridParams& p) {
   const std::size_t n = steps.size(), w = static_cast<std::size_t>(p.straight_steps);
-  const double limit = p.straight_deg * kDegToRad;
+  const double limit = p.straight_deg * core::kDegToRad;
   std::vector<bool> straight(n, false);
   // Near the ends a step has fewer neighbours on one side: it needs all it has to agree.
   for (std::size_t i = 0; i < n; ++i) {
     bool ok = n > 1;
     for (std::size_t j = i > w ? i - w : 0; ok && j < std::min(n, i + w + 1); ++j)
-      ok = std::abs(wrap_pi(steps[j].psi_rad - steps[i].psi_rad)) < limit;
+      ok = std::abs(core::wrap_pi(steps[j].psi_rad - steps[i].psi_rad)) < limit;
     straight[i] = ok;
   }
   return straight;
@@ -70,7 +71,8 @@ GridSnap snap_to_grid(const std::vector<StepHeading>& steps, const GridParams& p
   GridSnap snap;
   const auto straight = straight_steps(steps, p);
   for (const bool s : straight) snap.straight_steps += s;
-  const double n = p.directions, spacing = 2.0 * M_PI / n, limit = p.max_error_deg * kDegToRad;
+  const double n = p.directions, spacing = 2.0 * M_PI / n,
+               limit = p.max_error_deg * core::kDegToRad;
   snap.grid_rad = grid_vote(steps, straight, n);
   if (!snap.grid_rad) return snap;
   const auto near_grid = [&](std::size_t i) {
@@ -84,7 +86,7 @@ GridSnap snap_to_grid(const std::vector<StepHeading>& steps, const GridParams& p
     for (std::size_t i = 0; i < steps.size(); ++i) near[i] = near_grid(i);
     const auto again = grid_vote(steps, near, n);
     if (!again) break;
-    const bool settled = std::abs(wrap_pi(*again - *snap.grid_rad)) < 1e-9;
+    const bool settled = std::abs(core::wrap_pi(*again - *snap.grid_rad)) < 1e-9;
     snap.grid_rad = again;
     if (settled) break;
   }

@@ -1,6 +1,6 @@
 #include "spinpdr/pdr/gyro_heading.h"
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/attitude.h"
 
 namespace spinpdr::pdr {
@@ -25,7 +25,7 @@ void RotationVectorHeading::update(const BodySample& s) {
 
 std::optional<double> RotationVectorHeading::heading_rad() const {
   if (!state_.initialised) return std::nullopt;
-  return wrap_pi(heading_of(state_.q, Eigen::Vector3d::UnitX()) + state_.yaw_offset_rad);
+  return core::wrap_pi(heading_of(state_.q, Eigen::Vector3d::UnitX()) + state_.yaw_offset_rad);
 }
 
 std::optional<Eigen::Quaterniond> RotationVectorHeading::attitude() const {
@@ -35,7 +35,7 @@ std::optional<Eigen::Quaterniond> RotationVectorHeading::attitude() const {
 }
 
 void RotationVectorHeading::align_heading(double psi_rad) {
-  if (const auto now = heading_rad()) state_.yaw_offset_rad += wrap_pi(psi_rad - *now);
+  if (const auto now = heading_rad()) state_.yaw_offset_rad += core::wrap_pi(psi_rad - *now);
 }
 
 }  // namespace spinpdr::pdr

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/grid.h"
 
 namespace spinpdr::pdr {
@@ -30,7 +31,7 @@ HeuristicHeading::HeuristicHeading(const HeuristicParams& params) : params_(para
 
 void HeuristicHeading::reset() {
   state_ = State{};
-  if (params_.grid_deg != "auto") state_.grid_rad = std::stod(params_.grid_deg) * kDegToRad;
+  if (params_.grid_deg != "auto") state_.grid_rad = std::stod(params_.grid_deg) * core::kDegToRad;
 }
 
 void HeuristicHeading::update(const BodySample& s) {
@@ -54,12 +55,13 @@ void HeuristicHeading::end_block(double t_s) {
   if (!have_block) return;
   const auto previous = st.previous_block_rad;
   st.previous_block_rad = mean;
-  if (!previous || std::abs(wrap_pi(mean - *previous)) > params_.straight_threshold_deg * kDegToRad)
+  if (!previous ||
+      std::abs(core::wrap_pi(mean - *previous)) > params_.straight_threshold_deg * core::kDegToRad)
     return;  // turning, or the first block: no correction
   if (!st.grid_rad) st.grid_rad = mean;
   const double spacing = 2.0 * M_PI / params_.directions;
   const double error = std::remainder(mean - *st.grid_rad, spacing);
-  if (std::abs(error) > params_.max_error_deg * kDegToRad) return;
+  if (std::abs(error) > params_.max_error_deg * core::kDegToRad) return;
   st.correction_rad += params_.gain * error;
   st.drift_rate_radps += params_.rate_gain * error / params_.block_s;
   st.previous_block_rad = mean - params_.gain * error;
@@ -68,7 +70,7 @@ void HeuristicHeading::end_block(double t_s) {
 std::optional<double> HeuristicHeading::heading_rad() const {
   const auto& g = state_.gyro_heading_rad;
   if (!g) return std::nullopt;
-  return wrap_pi(*g - state_.correction_rad);
+  return core::wrap_pi(*g - state_.correction_rad);
 }
 
 void HeuristicHeading::align_heading(double psi_rad) {

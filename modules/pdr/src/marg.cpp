@@ -4,7 +4,7 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pdr {
 namespace {
@@ -48,7 +48,7 @@ Eigen::Quaterniond marg_levelled_attitude(const Eigen::Vector3d& acc, const Eige
 double marg_heading_rad(const Eigen::Quaterniond& q, const Eigen::Vector3d& dir,
                         double declination_rad) {
   const Eigen::Vector3d w = q * dir;  // north, west, up
-  return wrap_pi(std::atan2(w.x(), -w.y()) - declination_rad);
+  return core::wrap_pi(std::atan2(w.x(), -w.y()) - declination_rad);
 }
 
 Eigen::Quaterniond madgwick_step(const Eigen::Quaterniond& q_in, const Eigen::Vector3d& gyr,

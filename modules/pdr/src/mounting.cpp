@@ -46,7 +46,7 @@ SensorParams SensorParams::load(const config::Ini& ini) {
   return p;
 }
 
-BodySample to_body(const io::ImuSample& s, const Eigen::Matrix3d& r) {
+BodySample to_body(const core::ImuSample& s, const Eigen::Matrix3d& r) {
   BodySample b;
   b.t_s = s.t_s;
   b.has_acc = s.has_acc;

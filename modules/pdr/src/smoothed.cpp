@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pdr {
@@ -38,7 +39,7 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
   for (int pass = 0; pass < 30; ++pass) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, y0 = 0.0, y1 = 0.0;
     for (const auto& s : samples) {
-      const double r = wrap_pi(s.offset_rad - line.at(s.t_s));
+      const double r = core::wrap_pi(s.offset_rad - line.at(s.t_s));
       const double w = std::abs(r) <= huber_rad ? 1.0 : huber_rad / std::abs(r);
       const double dt = s.t_s - line.t_ref_s;
       s0 += w;
@@ -55,7 +56,7 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
       line.offset_rad += y0 / s0;
     }
   }
-  line.offset_rad = wrap_pi(line.offset_rad);
+  line.offset_rad = core::wrap_pi(line.offset_rad);
   return line;
 }
 
@@ -84,7 +85,7 @@ void SmoothedHeading::update(const BodySample& sample) {
   // 0.999: samples a period apart are often a rounding under it.
   if (sample.t_s - st.last_kept_t_s < 0.999 / params_.max_rate_hz) return;
   st.last_kept_t_s = sample.t_s;
-  st.offsets.push_back({sample.t_s, wrap_pi(psi - *heading_rad())});
+  st.offsets.push_back({sample.t_s, core::wrap_pi(psi - *heading_rad())});
 }
 
 std::optional<double> SmoothedHeading::heading_rad() const {
@@ -97,7 +98,7 @@ void SmoothedHeading::finish(double walk_start_s) {
   for (const auto& s : state_.offsets)
     if (s.t_s >= walk_start_s) walking.push_back(s);
   state_.line = fit_offset_line(walking.empty() ? state_.offsets : walking,
-                                params_.huber_deg * kDegToRad, params_.drift);
+                                params_.huber_deg * core::kDegToRad, params_.drift);
 }
 
 double SmoothedHeading::correction_rad(double t_s) const {
@@ -116,11 +117,11 @@ std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const
   std::vector<std::pair<std::string, double>> d = {
       {"magnetic_samples", static_cast<double>(state_.offsets.size())}};
   if (state_.line) {
-    d.emplace_back("offset_deg", state_.line->offset_rad / kDegToRad);
-    d.emplace_back("drift_dps", state_.line->drift_radps / kDegToRad);
+    d.emplace_back("offset_deg", state_.line->offset_rad / core::kDegToRad);
+    d.emplace_back("drift_dps", state_.line->drift_radps / core::kDegToRad);
   }
   if (grid_) {
-    if (state_.snap.grid_rad) d.emplace_back("grid_deg", *state_.snap.grid_rad / kDegToRad);
+    if (state_.snap.grid_rad) d.emplace_back("grid_deg", *state_.snap.grid_rad / core::kDegToRad);
     d.emplace_back("straight_steps", static_cast<double>(state_.snap.straight_steps));
     d.emplace_back("snapped_steps", static_cast<double>(state_.snap.t_s.size()));
   }

@@ -1,6 +1,6 @@
 #include "spinpdr/pdr/turn_check.h"
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/spincal3d.h"
 
 namespace spinpdr::pdr {
@@ -23,13 +23,13 @@ TurnConsistency::TurnConsistency(double window_s, double smoothing_s)
 
 double TurnConsistency::update(double t_s, double magnetic_rad, double gyro_rad) {
   State& st = state_;
-  const double raw = wrap_pi(magnetic_rad - gyro_rad);
+  const double raw = core::wrap_pi(magnetic_rad - gyro_rad);
   if (!st.started) {
     st.started = true;
     st.smoothed_rad = st.unwrapped_rad = raw;
   } else {
     // Between two samples the offset moves by far less than half a turn: its shortest step.
-    st.unwrapped_rad += wrap_pi(raw - st.last_raw_rad);
+    st.unwrapped_rad += core::wrap_pi(raw - st.last_raw_rad);
     const double dt = t_s - st.last_t_s;
     st.smoothed_rad += lowpass_weight(dt, smoothing_s_) * (st.unwrapped_rad - st.smoothed_rad);
   }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
 #include "spinpdr/pdr/heuristic.h"

@@ -5,8 +5,8 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/eval/metrics.h"
-#include "spinpdr/pdr/angles.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/particle_stage.h"
@@ -19,8 +19,8 @@ nlohmann::ordered_json or_null(const std::optional<double>& v) {
 }
 
 // The part of a ground-truth track from t_s on.
-io::Track truth_from(const io::Track& truth, double t_s) {
-  io::Track out;
+core::Track truth_from(const core::Track& truth, double t_s) {
+  core::Track out;
   for (const auto& p : truth)
     if (p.t_s >= t_s) out.push_back(p);
   return out;
@@ -102,7 +102,7 @@ void RunWriter::add(const pdr::BodySample& s) {
     else if (row)
       io::write_numbers(a.heading_file->stream(), {s.t_s, *psi}, 15);
     if (!walking) continue;
-    const double bias = config_.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
+    const double bias = config_.perturb.heading_bias_deg * core::kDegToRad;  // [perturb]
     if (!a.dr.started()) {
       add_pose(a, a.dr.start(s.t_s, *psi + bias), truth_at(s.t_s));
     } else {
@@ -122,16 +122,16 @@ void RunWriter::compare_headings(double t_s, bool row) {
     if (!a.psi_rad) continue;
     if (a.estimator->batch()) {
       if (row)
-        a.deferred_diffs.push_back({t_s, have_ref ? pdr::wrap_pi(*a.psi_rad - ref) : NAN,
-                                    truth ? pdr::wrap_pi(*a.psi_rad - truth->phi()) : NAN});
+        a.deferred_diffs.push_back({t_s, have_ref ? core::wrap_pi(*a.psi_rad - ref) : NAN,
+                                    truth ? core::wrap_pi(*a.psi_rad - truth->phi()) : NAN});
       continue;
     }
     if (have_ref) {
-      a.reference_diff_sum_rad += pdr::wrap_pi(*a.psi_rad - ref);
+      a.reference_diff_sum_rad += core::wrap_pi(*a.psi_rad - ref);
       ++a.reference_diff_n;
     }
     if (truth) {
-      const double e = pdr::wrap_pi(*a.psi_rad - truth->phi());
+      const double e = core::wrap_pi(*a.psi_rad - truth->phi());
       a.truth_sq_sum_rad2 += e * e;
       ++a.truth_n;
     }
@@ -168,7 +168,7 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
       add_pose(a, a.dr.step(e.t_s, length * config_.perturb.step_scale), truth);  // [perturb]
 }
 
-void RunWriter::add_pose(Algorithm& a, const io::TimedPose& pose,
+void RunWriter::add_pose(Algorithm& a, const core::TimedPose& pose,
                          const std::optional<mrpt::poses::CPose2D>& truth) {
   if (a.estimator->batch())
     a.deferred_poses.emplace_back(pose, truth);
@@ -196,27 +196,27 @@ void RunWriter::resolve_batch(Algorithm& a) {
     if (!kept(k)) continue;
     const auto& p = a.deferred_poses[k].first;
     kept_steps.push_back(
-        {p.t_s, pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s)), length_m(k)});
+        {p.t_s, core::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s)), length_m(k)});
   }
   e.refine(kept_steps);
   for (const auto& [t, psi] : a.deferred_rows)
-    io::write_numbers(a.heading_file->stream(), {t, pdr::wrap_pi(psi + e.correction_rad(t))}, 15);
+    io::write_numbers(a.heading_file->stream(), {t, core::wrap_pi(psi + e.correction_rad(t))}, 15);
   for (const auto& [t, ref_diff, truth_diff] : a.deferred_diffs) {
     const double c = e.correction_rad(t);
     if (!std::isnan(ref_diff)) {
-      a.reference_diff_sum_rad += pdr::wrap_pi(ref_diff + c);
+      a.reference_diff_sum_rad += core::wrap_pi(ref_diff + c);
       ++a.reference_diff_n;
     }
     if (!std::isnan(truth_diff)) {
-      const double err = pdr::wrap_pi(truth_diff + c);
+      const double err = core::wrap_pi(truth_diff + c);
       a.truth_sq_sum_rad2 += err * err;
       ++a.truth_n;
     }
   }
-  io::TimedPose out;
+  core::TimedPose out;
   for (std::size_t k = 0; k < a.deferred_poses.size(); ++k) {
     const auto& [p, truth] = a.deferred_poses[k];
-    const double psi = pdr::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
+    const double psi = core::wrap_pi(p.pose.phi() + e.correction_rad(p.t_s));
     if (k == 0) {
       out = {p.t_s, mrpt::poses::CPose2D(p.pose.x(), p.pose.y(), psi)};
     } else if (!kept(k)) {
@@ -329,7 +329,7 @@ RunWriter::Reference RunWriter::make_reference() {
     ref.waypoints = &*waypoints_;
     if (!truth_) {
       // The polyline through the surveyed points: a lower bound of the distance walked.
-      io::Track path;
+      core::Track path;
       for (const auto& w : *waypoints_) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
       ref.length_m = eval::path_length_m(path);
       ref.length_source = "waypoints";
@@ -362,7 +362,7 @@ nlohmann::ordered_json RunWriter::finish(double t0_s, std::vector<std::string>& 
     if (!a.error.empty())
       warnings.push_back(config_.name + ": " + a.name + " cannot run: " + a.error);
   }
-  std::vector<std::pair<std::string, const io::Track*>> tracks;
+  std::vector<std::pair<std::string, const core::Track*>> tracks;
   for (const auto& a : algorithms_)
     if (a.error.empty() && a.dr.started() && a.track->kept())
       tracks.emplace_back(a.name, a.track->kept());

@@ -5,11 +5,12 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/eval/metrics.h"
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/map_file.h"
 #include "spinpdr/mapmatch/particle_filter.h"
-#include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -25,9 +26,9 @@ bool runs(const RunConfig& c, const std::string& name) {
 
 // The heading of `track` at time t_s when it has a pose then (the tracks of one run share
 // their step times).
-std::optional<double> heading_at(const io::Track& track, double t_s) {
+std::optional<double> heading_at(const core::Track& track, double t_s) {
   const auto it = std::lower_bound(track.begin(), track.end(), t_s,
-                                   [](const io::TimedPose& p, double t) { return p.t_s < t; });
+                                   [](const core::TimedPose& p, double t) { return p.t_s < t; });
   if (it == track.end() || std::abs(it->t_s - t_s) > 1e-6) return std::nullopt;
   return it->pose.phi();
 }
@@ -50,13 +51,13 @@ void append_snapshot(std::ostringstream& o, int index, const mapmatch::Snapshot&
 }
 
 struct FilterResult {
-  io::Track mean, smooth;
+  core::Track mean, smooth;
   std::size_t reseeds = 0;
 };
 
 // Runs the filter on one algorithm's steps and writes its particle snapshots.
 FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitmap& map,
-                          const io::Track& track, const io::Track* mag_track,
+                          const core::Track& track, const core::Track* mag_track,
                           const std::string& snapshot_path) {
   const auto& p = config.particle_filter;
   mapmatch::ParticleFilter pf(p, map);
@@ -101,7 +102,7 @@ void check_particle_filter(const RunConfig& c) {
   if (!p.mag_algorithm.empty() && !runs(c, p.mag_algorithm)) fail("mag_algorithm", p.mag_algorithm);
 }
 
-nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReference& ref) {
+nlohmann::ordered_json track_metrics(const core::Track& track, const TrackReference& ref) {
   nlohmann::ordered_json m = {{"status", "ok"},
                               {"steps", track.empty() ? 0 : track.size() - 1},
                               {"distance_m", eval::path_length_m(track)},
@@ -134,8 +135,9 @@ nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReferenc
 
 nlohmann::ordered_json run_particle_stage(
     const RunConfig& config, const std::string& out_dir,
-    const std::vector<std::pair<std::string, const io::Track*>>& tracks, const TrackReference& ref,
-    nlohmann::ordered_json& algorithms, std::vector<std::string>& warnings) {
+    const std::vector<std::pair<std::string, const core::Track*>>& tracks,
+    const TrackReference& ref, nlohmann::ordered_json& algorithms,
+    std::vector<std::string>& warnings) {
   nlohmann::ordered_json top = nlohmann::ordered_json::object();
   if (config.perturb.active())
     top["perturb"] = {{"heading_bias_deg", config.perturb.heading_bias_deg},
@@ -144,18 +146,18 @@ nlohmann::ordered_json run_particle_stage(
   if (!p.enabled) return top;
   const auto map = mapmatch::make_bitmap(mapmatch::load_map(p.map), p.free_threshold);
   top["map"] = p.map;
-  const auto find = [&](const std::string& name) -> const io::Track* {
+  const auto find = [&](const std::string& name) -> const core::Track* {
     for (const auto& [n, t] : tracks)
       if (n == name && t && t->size() >= 2) return t;
     return nullptr;
   };
-  const io::Track* mag = p.mag_algorithm.empty() ? nullptr : find(p.mag_algorithm);
+  const core::Track* mag = p.mag_algorithm.empty() ? nullptr : find(p.mag_algorithm);
   const auto names =
       p.algorithms.empty() ? std::vector<std::string>{config.heading.reference} : p.algorithms;
   std::optional<mrpt::poses::CPose2D> start;
   if (p.has_start) start = mrpt::poses::CPose2D(p.start_x_m, p.start_y_m, 0.0);
   for (const auto& name : names) {
-    const io::Track* track = find(name);
+    const core::Track* track = find(name);
     if (!track) {
       warnings.push_back(config.name + ": particle filter: no " + name + " track to constrain");
       continue;
@@ -185,8 +187,8 @@ nlohmann::ordered_json run_particle_stage(
   for (const auto& [name, track] : tracks)
     if (start && track && algorithms.contains(name))
       algorithms[name]["wall_crossings"] = mapmatch::count_wall_crossings(
-          map,
-          eval::place_track(*track, start->x(), start->y(), p.heading_offset_deg * pdr::kDegToRad));
+          map, eval::place_track(*track, start->x(), start->y(),
+                                 p.heading_offset_deg * core::kDegToRad));
   return top;
 }
 

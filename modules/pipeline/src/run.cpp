@@ -7,8 +7,8 @@
 #include <memory>
 
 #include "sample_feed.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/eval/metrics.h"
-#include "spinpdr/io/errors.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/pdr/step_detector.h"
@@ -44,7 +44,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   MotionData motion;
   std::vector<std::pair<double, double>> acc_norms;
   SampleChecks checks(cfg.input.rawlog);
-  io::ImuSample s;
+  core::ImuSample s;
   std::vector<double> dts;
   double last_t = 0.0;
   while (reader.next(s)) {
@@ -66,8 +66,8 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
     motion.acc_mps2.push_back(b.acc_mps2);
     motion.mag_uT.push_back(b.mag_uT);
   }
-  if (fp.samples == 0) throw io::IoError(cfg.input.rawlog, reader.no_imu_problem());
-  if (dts.empty()) throw io::IoError(cfg.input.rawlog, "only one usable IMU sample");
+  if (fp.samples == 0) throw core::IoError(cfg.input.rawlog, reader.no_imu_problem());
+  if (dts.empty()) throw core::IoError(cfg.input.rawlog, "only one usable IMU sample");
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   fp.rate_hz = 1.0 / dts[dts.size() / 2];
   Calibrations& c = fp.calibrations;
@@ -109,7 +109,7 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   outcome.out_dir = (std::filesystem::path(out_root) / config.name).string();
   std::error_code ec;
   std::filesystem::create_directories(outcome.out_dir, ec);
-  if (ec) throw io::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
+  if (ec) throw core::IoError(outcome.out_dir, "cannot create the output folder: " + ec.message());
   RunConfig cfg = config;
   if (!cfg.input.source.empty()) import_source(cfg, outcome.out_dir, outcome.warnings);
 

@@ -7,7 +7,7 @@
 
 namespace spinpdr::pipeline {
 
-bool SampleChecks::accept(const io::ImuSample& s) {
+bool SampleChecks::accept(const core::ImuSample& s) {
   const std::uint64_t index = index_++;
   const bool finite = std::isfinite(s.t_s) && (!s.has_acc || s.acc_mps2.allFinite()) &&
                       (!s.has_gyr || s.gyr_radps.allFinite()) &&

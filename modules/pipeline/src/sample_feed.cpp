@@ -11,7 +11,7 @@ SampleFeed::SampleFeed(const std::string& rawlog, const std::string& sensor_labe
                 body_from_sensor](const Prefetch<pdr::BodySample>::Emit& emit) {
         io::ImuReader reader(rawlog, {sensor_label});
         SampleChecks checks(rawlog);
-        io::ImuSample s;
+        core::ImuSample s;
         while (reader.next(s))
           if (checks.accept(s) && !emit(pdr::to_body(s, body_from_sensor))) return;
         warnings_ = checks.warnings();

@@ -7,9 +7,9 @@
 namespace spinpdr::pipeline {
 
 std::vector<bool> on_waypoint_path(const std::vector<pdr::StepEvent>& steps,
-                                   std::vector<io::Waypoint> waypoints) {
+                                   std::vector<core::Waypoint> waypoints) {
   std::stable_sort(waypoints.begin(), waypoints.end(),
-                   [](const io::Waypoint& a, const io::Waypoint& b) { return a.t_s < b.t_s; });
+                   [](const core::Waypoint& a, const core::Waypoint& b) { return a.t_s < b.t_s; });
   // Surveyed points are repeated exactly at a stand; 1 cm only absorbs a round trip through
   // text.
   constexpr double kSamePlace_m = 0.01;

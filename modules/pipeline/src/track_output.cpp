@@ -6,14 +6,14 @@ namespace spinpdr::pipeline {
 
 TrackOutput::TrackOutput(const std::string& out_dir, const std::string& algo,
                          const std::string& comment, bool keep,
-                         const std::vector<io::Waypoint>* waypoints)
+                         const std::vector<core::Waypoint>* waypoints)
     : keep_(keep),
       txt_(out_dir + "/track_" + algo + ".txt", io::TrackWriter::Format::txt, comment),
       tum_(out_dir + "/track_" + algo + ".tum", io::TrackWriter::Format::tum) {
   if (waypoints) state_.waypoints.emplace(*waypoints);
 }
 
-void TrackOutput::add(const io::TimedPose& p, const std::optional<mrpt::poses::CPose2D>& truth) {
+void TrackOutput::add(const core::TimedPose& p, const std::optional<mrpt::poses::CPose2D>& truth) {
   if (state_.poses == 0) state_.first = p;
   state_.last = p;
   ++state_.poses;

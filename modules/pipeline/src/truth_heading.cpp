@@ -2,11 +2,11 @@
 
 #include <cmath>
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pipeline {
 
-TruthHeading::TruthHeading(io::Track truth) : truth_(std::move(truth)) {}
+TruthHeading::TruthHeading(core::Track truth) : truth_(std::move(truth)) {}
 
 void TruthHeading::update(const pdr::BodySample& s) {
   State& st = state_;
@@ -21,7 +21,7 @@ void TruthHeading::update(const pdr::BodySample& s) {
   const double span_s = b.t_s - a.t_s;
   const double f = span_s > 0.0 ? (s.t_s - a.t_s) / span_s : 0.0;
   const double psi_a = a.pose.phi();
-  st.heading_rad = pdr::wrap_pi(psi_a + f * pdr::wrap_pi(b.pose.phi() - psi_a));
+  st.heading_rad = core::wrap_pi(psi_a + f * core::wrap_pi(b.pose.phi() - psi_a));
 }
 
 }  // namespace spinpdr::pipeline

@@ -5,16 +5,17 @@
 #include <stdexcept>
 
 #include "spinpdr/eval/metrics.h"
+#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::pipeline {
 
 namespace {
 
 // The poses of an opened track file, one after another (a shared_ptr: std::function copies).
-std::function<void(const Prefetch<io::TimedPose>::Emit&)> poses_of(
+std::function<void(const Prefetch<core::TimedPose>::Emit&)> poses_of(
     std::shared_ptr<io::TrackReader> reader) {
-  return [reader](const Prefetch<io::TimedPose>::Emit& emit) {
-    for (io::TimedPose p; reader->next(p);)
+  return [reader](const Prefetch<core::TimedPose>::Emit& emit) {
+    for (core::TimedPose p; reader->next(p);)
       if (!emit(std::move(p))) return;
   };
 }
@@ -28,7 +29,7 @@ TruthStream::TruthStream(const std::string& path, double walk_start_s, double hi
       poses_(poses_of(std::make_shared<io::TrackReader>(path))) {}
 
 bool TruthStream::read_one() {
-  io::TimedPose p;
+  core::TimedPose p;
   if (state_.at_end || !poses_.next(p)) {
     state_.at_end = true;
     return false;

@@ -29,7 +29,7 @@ struct Bounds {
     ylo = std::min(ylo, y);
     yhi = std::max(yhi, y);
   }
-  void add(const io::Track& t) {
+  void add(const core::Track& t) {
     for (const auto& p : t) add(p.pose.x(), p.pose.y());
   }
   bool empty() const { return xlo > xhi; }
@@ -74,7 +74,7 @@ void draw_grid_map(Canvas& c, const Frame& f, const mrpt::maps::COccupancyGridMa
   }
 }
 
-void line_of(Canvas& c, const Frame& f, const io::Track& t, Rgb colour, int th, bool dashed) {
+void line_of(Canvas& c, const Frame& f, const core::Track& t, Rgb colour, int th, bool dashed) {
   std::vector<double> x, y;
   for (const auto& p : t) {
     x.push_back(p.pose.x());
@@ -140,7 +140,7 @@ void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig) {
     cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5}, detail::scalar(detail::kBlack),
                   1);
   }
-  const io::Track* first = fig.ground_truth ? &*fig.ground_truth : nullptr;
+  const core::Track* first = fig.ground_truth ? &*fig.ground_truth : nullptr;
   if (!first && !fig.tracks.empty()) first = &fig.tracks.front().track;
   if (first && !first->empty())
     c.dot(f, first->front().pose.x(), first->front().pose.y(), 9, detail::kBlack, false);

@@ -14,7 +14,7 @@
 
 #include "report_data.h"
 #include "run_files.h"
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/render/figures.h"
 
@@ -33,11 +33,11 @@ using detail::RunEntry;
 
 Json read_json(const std::string& path) {
   std::ifstream in(path);
-  if (!in) throw io::IoError(path, "cannot be opened");
+  if (!in) throw core::IoError(path, "cannot be opened");
   try {
     return Json::parse(in);
   } catch (const nlohmann::json::exception& e) {
-    throw io::IoError(path, std::string("not valid JSON: ") + e.what());
+    throw core::IoError(path, std::string("not valid JSON: ") + e.what());
   }
 }
 
@@ -63,7 +63,7 @@ Batch read_batch(const std::string& out, std::vector<std::string>& warnings) {
   }
   const Json j = read_json(summary);
   if (!j.is_object() || !j.contains("runs") || !j["runs"].is_array())
-    throw io::IoError(summary, "has no \"runs\" array");
+    throw core::IoError(summary, "has no \"runs\" array");
   if (j.contains("batch")) b.info = j["batch"];
   // Named after the batch's INI rather than the folder, so that a batch run in one go and
   // the merge of its shards give the same report.
@@ -72,7 +72,7 @@ Batch read_batch(const std::string& out, std::vector<std::string>& warnings) {
   for (std::size_t i = 0; i < j["runs"].size(); ++i) {
     const Json& r = j["runs"][i];
     if (!r.is_object() || !r.contains("name") || !r["name"].is_string())
-      throw io::IoError(summary, "runs[" + std::to_string(i) + "] has no \"name\"");
+      throw core::IoError(summary, "runs[" + std::to_string(i) + "] has no \"name\"");
     RunEntry e;
     e.name = r["name"].get<std::string>();
     e.dir = string_or(r, "dir", e.name);
@@ -214,11 +214,11 @@ void RunFigures::map_figure(Made& made) const {
     // a second: a 100 Hz truth of a long walk is not read into memory whole for a drawing.
     // Gathered in a deque, copied once: a growing vector was a tenth of this figure's time.
     io::TrackReader reader(truth);
-    std::deque<io::TimedPose> walking;
-    for (io::TimedPose p; reader.next(p);)
+    std::deque<core::TimedPose> walking;
+    for (core::TimedPose p; reader.next(p);)
       if (p.t_s >= walk_start_s_ && (walking.empty() || p.t_s >= walking.back().t_s + 0.1))
         walking.push_back(p);
-    f.ground_truth = io::Track(walking.begin(), walking.end());
+    f.ground_truth = core::Track(walking.begin(), walking.end());
   }
   const std::string waypoints = string_or(run_.metrics, "waypoints", "");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
@@ -275,7 +275,7 @@ Eigen::Matrix2d matrix_of(const Json& j) {
 
 void RunFigures::spin_figure(Made& made) const {
   const Json& cal = run_.metrics.at("calibration");
-  if (!exists("spin_field.txt")) throw io::IoError(path("spin_field.txt"), "not found");
+  if (!exists("spin_field.txt")) throw core::IoError(path("spin_field.txt"), "not found");
   render::SpinFieldFigure f;
   f.title = run_.name + ": spin calibration";
   const auto c = detail::read_columns(path("spin_field.txt"), 3);
@@ -344,7 +344,7 @@ void collect_algorithms(Batch& b) {
 }  // namespace
 
 ReportResult write_report(const std::string& out, const ReportOptions& options) {
-  if (!fs::is_directory(out)) throw io::IoError(out, "is not a folder");
+  if (!fs::is_directory(out)) throw core::IoError(out, "is not a folder");
   ReportResult result;
   Batch b = read_batch(out, result.warnings);
   for (auto& run : b.runs) {

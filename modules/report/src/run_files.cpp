@@ -7,8 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "spinpdr/core/errors.h"
 #include "spinpdr/eval/metrics.h"
-#include "spinpdr/io/errors.h"
 #include "spinpdr/io/text_files.h"
 
 namespace spinpdr::report::detail {
@@ -48,7 +48,7 @@ bool is_data(const std::string& line) {
 std::vector<std::vector<double>> read_table(const std::string& path, std::size_t columns,
                                             char separator, bool header, std::size_t stride = 1) {
   std::ifstream in(path);
-  if (!in) throw io::IoError(path, "cannot be opened");
+  if (!in) throw core::IoError(path, "cannot be opened");
   std::vector<std::vector<double>> cols(columns);
   std::string line;
   std::vector<double> row;
@@ -59,8 +59,8 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
     ++n;
     if ((header && n == 1) || !is_data(line)) continue;
     if (!parse_numbers(line, separator, row) || row.size() < columns)
-      throw io::IoError(path + ":" + std::to_string(n),
-                        "expected " + std::to_string(columns) + " numbers, got '" + line + "'");
+      throw core::IoError(path + ":" + std::to_string(n),
+                          "expected " + std::to_string(columns) + " numbers, got '" + line + "'");
     last_kept = data++ % stride == 0;
     if (last_kept)
       for (std::size_t c = 0; c < columns; ++c) cols[c].push_back(row[c]);
@@ -73,7 +73,7 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
 // The stride that leaves at most max_rows of a file's data lines (a cheap first pass).
 std::size_t stride_for(const std::string& path, std::size_t max_rows) {
   std::ifstream in(path);
-  if (!in) throw io::IoError(path, "cannot be opened");
+  if (!in) throw core::IoError(path, "cannot be opened");
   std::size_t rows = 0;
   for (std::string line; std::getline(in, line);) rows += is_data(line);
   return std::max<std::size_t>(1, (rows + max_rows - 1) / std::max<std::size_t>(1, max_rows));
@@ -90,13 +90,13 @@ std::vector<std::vector<double>> read_columns_thinned(const std::string& path, s
   return read_table(path, columns, ' ', false, stride_for(path, max_rows));
 }
 
-io::Track read_track_thinned(const std::string& path, std::size_t max_poses) {
+core::Track read_track_thinned(const std::string& path, std::size_t max_poses) {
   const std::size_t stride = stride_for(path, max_poses);
-  io::Track out;
+  core::Track out;
   io::TrackReader reader(path);
   std::size_t n = 0;
   bool last_kept = true;
-  io::TimedPose p;
+  core::TimedPose p;
   for (; reader.next(p); ++n)
     if ((last_kept = n % stride == 0)) out.push_back(p);
   if (!last_kept) out.push_back(p);
@@ -127,8 +127,8 @@ std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics
   return out;
 }
 
-io::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
-                         io::Track track) {
+core::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+                           core::Track track) {
   const auto it = metrics.find("map_start");
   if (it == metrics.end() || !it->is_object() || eval::is_map_filtered(algorithm)) return track;
   return eval::place_track(track, it->value("x_m", 0.0), it->value("y_m", 0.0),

@@ -5,20 +5,20 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/render/figures.h"
 
 namespace spinpdr::report::detail {
 
 /// Columns of a whitespace-separated numeric text file, '#' comments and blank lines skipped;
-/// every row must have at least `columns` numbers (io::IoError "file:line: ..." otherwise).
+/// every row must have at least `columns` numbers (core::IoError "file:line: ..." otherwise).
 std::vector<std::vector<double>> read_columns(const std::string& path, std::size_t columns);
 /// read_columns keeping every k-th row (and the last), k chosen so that at most max_rows
 /// remain: a figure of a 10-hour walk does not need its 360,000 heading rows in memory.
 std::vector<std::vector<double>> read_columns_thinned(const std::string& path, std::size_t columns,
                                                       std::size_t max_rows);
 /// io::read_track thinned the same way.
-io::Track read_track_thinned(const std::string& path, std::size_t max_poses);
+core::Track read_track_thinned(const std::string& path, std::size_t max_poses);
 /// The same for a CSV file with one header line.
 std::vector<std::vector<double>> read_csv_columns(const std::string& path, std::size_t columns);
 
@@ -36,7 +36,7 @@ std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics
 /// it is placed where the particle stage placed it for its wall count (metrics.json
 /// "map_start": x_m, y_m, heading_offset_deg); the filter's own tracks (`*_pf`,
 /// `*_pf_smooth`), already in the map's frame, and runs without "map_start" stay as they are.
-io::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
-                         io::Track track);
+core::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+                           core::Track track);
 
 }  // namespace spinpdr::report::detail

@@ -9,7 +9,7 @@
 #include <limits>
 #include <stdexcept>
 
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::sim {
 namespace {
@@ -21,20 +21,20 @@ bool ends_with(const std::string& s, const std::string& tail) {
 }  // namespace
 
 mrpt::maps::COccupancyGridMap2D load_occupancy_grid(const std::string& path) {
-  if (!std::filesystem::exists(path)) throw io::IoError(path, "no such file");
+  if (!std::filesystem::exists(path)) throw core::IoError(path, "no such file");
   try {
     if (ends_with(path, ".yaml") || ends_with(path, ".yml"))
       return mrpt::maps::COccupancyGridMap2D::FromROSMapServerYAML(path);
     mrpt::io::CFileGZInputStream in;
-    if (!in.open(path)) throw io::IoError(path, "cannot be opened");
+    if (!in.open(path)) throw core::IoError(path, "cannot be opened");
     mrpt::maps::COccupancyGridMap2D grid;
     mrpt::serialization::archiveFrom(in) >> grid;
     return grid;
-  } catch (const io::IoError&) {
+  } catch (const core::IoError&) {
     throw;
   } catch (const std::exception& e) {
-    throw io::IoError(
-        path, "not an occupancy grid (.gridmap[.gz] or ROS .yaml): " + io::brief_message(e.what()));
+    throw core::IoError(path, "not an occupancy grid (.gridmap[.gz] or ROS .yaml): " +
+                                  core::brief_message(e.what()));
   }
 }
 

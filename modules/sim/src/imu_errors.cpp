@@ -56,9 +56,9 @@ Eigen::Vector3d ImuErrorModel::noise3(double sd) {
   return sd * Eigen::Vector3d(a, b, c);
 }
 
-io::ImuSample ImuErrorModel::measure(double stamp_s, const SensorState& state,
-                                     const Eigen::Vector3d& field_world_uT) {
-  io::ImuSample s;
+core::ImuSample ImuErrorModel::measure(double stamp_s, const SensorState& state,
+                                       const Eigen::Vector3d& field_world_uT) {
+  core::ImuSample s;
   s.t_s = stamp_s;
   s.has_acc = s.has_gyr = s.has_mag = true;
   s.acc_mps2 = state.specific_force_mps2 + acc_bias_mps2_ + noise3(noise_.acc_noise_mps2);

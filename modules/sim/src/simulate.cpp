@@ -90,7 +90,7 @@ SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptio
   report.files = sim_files(prefix);
   ImuErrorModel errors = make_error_model(sc);
   io::RawlogWriter writer(report.files.rawlog, {true, options.gzip_level, options.sensor_label});
-  io::Track truth;
+  core::Track truth;
   const auto counts = generate_samples(sc, world, errors, [&](const SimSample& s) {
     writer.write(s.imu);
     truth.push_back({s.t_true_s, mrpt::poses::CPose2D(s.truth.x_m, s.truth.y_m, s.truth.phi_rad)});
@@ -98,7 +98,7 @@ SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptio
   report.samples = counts.kept;
   report.dropped = counts.dropped;
 
-  std::vector<io::TrueStep> steps;
+  std::vector<core::TrueStep> steps;
   for (const auto& s : world.walker->gait().steps()) steps.push_back({s.t_s, s.length_m});
   report.meta = make_meta(sc, world, errors, report.samples, report.dropped, report.files);
 

@@ -15,7 +15,7 @@ struct MergeOptions {
 /// summary.json and summary.csv are written for all. The inputs must come from one batch INI
 /// and be either all the shards K/N of one N (the merged runs are put back in batch order,
 /// run i of shard K being batch run K + i N) or all unsharded (runs in the order given).
-/// Refuses (io::IoError, before anything is copied) duplicate run names, missing or repeated
+/// Refuses (core::IoError, before anything is copied) duplicate run names, missing or repeated
 /// shards, and a run folder that already exists in `out` (other than the input's own).
 Summary merge_outputs(const std::vector<std::string>& dirs, const std::string& out,
                       const MergeOptions& options = {});

@@ -45,7 +45,7 @@ Summary make_summary(const std::string& config_path, const BatchResult& result,
                      const std::optional<Shard>& shard);
 
 nlohmann::ordered_json to_json(const Summary& s);
-/// Throws io::IoError naming `where` when `j` does not have the schema above.
+/// Throws core::IoError naming `where` when `j` does not have the schema above.
 Summary summary_from_json(const nlohmann::json& j, const std::string& where);
 Summary read_summary(const std::string& out_dir);
 

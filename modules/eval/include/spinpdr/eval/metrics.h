@@ -7,14 +7,14 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 
 namespace spinpdr::eval {
 
 /// `track` placed in a map: moved so that it starts on (x0_m, y0_m) and turned about its start
 /// by offset_rad (a PDR track begins at its own origin; walls and floor plans need it where
 /// the walk began).
-io::Track place_track(const io::Track& track, double x0_m, double y0_m, double offset_rad);
+core::Track place_track(const core::Track& track, double x0_m, double y0_m, double offset_rad);
 
 /// The particle filter's tracks of an algorithm `a` are named `a` + kMapMeanSuffix (weighted
 /// mean) and `a` + kMapSmoothSuffix (ancestry smoother); they are in the map frame already.
@@ -24,23 +24,23 @@ inline constexpr const char* kMapSmoothSuffix = "_pf_smooth";
 bool is_map_filtered(const std::string& algorithm);
 
 /// Sum of the distances between consecutive poses [m].
-double path_length_m(const io::Track& track);
+double path_length_m(const core::Track& track);
 
 /// Distance from the first to the last pose [m]; 0 for fewer than two poses.
-double closure_error_m(const io::Track& track);
+double closure_error_m(const core::Track& track);
 
 /// The pose at t_s by linear interpolation between the two poses around it (heading along the
 /// shorter arc); nullopt outside the track's time span.
-std::optional<mrpt::poses::CPose2D> interpolate(const io::Track& track, double t_s);
+std::optional<mrpt::poses::CPose2D> interpolate(const core::Track& track, double t_s);
 /// The same between two poses with lo.t_s < hi.t_s, for lo.t_s <= t_s <= hi.t_s.
-mrpt::poses::CPose2D interpolate_between(const io::TimedPose& lo, const io::TimedPose& hi,
+mrpt::poses::CPose2D interpolate_between(const core::TimedPose& lo, const core::TimedPose& hi,
                                          double t_s);
 /// interpolate()'s lookup in any random-access range of poses sorted by time that spans t_s
 /// (first->t_s <= t_s <= the last pose's t_s), such as a window of a streamed track.
 template <class It>
 mrpt::poses::CPose2D interpolate_in(It first, It last, double t_s) {
   const It hi = std::lower_bound(first, last, t_s,
-                                 [](const io::TimedPose& p, double t) { return p.t_s < t; });
+                                 [](const core::TimedPose& p, double t) { return p.t_s < t; });
   if (hi->t_s == t_s || hi == first) return hi->pose;
   return interpolate_between(*(hi - 1), *hi, t_s);
 }
@@ -62,7 +62,7 @@ struct TrackErrors {
   std::optional<double> ate_rmse_m;     ///< position RMSE after SE(2) alignment
   std::optional<double> final_error_m;  ///< last-pose error, track moved to start on the truth
 };
-TrackErrors compare_to_ground_truth(const io::Track& estimate, const io::Track& truth);
+TrackErrors compare_to_ground_truth(const core::Track& estimate, const core::Track& truth);
 
 /// compare_to_ground_truth one matched pair at a time, for tracks that are not kept in memory:
 /// the SE(2) alignment in closed form from running sums (the optimum Umeyama finds, without
@@ -93,22 +93,22 @@ struct WaypointErrors {
   /// After least-squares SE(2) alignment of the track's positions onto the waypoints.
   std::optional<double> aligned_mean_m, aligned_p75_m, aligned_max_m;
 };
-WaypointErrors waypoint_errors(const io::Track& estimate,
-                               const std::vector<io::Waypoint>& waypoints);
+WaypointErrors waypoint_errors(const core::Track& estimate,
+                               const std::vector<core::Waypoint>& waypoints);
 
 /// waypoint_errors with the track given pose by pose (times increasing), for tracks that are
 /// not kept in memory; the waypoints are taken in time order.
 class WaypointAccumulator {
  public:
-  explicit WaypointAccumulator(std::vector<io::Waypoint> waypoints);
-  void add(const io::TimedPose& pose);
+  explicit WaypointAccumulator(std::vector<core::Waypoint> waypoints);
+  void add(const core::TimedPose& pose);
   WaypointErrors result() const;
 
  private:
   struct State {
-    std::vector<io::Waypoint> waypoints;  ///< sorted by time
-    std::size_t next = 0;                 ///< the first waypoint not yet passed
-    std::optional<io::TimedPose> last;
+    std::vector<core::Waypoint> waypoints;  ///< sorted by time
+    std::size_t next = 0;                   ///< the first waypoint not yet passed
+    std::optional<core::TimedPose> last;
     std::vector<Eigen::Vector2d> est_m, ref_m;  ///< matched pairs
   };
   State s_;

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 
 namespace spinpdr::io {
 
@@ -56,11 +56,11 @@ std::string format_import_report(const ImportReport& report);
 /// repeated lines (Oxford) or clock jitter, never data worth keeping.
 class SampleSink {
  public:
-  using Write = std::function<void(const ImuSample&)>;
+  using Write = std::function<void(const core::ImuSample&)>;
   SampleSink(ImportReport& report, Write write);
 
   /// Writes the sample and updates the counts; false when it was dropped.
-  bool push(const ImuSample& sample, int line);
+  bool push(const core::ImuSample& sample, int line);
   const std::optional<double>& last_time_s() const { return report_.t_last_s; }
 
  private:

@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/io/import_common.h"
-#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 
@@ -57,7 +57,7 @@ std::optional<double> parse_java_date(const std::string& text);
 /// waypoints in metres east/north of the first POSI (GeographicLib::LocalCartesian at height
 /// 0) at their AppTimestamp on the same clock. Other records are counted in
 /// report.skipped_records. A stream with a non-increasing SensorTimestamp loses that sample.
-std::vector<Waypoint> import_ipin(const std::string& path, const IpinImportOptions& options,
-                                  SampleSink& sink, ImportReport& report);
+std::vector<core::Waypoint> import_ipin(const std::string& path, const IpinImportOptions& options,
+                                        SampleSink& sink, ImportReport& report);
 
 }  // namespace spinpdr::io

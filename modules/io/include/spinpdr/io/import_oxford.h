@@ -3,8 +3,8 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/io/import_common.h"
-#include "spinpdr/io/text_files.h"
 
 namespace spinpdr::io {
 
@@ -21,7 +21,8 @@ OxfordImportOptions load_oxford_options(const config::Ini& ini);
 /// seconds since the phone booted (the file's own clock), and returns the true steps: one at
 /// the time of every sample whose ground-truth count is above the previous sample's (n steps
 /// for an increase by n). Steps counted before the first sample are not included.
-std::vector<TrueStep> import_oxford(const std::string& path, const OxfordImportOptions& options,
-                                    SampleSink& sink, ImportReport& report);
+std::vector<core::TrueStep> import_oxford(const std::string& path,
+                                          const OxfordImportOptions& options, SampleSink& sink,
+                                          ImportReport& report);
 
 }  // namespace spinpdr::io

@@ -5,7 +5,7 @@
 #include <string>
 #include <utility>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 #include "spinpdr/io/rawlog_reader.h"
 
 namespace spinpdr::io {
@@ -26,7 +26,7 @@ class ImuReader {
   explicit ImuReader(const std::string& path, ImuReaderOptions options = {});
 
   /// Fills `out` with the next IMU sample; false once the readable data is over.
-  bool next(ImuSample& out);
+  bool next(core::ImuSample& out);
 
   std::uint64_t samples_read() const { return samples_; }
   /// The IMU sensor label being read (empty until the first IMU sample).

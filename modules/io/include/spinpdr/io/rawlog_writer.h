@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 
 namespace spinpdr::io {
 
@@ -29,7 +29,7 @@ class RawlogWriter {
   /// Any MRPT object (observations, or actions and sensory frames for the other layout).
   void write(const mrpt::serialization::CSerializable& object);
   /// One CObservationIMU with the sample's fields (magnetometer converted to gauss).
-  void write(const ImuSample& sample);
+  void write(const core::ImuSample& sample);
   /// Flushes, closes and renames the file into place. Throws IoError on failure.
   void commit();
 
@@ -46,6 +46,6 @@ class RawlogWriter {
 };
 
 /// The CObservationIMU that RawlogWriter writes for a sample.
-void fill_observation(const ImuSample& sample, mrpt::obs::CObservationIMU& obs);
+void fill_observation(const core::ImuSample& sample, mrpt::obs::CObservationIMU& obs);
 
 }  // namespace spinpdr::io

@@ -1,11 +1,11 @@
 #pragma once
-#include <mrpt/poses/CPose2D.h>
-
 #include <fstream>
 #include <initializer_list>
 #include <optional>
 #include <string>
 #include <vector>
+
+#include "spinpdr/core/track.h"
 
 namespace spinpdr::io {
 
@@ -36,17 +36,12 @@ class AtomicTextFile {
   bool committed_ = false;
 };
 
-struct TimedPose {
-  double t_s = 0.0;           ///< [s]
-  mrpt::poses::CPose2D pose;  ///< x, y [m] in the world ENU frame, phi [rad] from east, CCW
-};
-using Track = std::vector<TimedPose>;
-
 /// Track text file: one pose a line, `t x y phi` (the format of MRPT's
 /// CPose2DInterpolator::saveToTextFile), '#' comment lines first. Written atomically.
-void write_track(const std::string& path, const Track& track, const std::string& comment = "");
+void write_track(const std::string& path, const core::Track& track,
+                 const std::string& comment = "");
 /// The same poses as TUM (`t x y z qx qy qz qw`, z = 0) for evo and other trajectory tools.
-void write_track_tum(const std::string& path, const Track& track);
+void write_track_tum(const std::string& path, const core::Track& track);
 
 /// A track file written pose by pose, as write_track (`txt`) or write_track_tum (`tum`) write
 /// it, for tracks that are not kept in memory: it appears complete at commit() or not at all.
@@ -54,7 +49,7 @@ class TrackWriter {
  public:
   enum class Format { txt, tum };
   TrackWriter(const std::string& path, Format format, const std::string& comment = "");
-  void add(const TimedPose& p);
+  void add(const core::TimedPose& p);
   void commit() { file_.commit(); }  ///< throws IoError
 
  private:
@@ -63,7 +58,7 @@ class TrackWriter {
 };
 /// Reads a `t x y phi` file; '#' comments and blank lines allowed, anything else malformed is
 /// an IoError naming "file:line". Times must increase.
-Track read_track(const std::string& path);
+core::Track read_track(const std::string& path);
 
 /// read_track pose by pose, for tracks too long to load whole (a 100 Hz ground truth of a
 /// long walk), with the same checks.
@@ -71,7 +66,7 @@ class TrackReader {
  public:
   explicit TrackReader(const std::string& path);  ///< throws IoError
   /// The next pose; false at the end of the file. Throws IoError "file:line: ...".
-  bool next(TimedPose& pose);
+  bool next(core::TimedPose& pose);
 
  private:
   std::string path_;
@@ -82,27 +77,15 @@ class TrackReader {
   std::optional<double> last_t_s_;
 };
 
-/// One true step: its time and, where known, its length.
-struct TrueStep {
-  double t_s = 0.0;
-  std::optional<double> length_m;
-};
 /// Steps file: one step a line, `t_s [length_m]`, '#' comments.
-void write_steps(const std::string& path, const std::vector<TrueStep>& steps,
+void write_steps(const std::string& path, const std::vector<core::TrueStep>& steps,
                  const std::string& comment = "");
-std::vector<TrueStep> read_steps(const std::string& path);
+std::vector<core::TrueStep> read_steps(const std::string& path);
 
-/// A surveyed point passed at a known time, in local ENU metres.
-struct Waypoint {
-  double t_s = 0.0;
-  double x_m = 0.0;
-  double y_m = 0.0;
-  int floor = 0;
-};
 /// Waypoints file: one a line, `t x y floor`, '#' comments.
-void write_waypoints(const std::string& path, const std::vector<Waypoint>& waypoints,
+void write_waypoints(const std::string& path, const std::vector<core::Waypoint>& waypoints,
                      const std::string& comment = "");
 /// Times must not decrease (IoError at the first line that goes back).
-std::vector<Waypoint> read_waypoints(const std::string& path);
+std::vector<core::Waypoint> read_waypoints(const std::string& path);
 
 }  // namespace spinpdr::io

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 
 namespace spinpdr::mapmatch {
 
@@ -44,6 +44,6 @@ bool segment_blocked(const OccupancyBitmap& map, double x0_m, double y0_m, doubl
 
 /// The number of consecutive pose pairs of `track` whose segment is blocked (a track point in
 /// a wall counts for the segments on both sides of it).
-std::size_t count_wall_crossings(const OccupancyBitmap& map, const io::Track& track);
+std::size_t count_wall_crossings(const OccupancyBitmap& map, const core::Track& track);
 
 }  // namespace spinpdr::mapmatch

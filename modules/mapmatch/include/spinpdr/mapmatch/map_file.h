@@ -13,7 +13,7 @@ namespace spinpdr::mapmatch {
 /// - `.ini`: a small INI with one section `[map]`: `image` (relative to the INI),
 ///   `resolution_m`, and `origin_x_m`, `origin_y_m`, the world position of the image's
 ///   lower-left corner (the ROS convention); white is free, black is wall.
-/// Throws io::IoError naming the file (config::ConfigError for a bad `.ini` key).
+/// Throws core::IoError naming the file (config::ConfigError for a bad `.ini` key).
 mrpt::maps::COccupancyGridMap2D load_map(const std::string& path);
 
 /// True for the names load_map builds from a CSimpleMap (`.simplemap`, `.simplemap.gz`).
@@ -24,7 +24,7 @@ inline constexpr double kSimplemapResolution_m = 0.05;
 
 /// Builds an occupancy grid from an MRPT CSimpleMap file with MRPT's own map building (each
 /// scan inserted at its pose, the grid growing to fit). Cells no scan reached stay unknown
-/// (0.5), which make_bitmap's free threshold of 0.5 treats as wall. Throws io::IoError.
+/// (0.5), which make_bitmap's free threshold of 0.5 treats as wall. Throws core::IoError.
 mrpt::maps::COccupancyGridMap2D build_grid_from_simplemap(const std::string& path,
                                                           double resolution_m);
 
@@ -33,7 +33,7 @@ mrpt::maps::COccupancyGridMap2D build_grid_from_simplemap(const std::string& pat
 /// x 255, `mode: scale`, so that load_map reads every cell back to within 1/255, with the
 /// 0.5 of unknown cells kept on its side of make_bitmap's threshold). The image is written
 /// first, each file through a temporary name; when the YAML cannot be written the image is
-/// removed again. Throws io::IoError; refuses to write over `protect` (the source map).
+/// removed again. Throws core::IoError; refuses to write over `protect` (the source map).
 void save_map_yaml(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& yaml_path,
                    const std::string& protect = "");
 

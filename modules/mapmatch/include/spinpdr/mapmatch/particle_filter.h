@@ -4,7 +4,7 @@
 #include <optional>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/params.h"
 
@@ -56,14 +56,14 @@ class ParticleFilter {
 
   /// The weighted-mean pose after each step, the initial one first.
   const std::vector<Estimate>& estimates() const { return state_.estimates; }
-  io::Track mean_track() const;
+  core::Track mean_track() const;
   /// The ancestry of one final particle, step by step: every segment is one particle's
   /// surviving move, so it crosses no wall, except where a re-seed broke the ancestry (there
   /// the track jumps to the best particle before the re-seed). The final particle is the
   /// live one whose lineage stays closest (summed squared distance) to the smoothing mean,
   /// the weighted mean of all final particles' ancestors at each step: with flat weights after
   /// a resampling, "the heaviest" would be any particle, often one at the edge of the cloud.
-  io::Track smoothed() const;
+  core::Track smoothed() const;
   const std::vector<Reseed>& reseeds() const { return state_.reseeds; }
   Snapshot snapshot() const;
   std::size_t steps() const { return state_.estimates.empty() ? 0 : state_.estimates.size() - 1; }

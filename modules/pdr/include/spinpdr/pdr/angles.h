@@ -3,11 +3,6 @@
 
 namespace spinpdr::pdr {
 
-constexpr double kDegToRad = M_PI / 180.0;
-
-/// The angle in (-pi, pi].
-double wrap_pi(double angle_rad);
-
 /// Circular mean of a stream of angles, via the sums of their (weighted) sines and cosines.
 class CircularMean {
  public:

@@ -1,7 +1,7 @@
 #pragma once
 #include <mrpt/poses/CPose2D.h>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pdr {
@@ -18,18 +18,18 @@ class DeadReckoning {
   void add_heading(double psi_rad) { state_.step_heading.add(psi_rad); }
   /// Starts the track at the origin at time t_s (the start of walking), facing psi_rad, and
   /// returns that first pose.
-  io::TimedPose start(double t_s, double psi_rad);
+  core::TimedPose start(double t_s, double psi_rad);
   bool started() const { return state_.started; }
   /// Ends a step at t_s: moves by length_m along the mean heading since the last step (or the
   /// latest heading when no sample came in between) and returns the new pose.
-  io::TimedPose step(double t_s, double length_m);
-  const io::TimedPose& pose() const { return state_.pose; }  ///< the latest pose
+  core::TimedPose step(double t_s, double length_m);
+  const core::TimedPose& pose() const { return state_.pose; }  ///< the latest pose
   double distance_m() const { return state_.distance_m; }
 
  private:
   struct State {
     bool started = false;
-    io::TimedPose pose;
+    core::TimedPose pose;
     CircularMean step_heading;
     double last_heading_rad = 0.0;
     double distance_m = 0.0;

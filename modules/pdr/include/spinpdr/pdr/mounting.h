@@ -3,7 +3,7 @@
 #include <string>
 
 #include "spinpdr/config/ini.h"
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 
 namespace spinpdr::pdr {
 
@@ -35,6 +35,6 @@ struct BodySample {
   bool has_acc = false, has_gyr = false, has_mag = false;
 };
 
-BodySample to_body(const io::ImuSample& s, const Eigen::Matrix3d& body_from_sensor);
+BodySample to_body(const core::ImuSample& s, const Eigen::Matrix3d& body_from_sensor);
 
 }  // namespace spinpdr::pdr

@@ -33,7 +33,7 @@ class RunWriter {
   nlohmann::ordered_json finish(double t0_s, std::vector<std::string>& warnings);
   /// The walking steps detected so far.
   std::vector<pdr::StepEvent> step_events() const;
-  const std::optional<std::vector<io::Waypoint>>& waypoints() const { return waypoints_; }
+  const std::optional<std::vector<core::Waypoint>>& waypoints() const { return waypoints_; }
 
  private:
   struct Algorithm {
@@ -56,7 +56,7 @@ class RunWriter {
     /// ground truth at each, and at every heading row while walking the provisional heading's
     /// difference from the reference and from the truth (NaN where there is none).
     std::vector<std::pair<double, double>> deferred_rows;
-    std::vector<std::pair<io::TimedPose, std::optional<mrpt::poses::CPose2D>>> deferred_poses;
+    std::vector<std::pair<core::TimedPose, std::optional<mrpt::poses::CPose2D>>> deferred_poses;
     std::vector<std::array<double, 3>> deferred_diffs;
     /// What the batch estimator's rebuilt track left out (HeadingEstimator::steps_left_out),
     /// and the length of the steps it kept.
@@ -69,14 +69,14 @@ class RunWriter {
   };
   /// What the tracks are judged against.
   struct Reference {
-    const io::Track* truth = nullptr;  ///< ground truth from the start of walking, loaded
-                                       ///< only for the particle stage
-    const std::vector<io::Waypoint>* waypoints = nullptr;
+    const core::Track* truth = nullptr;  ///< ground truth from the start of walking, loaded
+                                         ///< only for the particle stage
+    const std::vector<core::Waypoint>* waypoints = nullptr;
     double length_m = 0.0;      ///< the distance walked, when known (else 0)
     std::string length_source;  ///< "ground_truth" or "waypoints"
   };
   void on_step(const pdr::StepEvent& event);
-  void add_pose(Algorithm& a, const io::TimedPose& pose,
+  void add_pose(Algorithm& a, const core::TimedPose& pose,
                 const std::optional<mrpt::poses::CPose2D>& truth);
   void resolve_batch(Algorithm& a);
   std::optional<mrpt::poses::CPose2D> truth_at(double t_s);
@@ -98,9 +98,9 @@ class RunWriter {
   std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
   double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
   bool aligned_ = false;
-  std::optional<TruthStream> truth_;        ///< the ground truth, when there is one
-  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking, whole
-  std::optional<std::vector<io::Waypoint>> waypoints_;
+  std::optional<TruthStream> truth_;          ///< the ground truth, when there is one
+  std::optional<core::Track> walking_truth_;  ///< its part from the start of walking, whole
+  std::optional<std::vector<core::Waypoint>> waypoints_;
   int reference_ = -1;      ///< index of [heading] reference in algorithms_
   std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };

@@ -5,15 +5,15 @@
 #include <utility>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/pipeline/run_config.h"
 
 namespace spinpdr::pipeline {
 
 /// What tracks are judged against (the run's ground truth and waypoints, when there are).
 struct TrackReference {
-  const io::Track* truth = nullptr;
-  const std::vector<io::Waypoint>* waypoints = nullptr;
+  const core::Track* truth = nullptr;
+  const std::vector<core::Waypoint>* waypoints = nullptr;
   double length_m = 0.0;      ///< the distance walked when known, else 0
   std::string length_source;  ///< "ground_truth" or "waypoints"
 };
@@ -33,12 +33,12 @@ void check_particle_filter(const RunConfig& config);
 /// `tracks` are the unconstrained tracks by algorithm, `[perturb]` already applied.
 nlohmann::ordered_json run_particle_stage(
     const RunConfig& config, const std::string& out_dir,
-    const std::vector<std::pair<std::string, const io::Track*>>& tracks,
+    const std::vector<std::pair<std::string, const core::Track*>>& tracks,
     const TrackReference& reference, nlohmann::ordered_json& algorithms,
     std::vector<std::string>& warnings);
 
 /// The usual metric keys of a track (closure, ATE and final error against the truth,
 /// waypoint errors; heading comparisons null).
-nlohmann::ordered_json track_metrics(const io::Track& track, const TrackReference& reference);
+nlohmann::ordered_json track_metrics(const core::Track& track, const TrackReference& reference);
 
 }  // namespace spinpdr::pipeline

@@ -3,7 +3,7 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 
 namespace spinpdr::pipeline {
 
@@ -15,7 +15,7 @@ class SampleChecks {
  public:
   explicit SampleChecks(std::string path, double gap_s = 0.2)
       : path_(std::move(path)), gap_s_(gap_s) {}
-  bool accept(const io::ImuSample& s);
+  bool accept(const core::ImuSample& s);
   /// One line per kind of problem seen, naming the file, the count and the first place.
   std::vector<std::string> warnings() const;
 

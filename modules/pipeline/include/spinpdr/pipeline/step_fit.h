@@ -26,7 +26,7 @@ struct StepFit {
 /// the last, or between two at the same place (the person stood there) are not. `steps` in
 /// time order, as the detector reports them.
 std::vector<bool> on_waypoint_path(const std::vector<pdr::StepEvent>& steps,
-                                   std::vector<io::Waypoint> waypoints);
+                                   std::vector<core::Waypoint> waypoints);
 
 /// The fit of one run, or nullopt (with `why`) when its walked distance is unknown or it has
 /// no steps. A distance from the waypoint path is fitted by the steps on that path only

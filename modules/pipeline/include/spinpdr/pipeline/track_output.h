@@ -18,9 +18,9 @@ class TrackOutput {
  public:
   /// `waypoints` may be null; `comment` heads track_<algo>.txt.
   TrackOutput(const std::string& out_dir, const std::string& algo, const std::string& comment,
-              bool keep, const std::vector<io::Waypoint>* waypoints);
+              bool keep, const std::vector<core::Waypoint>* waypoints);
   /// The next pose (times increasing) and the ground truth at its time, when known.
-  void add(const io::TimedPose& pose, const std::optional<mrpt::poses::CPose2D>& truth);
+  void add(const core::TimedPose& pose, const std::optional<mrpt::poses::CPose2D>& truth);
   /// Moves both track files into place; without it they are never written.
   void commit();
 
@@ -29,15 +29,15 @@ class TrackOutput {
   eval::TrackErrors truth_errors() const { return state_.truth.result(); }
   eval::WaypointErrors waypoint_errors() const;
   /// The whole track when kept, else null.
-  const io::Track* kept() const { return keep_ ? &state_.track : nullptr; }
+  const core::Track* kept() const { return keep_ ? &state_.track : nullptr; }
 
  private:
   struct State {
     std::size_t poses = 0;
-    io::TimedPose first, last;
+    core::TimedPose first, last;
     eval::TrackErrorAccumulator truth;
     std::optional<eval::WaypointAccumulator> waypoints;
-    io::Track track;  ///< only when kept
+    core::Track track;  ///< only when kept
   };
   bool keep_;
   io::TrackWriter txt_, tum_;

@@ -1,7 +1,7 @@
 #pragma once
 #include <optional>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/pdr/heading.h"
 
 namespace spinpdr::pipeline {
@@ -12,7 +12,7 @@ namespace spinpdr::pipeline {
 /// leave, below which no heading method can go.
 class TruthHeading : public pdr::HeadingEstimator {
  public:
-  explicit TruthHeading(io::Track truth);
+  explicit TruthHeading(core::Track truth);
   void reset() override { state_ = State{}; }
   void update(const pdr::BodySample& sample) override;
   std::optional<double> heading_rad() const override { return state_.heading_rad; }
@@ -22,7 +22,7 @@ class TruthHeading : public pdr::HeadingEstimator {
     std::size_t next = 0;  ///< the first truth pose after the last sample time
     std::optional<double> heading_rad;
   };
-  io::Track truth_;
+  core::Track truth_;
   State state_;
 };
 

@@ -5,7 +5,7 @@
 #include <optional>
 #include <string>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/pipeline/prefetch.h"
 
 namespace spinpdr::pipeline {
@@ -28,16 +28,16 @@ class TruthStream {
  private:
   bool read_one();  // appends the next pose; false at the end of the file
   struct State {
-    std::deque<io::TimedPose> window;  ///< poses from history_s before the latest query on
+    std::deque<core::TimedPose> window;  ///< poses from history_s before the latest query on
     bool at_end = false;
     bool dropped = false;  ///< poses were dropped from the window's front
-    std::optional<io::TimedPose> last_read;
+    std::optional<core::TimedPose> last_read;
     double walking_length_m = 0.0;
   };
   double walk_start_s_, history_s_;
   State state_;
   /// The file's poses, parsed on a thread of its own (a tenth of a run with a 100 Hz truth).
-  Prefetch<io::TimedPose> poses_;
+  Prefetch<core::TimedPose> poses_;
 };
 
 }  // namespace spinpdr::pipeline

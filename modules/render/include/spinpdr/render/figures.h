@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/io/text_files.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/render/image.h"
 #include "spinpdr/render/options.h"
 
@@ -18,7 +18,7 @@ namespace spinpdr::render {
 /// One algorithm's track; series are coloured in the order given (series_colour).
 struct NamedTrack {
   std::string name;
-  io::Track track;
+  core::Track track;
 };
 
 /// Figure 1: every track on the floor plan (or on a metric grid), ground truth in black,
@@ -26,8 +26,8 @@ struct NamedTrack {
 struct MapFigure {
   std::string title;
   std::vector<NamedTrack> tracks;
-  std::optional<io::Track> ground_truth;
-  std::vector<io::Waypoint> waypoints;
+  std::optional<core::Track> ground_truth;
+  std::vector<core::Waypoint> waypoints;
   const mrpt::maps::COccupancyGridMap2D* map = nullptr;  ///< nullptr: a metric grid
 };
 
@@ -96,7 +96,7 @@ struct ParticleSnapshot {
 struct ParticleFigure {
   std::string title;
   std::vector<ParticleSnapshot> snapshots;  ///< drawn as given; pick them before
-  io::Track track;
+  core::Track track;
   double t0_s = 0.0;  ///< the legend counts times from here
   const mrpt::maps::COccupancyGridMap2D* map = nullptr;
 };

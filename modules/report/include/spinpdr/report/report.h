@@ -32,7 +32,7 @@ struct ReportResult {
 /// OUT/report.html (figures embedded) with the paper's Table 2 (mean heading difference from
 /// the reference, degrees) and Table 3 (closure error, m and %), one column per algorithm. A
 /// run with status "error" is listed with its error. A run whose files are missing or
-/// malformed is reported as a warning and drawn with what is left. Throws io::IoError when
+/// malformed is reported as a warning and drawn with what is left. Throws core::IoError when
 /// OUT or its summary.json cannot be read.
 ReportResult write_report(const std::string& batch_out_dir, const ReportOptions& options);
 ReportResult write_report(const std::string& batch_out_dir, const render::RenderOptions& options);

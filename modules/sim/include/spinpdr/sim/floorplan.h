@@ -11,7 +11,7 @@
 namespace spinpdr::sim {
 
 /// Reads an occupancy grid: MRPT's serialised COccupancyGridMap2D (.gridmap, .gridmap.gz, gzip
-/// or plain) or a ROS map_server YAML with its image. Throws io::IoError naming the file.
+/// or plain) or a ROS map_server YAML with its image. Throws core::IoError naming the file.
 mrpt::maps::COccupancyGridMap2D load_occupancy_grid(const std::string& path);
 
 /// Squared Euclidean distance transform of one row (Felzenszwalb and Huttenlocher): d[q] =

@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 #include "spinpdr/sim/magnetic.h"
 #include "spinpdr/sim/random.h"
 #include "spinpdr/sim/walker.h"
@@ -45,8 +45,8 @@ class ImuErrorModel {
                 Rng rng);
 
   /// The sample reported for `state` in `field_world_uT`, stamped `stamp_s`.
-  io::ImuSample measure(double stamp_s, const SensorState& state,
-                        const Eigen::Vector3d& field_world_uT);
+  core::ImuSample measure(double stamp_s, const SensorState& state,
+                          const Eigen::Vector3d& field_world_uT);
 
   const Eigen::Vector3d& initial_gyro_bias_radps() const { return gyro_bias0_radps_; }
   const Eigen::Vector3d& acc_bias_mps2() const { return acc_bias_mps2_; }

@@ -11,7 +11,7 @@ namespace spinpdr::sim {
 
 /// The path of a route: the waypoint polyline (closed and repeated for laps, scaled to
 /// length_m when given) with rounded corners, or a plan through the floor plan's free space.
-/// Throws std::runtime_error (a route that does not fit) or io::IoError (an unreadable map).
+/// Throws std::runtime_error (a route that does not fit) or core::IoError (an unreadable map).
 SmoothPath build_route(const RouteParams& route);
 
 /// Dipoles at random places beside the path (see AnomalyParams), none nearer the path than

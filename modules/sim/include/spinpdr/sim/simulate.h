@@ -6,7 +6,7 @@
 #include <memory>
 #include <string>
 
-#include "spinpdr/io/imu_sample.h"
+#include "spinpdr/core/imu_sample.h"
 #include "spinpdr/sim/imu_errors.h"
 #include "spinpdr/sim/magnetic.h"
 #include "spinpdr/sim/scenario.h"
@@ -29,7 +29,7 @@ ImuErrorModel make_error_model(const Scenario& scenario);
 /// One kept sample: what the sensor reported (stamp with jitter), when it was really taken,
 /// and the ground truth at that time.
 struct SimSample {
-  io::ImuSample imu;
+  core::ImuSample imu;
   double t_true_s = 0.0;
   NominalPose truth;
 };

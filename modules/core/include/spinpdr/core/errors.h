@@ -2,7 +2,7 @@
 #include <stdexcept>
 #include <string>
 
-namespace spinpdr::io {
+namespace spinpdr::core {
 
 /// An input or output file that cannot be used. what() is one line that starts with the path.
 class IoError : public std::runtime_error {
@@ -18,4 +18,4 @@ class IoError : public std::runtime_error {
 /// without locations and backtraces.
 std::string brief_message(const std::string& message);
 
-}  // namespace spinpdr::io
+}  // namespace spinpdr::core

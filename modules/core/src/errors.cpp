@@ -1,8 +1,8 @@
-#include "spinpdr/io/errors.h"
+#include "spinpdr/core/errors.h"
 
 #include <sstream>
 
-namespace spinpdr::io {
+namespace spinpdr::core {
 
 IoError::IoError(const std::string& path, const std::string& problem)
     : std::runtime_error(path + ": " + problem), path_(path) {}
@@ -32,4 +32,4 @@ std::string brief_message(const std::string& message) {
   return out;
 }
 
-}  // namespace spinpdr::io
+}  // namespace spinpdr::core

@@ -1,7 +1,7 @@
 #pragma once
 #include <Eigen/Core>
 
-namespace spinpdr::io {
+namespace spinpdr::core {
 
 /// One IMU reading in the sensor's own axes, as stored in the rawlog. A field whose `has_` flag
 /// is false was not recorded and holds zeros.
@@ -18,4 +18,4 @@ struct ImuSample {
 /// MRPT stores the magnetometer in gauss (CObservationIMU docs); spinpdr works in microtesla.
 constexpr double kMicroteslaPerGauss = 100.0;
 
-}  // namespace spinpdr::io
+}  // namespace spinpdr::core

@@ -1,0 +1,11 @@
+#pragma once
+#include <cmath>
+
+namespace spinpdr::core {
+
+constexpr double kDegToRad = M_PI / 180.0;
+
+/// The angle in (-pi, pi].
+double wrap_pi(double angle_rad);
+
+}  // namespace spinpdr::core
