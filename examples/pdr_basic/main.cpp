@@ -4,17 +4,19 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pdr/dead_reckoning.h"
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pdr/step_length.h"
 
+namespace core = spinpdr::core;
 namespace pdr = spinpdr::pdr;
 
 int main(int argc, char** argv) {
   // Taken from the command line so that a test can check the track against a heading of its
   // own choosing [deg, CCW from east].
-  const double psi_rad = (argc > 1 ? std::atof(argv[1]) : 30.0) * pdr::kDegToRad;
+  const double psi_rad = (argc > 1 ? std::atof(argv[1]) : 30.0) * core::kDegToRad;
   const double rate_hz = 100.0, standing_s = 2.0, walking_s = 5.0, step_hz = 1.8;
   const double g_mps2 = 9.81, bounce_mps2 = 3.5, field_uT = 20.0, dip_uT = 40.0;
 

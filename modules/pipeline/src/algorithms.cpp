@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
 #include "spinpdr/pdr/heuristic.h"

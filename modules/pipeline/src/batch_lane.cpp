@@ -3,7 +3,7 @@
 #include <utility>
 
 #include "lane.h"
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -32,15 +32,15 @@ class BatchLane : public Lane {
   void compare(const SampleView& v, double psi_rad) override {
     // Only at the rows, as the correction is applied at the end to what was kept.
     if (!v.row) return;
-    diffs_.push_back({v.t_s, v.reference_rad ? pdr::wrap_pi(psi_rad - *v.reference_rad) : NAN,
-                      v.truth ? pdr::wrap_pi(psi_rad - v.truth->phi()) : NAN});
+    diffs_.push_back({v.t_s, v.reference_rad ? core::wrap_pi(psi_rad - *v.reference_rad) : NAN,
+                      v.truth ? core::wrap_pi(psi_rad - v.truth->phi()) : NAN});
   }
-  void start_pose(const io::TimedPose& p,
+  void start_pose(const core::TimedPose& p,
                   const std::optional<mrpt::poses::CPose2D>& truth) override {
     start_ = p;
     start_truth_ = truth;
   }
-  void step_pose(const StepView& s, const io::TimedPose& p) override {
+  void step_pose(const StepView& s, const core::TimedPose& p) override {
     steps_.push_back({s, p.pose.phi()});
   }
   void resolve(const LaneContext& c) override;
@@ -51,13 +51,13 @@ class BatchLane : public Lane {
   }
 
   double corrected_rad(double t_s, double provisional_rad) {
-    return pdr::wrap_pi(provisional_rad + batch().correction_rad(t_s));
+    return core::wrap_pi(provisional_rad + batch().correction_rad(t_s));
   }
   std::vector<pdr::StepHeading> kept_steps(const std::vector<bool>& left_out);
 
   std::vector<std::pair<double, double>> rows_;  ///< t, provisional psi
   std::vector<std::array<double, 3>> diffs_;     ///< t, from the reference, from the truth
-  io::TimedPose start_;
+  core::TimedPose start_;
   std::optional<mrpt::poses::CPose2D> start_truth_;
   std::vector<KeptStep> steps_;
   std::vector<std::optional<mrpt::poses::CPose2D>> kept_truth_;
@@ -84,10 +84,10 @@ void BatchLane::resolve(const LaneContext& c) {
   for (const auto& [t, ref_diff, truth_diff] : diffs_) {
     const double corr = e.correction_rad(t);
     stats().add(
-        std::isnan(ref_diff) ? std::nullopt : std::optional(pdr::wrap_pi(ref_diff + corr)),
-        std::isnan(truth_diff) ? std::nullopt : std::optional(pdr::wrap_pi(truth_diff + corr)));
+        std::isnan(ref_diff) ? std::nullopt : std::optional(core::wrap_pi(ref_diff + corr)),
+        std::isnan(truth_diff) ? std::nullopt : std::optional(core::wrap_pi(truth_diff + corr)));
   }
-  const io::TimedPose start = {
+  const core::TimedPose start = {
       start_.t_s, {start_.pose.x(), start_.pose.y(), corrected_rad(start_.t_s, start_.pose.phi())}};
   // After refine(), which may have corrected the headings further.
   const auto rebuilt = pdr::rebuild_track(start, kept_steps(left_out));

@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "spinpdr/pdr/angles.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -28,15 +28,15 @@ class StreamingLane : public Lane {
   void heading_row(double t_s, double psi_rad) override { write_heading_row(t_s, psi_rad); }
   void compare(const SampleView& v, double psi_rad) override {
     std::optional<double> ref_diff, truth_diff;
-    if (v.reference_rad) ref_diff = pdr::wrap_pi(psi_rad - *v.reference_rad);
-    if (v.truth) truth_diff = pdr::wrap_pi(psi_rad - v.truth->phi());
+    if (v.reference_rad) ref_diff = core::wrap_pi(psi_rad - *v.reference_rad);
+    if (v.truth) truth_diff = core::wrap_pi(psi_rad - v.truth->phi());
     stats().add(ref_diff, truth_diff);
   }
-  void start_pose(const io::TimedPose& p,
+  void start_pose(const core::TimedPose& p,
                   const std::optional<mrpt::poses::CPose2D>& truth) override {
     track().add(p, truth);
   }
-  void step_pose(const StepView& s, const io::TimedPose& p) override { track().add(p, s.truth); }
+  void step_pose(const StepView& s, const core::TimedPose& p) override { track().add(p, s.truth); }
 };
 
 }  // namespace

@@ -44,7 +44,7 @@ struct LaneSetup {
   std::string rows_note;      ///< heads the per-sample files: how they are thinned
   bool attitude = false;      ///< also attitude_<algo>.txt (the filter's own quaternion)
   bool keep_track = false;    ///< the particle stage needs the whole track
-  const std::vector<io::Waypoint>* waypoints = nullptr;
+  const std::vector<core::Waypoint>* waypoints = nullptr;
   double heading_bias_rad = 0.0;  ///< [perturb] heading_bias_deg
 };
 
@@ -78,11 +78,11 @@ class Lane {
   /// A walking step, once the track has started.
   void on_step(const StepView& s);
   bool started() const { return dr_.started(); }
-  /// Commits the lane's files and returns its metrics; throws io::IoError when a file cannot
+  /// Commits the lane's files and returns its metrics; throws core::IoError when a file cannot
   /// be written. Call once, and only when started().
   eval::AlgorithmMetrics finish(const LaneContext& c);
   /// The whole track, when LaneSetup::keep_track (after finish()), else null.
-  const io::Track* kept_track() const { return track_.kept(); }
+  const core::Track* kept_track() const { return track_.kept(); }
 
  protected:
   /// Running sums of the paper's Table 2 (heading minus the reference's) and of the heading
@@ -98,9 +98,9 @@ class Lane {
   // Where streaming and batch lanes differ.
   virtual void heading_row(double t_s, double psi_rad) = 0;
   virtual void compare(const SampleView& v, double psi_rad) = 0;
-  virtual void start_pose(const io::TimedPose& p,
+  virtual void start_pose(const core::TimedPose& p,
                           const std::optional<mrpt::poses::CPose2D>& truth) = 0;
-  virtual void step_pose(const StepView& s, const io::TimedPose& p) = 0;
+  virtual void step_pose(const StepView& s, const core::TimedPose& p) = 0;
   /// Before the metrics: a batch lane finishes its estimator and writes what it kept.
   virtual void resolve(const LaneContext&) {}
   /// The distance its track walked, and what it adds to the metrics (steps it left out).

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "lane.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/eval/metrics.h"
-#include "spinpdr/pdr/angles.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 
@@ -15,8 +15,8 @@ namespace spinpdr::pipeline {
 namespace {
 
 // The part of a ground-truth track from t_s on.
-io::Track truth_from(const io::Track& truth, double t_s) {
-  io::Track out;
+core::Track truth_from(const core::Track& truth, double t_s) {
+  core::Track out;
   for (const auto& p : truth)
     if (p.t_s >= t_s) out.push_back(p);
   return out;
@@ -44,7 +44,7 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
   // The particle stage needs the whole tracks; everything else is judged as they grow.
   setup.keep_track = config.particle_filter.enabled;
   setup.waypoints = waypoints_ ? &*waypoints_ : nullptr;
-  setup.heading_bias_rad = config.perturb.heading_bias_deg * pdr::kDegToRad;  // [perturb]
+  setup.heading_bias_rad = config.perturb.heading_bias_deg * core::kDegToRad;  // [perturb]
   for (const Algorithm id : config.heading.algorithms) {
     Slot slot{id, nullptr, ""};
     auto built = make_estimator(id, config, calibrations);
@@ -161,7 +161,7 @@ TrackReference RunWriter::make_reference() {
     ref.waypoints = &*waypoints_;
     if (!truth_) {
       // The polyline through the surveyed points: a lower bound of the distance walked.
-      io::Track path;
+      core::Track path;
       for (const auto& w : *waypoints_) path.push_back({w.t_s, {w.x_m, w.y_m, 0.0}});
       ref.length_m = eval::path_length_m(path);
       ref.length_source = "waypoints";
@@ -184,7 +184,7 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   const TrackReference ref = make_reference();
   const LaneContext context{ref, step_events_, walk_start_s_, truth_.has_value(), aligned_to_};
   eval::RunMetrics m;
-  std::vector<std::pair<std::string, const io::Track*>> tracks;
+  std::vector<std::pair<std::string, const core::Track*>> tracks;
   for (auto& s : slots_) {
     m.algorithms.emplace_back(name(s.id), slot_metrics(s, context));
     if (!s.error.empty())

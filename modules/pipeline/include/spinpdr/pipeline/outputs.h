@@ -38,7 +38,7 @@ class RunWriter {
   eval::RunMetrics finish(double t0_s, std::vector<std::string>& warnings);
   /// The walking steps detected so far.
   const std::vector<pdr::StepEvent>& step_events() const { return step_events_; }
-  const std::optional<std::vector<io::Waypoint>>& waypoints() const { return waypoints_; }
+  const std::optional<std::vector<core::Waypoint>>& waypoints() const { return waypoints_; }
 
  private:
   /// One algorithm of [heading] algorithms: its lane, or why it cannot run.
@@ -69,9 +69,9 @@ class RunWriter {
   std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
   double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
   bool aligned_ = false;
-  std::optional<TruthStream> truth_;        ///< the ground truth, when there is one
-  std::optional<io::Track> walking_truth_;  ///< its part from the start of walking, whole
-  std::optional<std::vector<io::Waypoint>> waypoints_;
+  std::optional<TruthStream> truth_;          ///< the ground truth, when there is one
+  std::optional<core::Track> walking_truth_;  ///< its part from the start of walking, whole
+  std::optional<std::vector<core::Waypoint>> waypoints_;
   std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };
 
