@@ -5,11 +5,11 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/map_file.h"
 #include "spinpdr/mapmatch/particle_filter.h"
-#include "spinpdr/pdr/angles.h"
 
 namespace spinpdr::pipeline {
 namespace {
