@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/run_config.h"
 
@@ -42,7 +43,7 @@ pipeline::Calibrations fitted_identity() {
   pipeline::Calibrations c;
   c.spin.fitted = true;
   c.field.fitted = true;
-  c.field.reference = pdr::FieldReference{45.0, 62.0 * M_PI / 180.0};
+  c.field.reference = pdr::FieldReference{45.0, 62.0 * core::kDegToRad};
   return c;
 }
 

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/map_file.h"
 #include "spinpdr/mapmatch/particle_filter.h"
@@ -41,7 +42,8 @@ std::vector<StepInput> corridor_walk(std::size_t steps) {
   for (std::size_t k = 0; k < steps; ++k) {
     const bool back = (k / 45) % 2 == 1;
     t += 0.55;
-    v.push_back({t, 0.7 * 1.08, (back ? M_PI : 0.0) + 5.0 * M_PI / 180.0, std::nullopt});
+    v.push_back(
+        {t, 0.7 * 1.08, (back ? M_PI : 0.0) + 5.0 * spinpdr::core::kDegToRad, std::nullopt});
   }
   return v;
 }

@@ -7,4 +7,6 @@ spinpdr_add_module(magcal
     src/motion_window.cpp
   PUBLIC_DEPS
     Eigen3::Eigen
-    spinpdr::config)
+    spinpdr::config
+  PRIVATE_DEPS
+    spinpdr::core)

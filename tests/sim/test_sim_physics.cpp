@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "sim_test_util.h"
+#include "spinpdr/core/units.h"
 #include "spinpdr/sim/simulate.h"
 
 namespace spinpdr::sim {
@@ -96,7 +97,7 @@ TEST(WalkerPhysics, StandingStillMeasuresGravityOnly) {
   const Walker& w = *world.walker;
   for (double t : {w.start_s() + 1.0, w.spin_end_s() + 1.0, w.end_s() - 0.5}) {
     const auto s = w.sensor_at(t);
-    EXPECT_NEAR(s.specific_force_mps2.norm(), kGravityMps2, 1e-12);
+    EXPECT_NEAR(s.specific_force_mps2.norm(), core::kStandardGravity_mps2, 1e-12);
     EXPECT_LT(s.angular_rate_radps.norm(), 1e-12);
     EXPECT_LT(s.acceleration_mps2.norm(), 1e-12);
   }

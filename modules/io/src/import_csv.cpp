@@ -4,7 +4,9 @@
 #include <stdexcept>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/core/errors.h"
+#include "spinpdr/core/units.h"
 
 namespace spinpdr::io {
 namespace {
@@ -15,9 +17,8 @@ struct Unit {
   const char* name;
   double scale;
 };
-constexpr double kStandardGravity_mps2 = 9.80665;
-const std::vector<Unit> kAccUnits = {{"m/s^2", 1.0}, {"g", kStandardGravity_mps2}};
-const std::vector<Unit> kGyrUnits = {{"rad/s", 1.0}, {"deg/s", M_PI / 180.0}};
+const std::vector<Unit> kAccUnits = {{"m/s^2", 1.0}, {"g", core::kStandardGravity_mps2}};
+const std::vector<Unit> kGyrUnits = {{"rad/s", 1.0}, {"deg/s", core::kDegToRad}};
 const std::vector<Unit> kMagUnits = {{"T", 1e6}, {"uT", 1.0}, {"nT", 1e-3}, {"gauss", 100.0}};
 const std::vector<Unit> kTimeUnits = {{"s", 0}, {"ms", 3}, {"us", 6}, {"ns", 9}};
 

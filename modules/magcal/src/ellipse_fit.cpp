@@ -7,6 +7,7 @@
 #include <Eigen/Dense>
 
 #include "fit_detail.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::magcal {
 namespace {
@@ -94,7 +95,7 @@ bool ellipse_from_conic(const ConicVector& v, const Eigen::Vector2d& mean, doubl
   fit.radius_uT = std::sqrt(fit.major_semi_axis_uT * fit.minor_semi_axis_uT);
   fit.soft_iron = fit.radius_uT * fit.A_sqrt_per_uT;
   const Eigen::Vector2d major_dir = es.eigenvectors().col(0);
-  double angle = std::atan2(major_dir.y(), major_dir.x()) * 180.0 / kPi;
+  double angle = std::atan2(major_dir.y(), major_dir.x()) * core::kRadToDeg;
   if (angle <= -90.0) angle += 180.0;
   if (angle > 90.0) angle -= 180.0;
   fit.orientation_deg = angle;
@@ -120,7 +121,7 @@ double angular_coverage_deg(const std::vector<Eigen::Vector2d>& points,
   double largest_gap = angles.front() + 2.0 * kPi - angles.back();
   for (std::size_t i = 1; i < angles.size(); ++i)
     largest_gap = std::max(largest_gap, angles[i] - angles[i - 1]);
-  return 360.0 - largest_gap * 180.0 / kPi;
+  return 360.0 - largest_gap * core::kRadToDeg;
 }
 
 EllipseFitResult fit_ellipse(const std::vector<Eigen::Vector2d>& points_uT,

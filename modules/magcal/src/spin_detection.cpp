@@ -6,12 +6,12 @@
 #include "fit_detail.h"
 #include "spinpdr/config/ini.h"
 #include "spinpdr/config/section.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::magcal {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kRadPerDeg = kPi / 180.0;
 
 SpinDetectionResult failure(std::string why) {
   return {std::nullopt, std::move(why)};
@@ -74,7 +74,8 @@ SpinWindow make_window(const std::vector<double>& t, const std::vector<double>& 
     const double angle = integrate(t, rate, first, end);
     w.turns = std::abs(angle) / (2.0 * kPi);
     w.direction = angle >= 0.0 ? SpinDirection::counter_clockwise : SpinDirection::clockwise;
-    w.mean_rate_dps = w.duration_s() > 0.0 ? std::abs(angle) / kRadPerDeg / w.duration_s() : 0.0;
+    w.mean_rate_dps =
+        w.duration_s() > 0.0 ? std::abs(angle) / core::kDegToRad / w.duration_s() : 0.0;
   }
   return w;
 }
@@ -156,8 +157,8 @@ SpinDetectionResult detect_spin(const std::vector<double>& t_s,
 
   const auto smoothed = smooth(t_s, yaw_rate_radps, params.smoothing_s);
   const auto candidates =
-      find_candidates(t_s, yaw_rate_radps, smoothed, params.min_rate_dps * kRadPerDeg,
-                      params.edge_rate_dps * kRadPerDeg);
+      find_candidates(t_s, yaw_rate_radps, smoothed, params.min_rate_dps * core::kDegToRad,
+                      params.edge_rate_dps * core::kDegToRad);
   std::optional<SpinWindow> largest;
   double largest_core_s = 0.0;
   for (const auto& c : candidates) {
@@ -173,7 +174,7 @@ SpinDetectionResult detect_spin(const std::vector<double>& t_s,
     for (const double r : smoothed) peak = std::max(peak, std::abs(r));
     return failure("no spin found: the smoothed turn rate never reaches " +
                    detail::fixed(params.min_rate_dps, 0) + " deg/s (peak " +
-                   detail::fixed(peak / kRadPerDeg, 0) + " deg/s)");
+                   detail::fixed(peak / core::kDegToRad, 0) + " deg/s)");
   }
   return failure("no spin found: the largest turn has " + detail::fixed(largest->turns, 2) +
                  " turns with " + detail::fixed(largest_core_s, 1) + " s above " +

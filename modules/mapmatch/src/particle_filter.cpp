@@ -8,10 +8,10 @@
 #include <cstdlib>
 #include <new>
 
+#include "spinpdr/core/angles.h"
+
 namespace spinpdr::mapmatch {
 namespace {
-
-constexpr double kDeg = M_PI / 180.0;
 
 double wrap(double a) {
   a = std::fmod(a + M_PI, 2.0 * M_PI);
@@ -151,7 +151,8 @@ void ParticleFilter::draw_free_around(std::size_t i, double x_m, double y_m, dou
 
 void ParticleFilter::draw_errors(std::size_t i, double heading_rad) {
   auto& s = state_;
-  s.bias[i] = params_.heading_offset_deg * kDeg + params_.bias_spread_deg * kDeg * rng_.normal();
+  s.bias[i] = params_.heading_offset_deg * core::kDegToRad +
+              params_.bias_spread_deg * core::kDegToRad * rng_.normal();
   s.scale[i] =
       std::clamp(1.0 + params_.scale_spread * rng_.normal(), params_.scale_min, params_.scale_max);
   s.phi[i] = heading_rad + s.bias[i];
@@ -195,13 +196,14 @@ void ParticleFilter::reset_uniform(double t_s, double heading_rad) {
 void ParticleFilter::step(const StepInput& in) {
   auto& s = state_;
   const std::size_t n = s.x.size();
-  const double bias_walk = params_.bias_walk_deg * kDeg, scale_walk = params_.scale_walk;
-  const double heading_sigma = params_.heading_sigma_deg * kDeg;
+  const double bias_walk = params_.bias_walk_deg * core::kDegToRad, scale_walk = params_.scale_walk;
+  const double heading_sigma = params_.heading_sigma_deg * core::kDegToRad;
   const double length_sigma = params_.length_sigma;
   const double lo = params_.scale_min, hi = params_.scale_max;
   const bool use_mag = in.mag_heading_rad.has_value();
-  const double mag = use_mag ? *in.mag_heading_rad + params_.heading_offset_deg * kDeg : 0.0;
-  const double mag_k = -0.5 / std::pow(params_.mag_sigma_deg * kDeg, 2);
+  const double mag =
+      use_mag ? *in.mag_heading_rad + params_.heading_offset_deg * core::kDegToRad : 0.0;
+  const double mag_k = -0.5 / std::pow(params_.mag_sigma_deg * core::kDegToRad, 2);
   double total = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     double z[4];
@@ -260,7 +262,7 @@ void ParticleFilter::reseed(const StepInput& in) {
   for (std::size_t i = 0; i < n; ++i) {
     draw_free_around(i, cx, cy, spread);
     // Dying everywhere usually means a wrong heading: widen the bias hypotheses again.
-    s.bias[i] = last.bias_rad + params_.bias_spread_deg * kDeg * rng_.normal();
+    s.bias[i] = last.bias_rad + params_.bias_spread_deg * core::kDegToRad * rng_.normal();
     s.scale[i] = std::clamp(last.scale + params_.scale_spread * rng_.normal(), params_.scale_min,
                             params_.scale_max);
     s.phi[i] = in.heading_rad + s.bias[i];

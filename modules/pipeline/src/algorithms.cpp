@@ -3,6 +3,7 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
@@ -18,7 +19,7 @@ BuiltEstimator make_estimator(const std::string& name, const RunConfig& cfg,
                               const Calibrations& calibrations) {
   const SpinCalibration& spin = calibrations.spin;
   const FieldCalibration3d& field = calibrations.field;
-  const double declination_rad = cfg.sensor.declination_deg * M_PI / 180.0;
+  const double declination_rad = cfg.sensor.declination_deg * core::kDegToRad;
   const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
   BuiltEstimator b;
   if (name == "spincal") {

@@ -2,6 +2,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/magcal/ellipsoid_fit.h"
 #include "spinpdr/magcal/motion_window.h"
 #include "spinpdr/magcal/spin_detection.h"
@@ -12,7 +13,6 @@
 namespace spinpdr::pipeline {
 namespace {
 
-constexpr double kDegToRad = M_PI / 180.0;
 constexpr double kGravity_mps2 = 9.81;
 // Quasi-static samples, where the accelerometer reads gravity alone: the dip reference.
 constexpr double kStaticRate_radps = 0.5;
@@ -114,7 +114,7 @@ nlohmann::ordered_json fit_report(const FieldCalibration3d& f, const magcal::Ell
   }
   if (f.reference)
     j["reference"] = {{"norm_uT", f.reference->norm_uT},
-                      {"dip_deg", f.reference->dip_rad / kDegToRad}};
+                      {"dip_deg", f.reference->dip_rad / core::kDegToRad}};
   j["units"] = {{"center", "uT"}, {"W", "-"}, {"window_s", "s from the first sample"}};
   return j;
 }
@@ -129,7 +129,7 @@ WalkWindows find_walk_windows(const MotionData& d, const SpinCalibration& spin,
   WalkWindows w;
   std::vector<double> rate(d.t_s.size());
   for (std::size_t i = 0; i < rate.size(); ++i) rate[i] = d.gyr_radps[i].norm();
-  if (const auto m = magcal::detect_motion_window(d.t_s, rate, p.motion_rate_dps * kDegToRad,
+  if (const auto m = magcal::detect_motion_window(d.t_s, rate, p.motion_rate_dps * core::kDegToRad,
                                                   p.motion_smoothing_s, p.motion_gap_s,
                                                   p.motion_min_duration_s))
     w.motion_s = std::make_pair(m->start_s - t0_s, m->end_s - t0_s);

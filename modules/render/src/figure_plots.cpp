@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "canvas.h"
+#include "spinpdr/core/angles.h"
 #include "spinpdr/render/figures.h"
 #include "spinpdr/render/ticks.h"
 
@@ -16,11 +17,9 @@ using detail::Canvas;
 using detail::Frame;
 using detail::LegendEntry;
 
-constexpr double kPi = 3.14159265358979323846;
-
 // Wrapped to (-180, 180].
 double wrapped_deg(double rad) {
-  double d = std::fmod(rad * 180.0 / kPi, 360.0);
+  double d = std::fmod(rad * core::kRadToDeg, 360.0);
   if (d > 180.0) d -= 360.0;
   if (d <= -180.0) d += 360.0;
   return d;
@@ -117,7 +116,7 @@ Image render_spin_field(const SpinFieldFigure& fig, const RenderOptions& options
         eig.eigenvectors() *
         eig.eigenvalues().cwiseMax(1e-12).cwiseSqrt().cwiseInverse().asDiagonal();
     for (int k = 0; k <= 360; ++k) {
-      const double a = k * kPi / 180.0;
+      const double a = k * core::kDegToRad;
       const Eigen::Vector2d u(std::cos(a), std::sin(a));
       ellipse.push_back(fig.centre_uT + half * u);
       circle.push_back(fig.radius_uT * u);

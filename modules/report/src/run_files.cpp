@@ -7,6 +7,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/core/errors.h"
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/text_files.h"
@@ -132,7 +133,7 @@ core::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::str
   const auto it = metrics.find("map_start");
   if (it == metrics.end() || !it->is_object() || eval::is_map_filtered(algorithm)) return track;
   return eval::place_track(track, it->value("x_m", 0.0), it->value("y_m", 0.0),
-                           it->value("heading_offset_deg", 0.0) * M_PI / 180.0);
+                           it->value("heading_offset_deg", 0.0) * core::kDegToRad);
 }
 
 }  // namespace spinpdr::report::detail

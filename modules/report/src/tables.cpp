@@ -4,11 +4,11 @@
 #include <sstream>
 
 #include "report_data.h"
+#include "spinpdr/core/angles.h"
 
 namespace spinpdr::report::detail {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 const char* const kNone = "-";
 
 std::optional<double> number(const nlohmann::ordered_json& j, const char* key) {
@@ -55,8 +55,8 @@ Table heading_table(const Batch& batch) {
       } else if (!v) {
         row.push_back(m && m->value("status", "") == "error" ? "error" : kNone);
       } else {
-        row.push_back(fixed(*v * kRadToDeg, 2));
-        sum[i] += *v * kRadToDeg;
+        row.push_back(fixed(*v * core::kRadToDeg, 2));
+        sum[i] += *v * core::kRadToDeg;
         ++n[i];
       }
     }

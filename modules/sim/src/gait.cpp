@@ -4,11 +4,12 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/core/angles.h"
+
 namespace spinpdr::sim {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
 // The starting and the closing step take this many normal periods: getting the torso from
 // rest to walking speed over half a step in one period needs over 3 m/s^2, which with the
 // bounce lifts |a| above the step detector's threshold; real first steps are slower too.
@@ -124,9 +125,9 @@ GaitMotion Gait::oscillation(double x) const {
   const ScalarJet stride_sin = sin_jet(kPi, x), stride_cos = cos_jet(kPi, x);
   const ScalarJet rel = (1.0 / p_.step_length_m) * len;
   m.lateral_m = p_.lateral_sway_m * (env * stride_sin);
-  m.yaw_rad = (p_.yaw_sway_deg * kDegToRad) * (env * rel * stride_cos);
-  m.pitch_rad = (p_.pitch_sway_deg * kDegToRad) * (env * rel * cos_jet(2.0 * kPi, x));
-  m.roll_rad = (-p_.roll_sway_deg * kDegToRad) * (env * stride_sin);
+  m.yaw_rad = (p_.yaw_sway_deg * core::kDegToRad) * (env * rel * stride_cos);
+  m.pitch_rad = (p_.pitch_sway_deg * core::kDegToRad) * (env * rel * cos_jet(2.0 * kPi, x));
+  m.roll_rad = (-p_.roll_sway_deg * core::kDegToRad) * (env * stride_sin);
   return m;
 }
 

@@ -3,10 +3,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/core/angles.h"
+#include "spinpdr/core/units.h"
+
 namespace spinpdr::sim {
-namespace {
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-}
 
 NoiseParams noise_profile(const std::string& name) {
   NoiseParams p;
@@ -17,7 +17,7 @@ NoiseParams noise_profile(const std::string& name) {
     // read as per-sample white noise. The gyro also gets a constant bias of the same 7 deg/h
     // (a datasheet "7 deg/h" is an in-run bias figure): gyro-only heading then drifts by the
     // order this class of sensor shows, about 0.1 deg per minute.
-    p.acc_noise_mps2 = 0.005 * kGravityMps2;
+    p.acc_noise_mps2 = 0.005 * core::kStandardGravity_mps2;
     p.gyro_noise_degps = 7.0 / 3600.0;
     p.gyro_bias_sd_degps = 7.0 / 3600.0;
     p.mag_noise_uT = 0.3;
@@ -43,10 +43,10 @@ ImuErrorModel::ImuErrorModel(const NoiseParams& noise, const MagnetometerParams&
     : noise_(noise), mag_(mag), dt_s_(sample_dt_s), rng_(rng) {
   // Both biases are drawn first and always, so that overriding one does not shift the other.
   const Eigen::Vector3d acc_draw = noise3(noise.acc_bias_sd_mps2);
-  const Eigen::Vector3d gyro_draw = noise3(noise.gyro_bias_sd_degps * kDegToRad);
+  const Eigen::Vector3d gyro_draw = noise3(noise.gyro_bias_sd_degps * core::kDegToRad);
   acc_bias_mps2_ = noise.acc_bias_given ? noise.acc_bias_mps2 : acc_draw;
   gyro_bias0_radps_ =
-      noise.gyro_bias_given ? Eigen::Vector3d(noise.gyro_bias_degps * kDegToRad) : gyro_draw;
+      noise.gyro_bias_given ? Eigen::Vector3d(noise.gyro_bias_degps * core::kDegToRad) : gyro_draw;
   gyro_bias_radps_ = gyro_bias0_radps_;
 }
 
@@ -62,11 +62,12 @@ core::ImuSample ImuErrorModel::measure(double stamp_s, const SensorState& state,
   s.t_s = stamp_s;
   s.has_acc = s.has_gyr = s.has_mag = true;
   s.acc_mps2 = state.specific_force_mps2 + acc_bias_mps2_ + noise3(noise_.acc_noise_mps2);
-  s.gyr_radps =
-      state.angular_rate_radps + gyro_bias_radps_ + noise3(noise_.gyro_noise_degps * kDegToRad);
+  s.gyr_radps = state.angular_rate_radps + gyro_bias_radps_ +
+                noise3(noise_.gyro_noise_degps * core::kDegToRad);
   const Eigen::Vector3d field_sensor = state.sensor_to_world.transpose() * field_world_uT;
   s.mag_uT = mag_.soft_iron * field_sensor + mag_.hard_iron_uT + noise3(noise_.mag_noise_uT);
-  gyro_bias_radps_ += noise3(noise_.gyro_bias_walk_degps_per_sqrt_s * kDegToRad * std::sqrt(dt_s_));
+  gyro_bias_radps_ +=
+      noise3(noise_.gyro_bias_walk_degps_per_sqrt_s * core::kDegToRad * std::sqrt(dt_s_));
   return s;
 }
 

@@ -3,12 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spinpdr/core/angles.h"
+
 namespace spinpdr::sim {
 
 Eigen::Vector3d earth_field_enu_uT(double intensity_uT, double inclination_deg,
                                    double declination_deg) {
-  constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
-  const double I = inclination_deg * kDegToRad, D = declination_deg * kDegToRad;
+  const double I = inclination_deg * core::kDegToRad, D = declination_deg * core::kDegToRad;
   return intensity_uT *
          Eigen::Vector3d(std::cos(I) * std::sin(D), std::cos(I) * std::cos(D), -std::sin(I));
 }

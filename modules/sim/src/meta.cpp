@@ -3,11 +3,13 @@
 #include <cmath>
 #include <filesystem>
 
+#include "spinpdr/core/angles.h"
+#include "spinpdr/core/units.h"
+
 namespace spinpdr::sim {
 namespace {
 
 using nlohmann::json;
-constexpr double kDegToRad = 3.14159265358979323846 / 180.0;
 
 json vec(const Eigen::Vector3d& v) {
   return json::array({v.x(), v.y(), v.z()});
@@ -38,18 +40,19 @@ json noise_json(const Scenario& sc, const ImuErrorModel& errors) {
 
 json mounting_json(const Scenario& sc, const Walker& w) {
   const auto& s = sc.sensor;
-  return {{"up_axis", s.up_axis},
-          {"forward_axis", s.forward_axis},
-          {"mounting_yaw_deg", s.mounting_yaw_deg},
-          {"lever_arm_m", vec(s.lever_arm_m)},
-          {"height_m", s.height_m},
-          {"lean_deg", sc.walker.lean_deg},
-          // The mounting yaw turns about the leaning torso's up axis; seen from above (what a
-          // tilt-compensated heading of the sensor's forward axis shows) it is a little larger.
-          {"forward_axis_yaw_offset_deg", std::atan(std::tan(s.mounting_yaw_deg * kDegToRad) /
-                                                    std::cos(sc.walker.lean_deg * kDegToRad)) /
-                                              kDegToRad},
-          {"sensor_to_torso", row_major(w.sensor_to_torso_rotation())}};
+  return {
+      {"up_axis", s.up_axis},
+      {"forward_axis", s.forward_axis},
+      {"mounting_yaw_deg", s.mounting_yaw_deg},
+      {"lever_arm_m", vec(s.lever_arm_m)},
+      {"height_m", s.height_m},
+      {"lean_deg", sc.walker.lean_deg},
+      // The mounting yaw turns about the leaning torso's up axis; seen from above (what a
+      // tilt-compensated heading of the sensor's forward axis shows) it is a little larger.
+      {"forward_axis_yaw_offset_deg", std::atan(std::tan(s.mounting_yaw_deg * core::kDegToRad) /
+                                                std::cos(sc.walker.lean_deg * core::kDegToRad)) /
+                                          core::kDegToRad},
+      {"sensor_to_torso", row_major(w.sensor_to_torso_rotation())}};
 }
 
 json route_json(const Scenario& sc, const Walker& w) {
@@ -108,7 +111,7 @@ json make_meta(const Scenario& sc, const World& world, const ImuErrorModel& erro
       {"anomalies", anomalies_json(world.field)},
       {"timing",
        {{"jitter_sd_s", sc.timing.jitter_sd_s}, {"drop_fraction", sc.timing.drop_fraction}}},
-      {"gravity_mps2", kGravityMps2},
+      {"gravity_mps2", core::kStandardGravity_mps2},
       {"units", "hard_iron uT in sensor axes; soft_iron row-major, m = S (R^T B) + h"},
       {"step_event",
        "heel strike: the torso's lowest point, where its vertical acceleration peaks"},

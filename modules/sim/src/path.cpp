@@ -8,13 +8,13 @@
 #include <stdexcept>
 #include <string>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/sim/jet.h"
 
 namespace spinpdr::sim {
 namespace {
 
 constexpr int kGaussPoints = 16;
-constexpr double kPi = 3.14159265358979323846;
 
 // Gauss-Legendre nodes and weights on [-1, 1] by Golub-Welsch: the eigenvalues of the Jacobi
 // matrix of the Legendre recurrence are the nodes, the squared first eigenvector components
@@ -56,11 +56,11 @@ Eigen::Vector2d corner_displacement(double psi0, double turn, double len, double
   return 0.5 * s * sum;
 }
 
-constexpr double kMaxTurnRad = 175.0 * kPi / 180.0;
+constexpr double kMaxTurnRad = 175.0 * core::kDegToRad;
 // A slight turn still takes a corner as long as a 30 degree one: r |Delta| would shrink a
 // 0.2 degree kink to millimetres, where the curvature's rate of change (the yaw acceleration)
 // is enormous.
-constexpr double kMinCornerTurnRad = 30.0 * kPi / 180.0;
+constexpr double kMinCornerTurnRad = 30.0 * core::kDegToRad;
 
 double corner_length_per_radius(double turn_rad) {
   return turn_rad == 0.0 ? 0.0 : std::max(std::abs(turn_rad), kMinCornerTurnRad);

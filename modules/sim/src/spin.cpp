@@ -3,6 +3,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/core/angles.h"
+
 namespace spinpdr::sim {
 namespace {
 
@@ -77,7 +79,7 @@ SpinMotion Spin::at(double t_s) const {
   const ScalarJet irregular =
       osc(p_.rate_wobble * rate_radps_ / (2.0 * kPi * turn_hz), turn_hz, false);
   m.yaw_rad = sign * (nominal_angle(tau) + irregular);
-  const double tilt = p_.tilt_wobble_deg * kPi / 180.0;
+  const double tilt = p_.tilt_wobble_deg * core::kDegToRad;
   m.pitch_rad = osc(tilt, p_.tilt_wobble_hz, false);
   m.roll_rad = osc(tilt, p_.tilt_wobble_hz, true);
   m.vertical_m = osc(p_.bob_m, p_.bob_hz, false);

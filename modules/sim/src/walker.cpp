@@ -5,18 +5,10 @@
 #include <cmath>
 #include <stdexcept>
 
+#include "spinpdr/core/angles.h"
+#include "spinpdr/core/units.h"
+
 namespace spinpdr::sim {
-namespace {
-
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegToRad = kPi / 180.0;
-
-double wrap_pi(double a) {
-  a = std::remainder(a, 2.0 * kPi);  // [-pi, pi]
-  return a <= -kPi ? a + 2.0 * kPi : a;
-}
-
-}  // namespace
 
 Eigen::Vector3d signed_axis(const std::string& name) {
   if (name.size() == 2 && (name[0] == '+' || name[0] == '-')) {
@@ -41,7 +33,7 @@ Eigen::Matrix3d sensor_to_torso(const SensorParams& sensor) {
   torso_from_sensor.row(1) = left.transpose();
   torso_from_sensor.row(2) = up.transpose();
   const Eigen::Matrix3d yaw =
-      Eigen::AngleAxisd(sensor.mounting_yaw_deg * kDegToRad, Eigen::Vector3d::UnitZ())
+      Eigen::AngleAxisd(sensor.mounting_yaw_deg * core::kDegToRad, Eigen::Vector3d::UnitZ())
           .toRotationMatrix();
   return yaw * torso_from_sensor;
 }
@@ -77,7 +69,8 @@ SensorState Walker::sensor_at(double t_s) const {
   pivot = pivot + (g.vertical_m + sp.vertical_m) * Eigen::Vector3d::UnitZ();
 
   const ScalarJet yaw = psi + sp.yaw_rad + g.yaw_rad;
-  const ScalarJet pitch = constant_jet(walker_.lean_deg * kDegToRad) + g.pitch_rad + sp.pitch_rad;
+  const ScalarJet pitch =
+      constant_jet(walker_.lean_deg * core::kDegToRad) + g.pitch_rad + sp.pitch_rad;
   const ScalarJet roll = g.roll_rad + sp.roll_rad;
   const MatrixJet torso_to_world = rotation_jet(Eigen::Vector3d::UnitZ(), yaw) *
                                    rotation_jet(Eigen::Vector3d::UnitY(), pitch) *
@@ -89,14 +82,15 @@ SensorState Walker::sensor_at(double t_s) const {
   out.position_m = p.v;
   out.sensor_to_world = R.v;
   out.acceleration_mps2 = p.dd;
-  out.specific_force_mps2 = R.v.transpose() * (p.dd + Eigen::Vector3d(0.0, 0.0, kGravityMps2));
+  out.specific_force_mps2 =
+      R.v.transpose() * (p.dd + Eigen::Vector3d(0.0, 0.0, core::kStandardGravity_mps2));
   out.angular_rate_radps = body_rate(R);
   return out;
 }
 
 NominalPose Walker::nominal_at(double t_s) const {
   const PathPoint pp = path_.at(gait_.at(t_s).s_m.v);
-  return {pp.p_m.x(), pp.p_m.y(), wrap_pi(pp.psi_rad + spin_.at(t_s).yaw_rad.v)};
+  return {pp.p_m.x(), pp.p_m.y(), core::wrap_pi(pp.psi_rad + spin_.at(t_s).yaw_rad.v)};
 }
 
 }  // namespace spinpdr::sim

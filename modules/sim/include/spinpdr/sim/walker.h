@@ -55,8 +55,6 @@ struct NominalPose {
   double x_m = 0.0, y_m = 0.0, phi_rad = 0.0;
 };
 
-constexpr double kGravityMps2 = 9.80665;
-
 /// A person who stands, spins in place, stands, walks the path and stands again, wearing the
 /// sensor. Every state is exact (analytic derivatives of one smooth motion), at any time.
 class Walker {
