@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "spinpdr/core/angles.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
@@ -46,7 +47,7 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
 
 BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrations& c) {
   const SpinCalibration& spin = c.spin;
-  const double declination_rad = cfg.sensor.declination_deg * M_PI / 180.0;
+  const double declination_rad = cfg.sensor.declination_deg * core::kDegToRad;
   const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
   const bool levelled_madgwick = cfg.madgwick.initial == pdr::MargStart::levelled;
   const bool levelled_mahony = cfg.mahony.initial == pdr::MargStart::levelled;
