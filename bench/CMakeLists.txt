@@ -22,7 +22,7 @@ target_compile_definitions(ipin_loo PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE
 spinpdr_warnings(ipin_loo)
 
 add_executable(batch_bench batch_bench.cpp)
-target_link_libraries(batch_bench PRIVATE spinpdr::batch spinpdr::sim)
+target_link_libraries(batch_bench PRIVATE spinpdr::batch spinpdr::study)
 target_compile_definitions(batch_bench PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(batch_bench)
 include(pf.cmake)

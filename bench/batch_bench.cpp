@@ -18,12 +18,13 @@
 #include "spinpdr/batch/summary.h"
 #include "spinpdr/config/ini.h"
 #include "spinpdr/sim/scenario.h"
-#include "spinpdr/sim/simulate.h"
+#include "spinpdr/study/simulation.h"
 
 namespace fs = std::filesystem;
 namespace batch = spinpdr::batch;
 namespace config = spinpdr::config;
 namespace sim = spinpdr::sim;
+namespace study = spinpdr::study;
 
 namespace {
 
@@ -68,7 +69,8 @@ int main(int argc, char** argv) {
       scenario.seed = static_cast<std::uint64_t>(i);
       char name[32];
       std::snprintf(name, sizeof name, "walk%03d", i);
-      samples += sim::simulate(scenario, (dir / "walks" / name).string(), {1, "IMU"}).samples;
+      samples +=
+          study::write_simulation(scenario, (dir / "walks" / name).string(), {1, "IMU"}).samples;
     }
     std::ofstream(dir / "batch.ini")
         << "[batch]\nrawlogs = walks/*.rawlog\n[sensor]\nup_axis = +x\nforward_axis = +z\n"

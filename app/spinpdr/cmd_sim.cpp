@@ -10,7 +10,7 @@
 #include "spinpdr/batch/batch_config.h"
 #include "spinpdr/config/ini.h"
 #include "spinpdr/sim/scenario.h"
-#include "spinpdr/sim/simulate.h"
+#include "spinpdr/study/simulation.h"
 
 namespace spinpdr::app {
 namespace {
@@ -21,7 +21,7 @@ struct SimArgs {
   std::uint64_t seed = 0;
   bool seed_given = false;
   std::vector<std::string> overrides;  // section.key=value
-  sim::SimOptions options;
+  study::SimOptions options;
 };
 
 int run_sim(const SimArgs& args) {
@@ -32,7 +32,7 @@ int run_sim(const SimArgs& args) {
     if (args.seed_given) scenario.seed = args.seed;
     create_output_folder(args.prefix);
     const auto t0 = std::chrono::steady_clock::now();
-    const auto report = sim::simulate(scenario, args.prefix, args.options);
+    const auto report = study::write_simulation(scenario, args.prefix, args.options);
     const double elapsed =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const auto& m = report.meta;

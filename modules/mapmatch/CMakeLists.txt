@@ -7,7 +7,6 @@ spinpdr_add_module(mapmatch
     src/particle_filter.cpp
   PUBLIC_DEPS
     spinpdr::core
-    spinpdr::io
     spinpdr::config
     mrpt::maps
   PRIVATE_DEPS

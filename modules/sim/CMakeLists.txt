@@ -17,7 +17,6 @@ spinpdr_add_module(sim
     src/simulate.cpp
   PUBLIC_DEPS
     spinpdr::core
-    spinpdr::io
     spinpdr::config
     Eigen3::Eigen
     mrpt::maps

@@ -4,6 +4,7 @@ spinpdr_add_module(study
   SOURCES
     src/loo.cpp
     src/sim_study.cpp
+    src/simulation.cpp
     src/study.cpp
     src/waypoint_table.cpp
   PUBLIC_DEPS

@@ -6,7 +6,7 @@ add_executable(test_batch
   test_batch_skip.cpp
   test_real_configs.cpp
   test_typos.cpp)
-target_link_libraries(test_batch PRIVATE spinpdr::batch spinpdr::sim spinpdr_test_support
+target_link_libraries(test_batch PRIVATE spinpdr::batch spinpdr::sim spinpdr::study spinpdr_test_support
                                          GTest::gtest_main)
 # The signal test drives the real command line.
 target_compile_definitions(test_batch PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}"

@@ -7,6 +7,7 @@
 #include "spinpdr/config/ini.h"
 #include "spinpdr/sim/scenario.h"
 #include "spinpdr/sim/simulate.h"
+#include "spinpdr/study/simulation.h"
 #include "test_support.h"
 
 namespace spinpdr::batch::test {
@@ -23,7 +24,7 @@ std::string short_walk(const std::string& dir, const std::string& name, unsigned
   ini.set("spin", "turns", "2", "test");
   auto scenario = sim::load_scenario(ini);
   scenario.seed = seed;
-  sim::simulate(scenario, prefix, {1, "IMU"});
+  study::write_simulation(scenario, prefix, {1, "IMU"});
   return files.rawlog;
 }
 

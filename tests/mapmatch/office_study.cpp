@@ -15,7 +15,7 @@
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/pipeline/run.h"
 #include "spinpdr/sim/scenario.h"
-#include "spinpdr/sim/simulate.h"
+#include "spinpdr/study/simulation.h"
 
 namespace spinpdr::mapmatch {
 namespace {
@@ -26,7 +26,7 @@ const std::string kSource = SPINPDR_SOURCE_DIR;
 
 // The run configuration: paper_chest.ini (the chest mount the scenario simulates) with the paper's
 // heading only, the known errors injected, and the filter on the scenario's map.
-pipeline::RunConfig run_config(const sim::SimReport& sim, const sim::Scenario& sc,
+pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario& sc,
                                const OfficeStudyOptions& o, bool uniform) {
   auto ini = config::Ini::load(kSource + "/config_ini/paper_chest.ini");
   const auto set = [&](const char* section, const char* key, const std::string& v) {
@@ -135,7 +135,7 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     auto sc = sim::load_scenario_file(o.scenario);
     sc.seed = seed;
     const std::string prefix = (fs::path(work_dir) / ("office" + std::to_string(seed))).string();
-    const auto sim = sim::simulate(sc, prefix, {1, "IMU"});
+    const auto sim = study::write_simulation(sc, prefix, {1, "IMU"});
     OfficeSeed r;
     r.seed = seed;
     const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");

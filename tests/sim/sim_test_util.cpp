@@ -7,6 +7,7 @@
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/text_files.h"
+#include "spinpdr/study/simulation.h"
 #include "test_support.h"
 
 namespace spinpdr::sim::test {
@@ -32,8 +33,8 @@ const SimRun& simulated(const std::string& name, const std::vector<std::string>&
   auto& slot = cache[key];
   if (slot) return *slot;
   slot = std::make_unique<SimRun>();
-  const auto report =
-      simulate(load(name, overrides), dir.file("run" + std::to_string(cache.size())));
+  const auto report = study::write_simulation(load(name, overrides),
+                                              dir.file("run" + std::to_string(cache.size())));
   slot->files = report.files;
   slot->meta = report.meta;
   io::ImuReader reader(report.files.rawlog);

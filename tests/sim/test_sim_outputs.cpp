@@ -12,6 +12,7 @@
 #include "sim_test_util.h"
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/text_files.h"
+#include "spinpdr/study/simulation.h"
 #include "test_support.h"
 
 namespace spinpdr::sim {
@@ -23,8 +24,8 @@ using spinpdr::test::TempDir;
 TEST(SimOutputs, SameScenarioAndSeedGiveByteIdenticalFiles) {
   TempDir a, b;
   const Scenario sc = test::load("indoor_disturbed");  // every random stream in use
-  const auto fa = simulate(sc, a.file("walk")).files;
-  const auto fb = simulate(sc, b.file("walk")).files;
+  const auto fa = study::write_simulation(sc, a.file("walk")).files;
+  const auto fb = study::write_simulation(sc, b.file("walk")).files;
   for (const auto& [x, y] : {std::pair{fa.rawlog, fb.rawlog},
                              {fa.ground_truth, fb.ground_truth},
                              {fa.steps, fb.steps},
@@ -35,9 +36,9 @@ TEST(SimOutputs, SameScenarioAndSeedGiveByteIdenticalFiles) {
 TEST(SimOutputs, AnotherSeedGivesAnotherWalkOfTheSameRoute) {
   TempDir dir;
   Scenario sc = test::load("paper_loop150");
-  const auto one = simulate(sc, dir.file("one"));
+  const auto one = study::write_simulation(sc, dir.file("one"));
   sc.seed = 99;
-  const auto two = simulate(sc, dir.file("two"));
+  const auto two = study::write_simulation(sc, dir.file("two"));
   EXPECT_EQ(two.meta["seed"], 99);
   EXPECT_NE(read_bytes(one.files.rawlog), read_bytes(two.files.rawlog));
   EXPECT_NE(read_bytes(one.files.steps), read_bytes(two.files.steps));

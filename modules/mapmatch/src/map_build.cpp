@@ -8,10 +8,11 @@
 #include <charconv>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <functional>
 
 #include "serialised_file.h"
 #include "spinpdr/core/errors.h"
-#include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/map_file.h"
 
 namespace spinpdr::mapmatch {
@@ -33,6 +34,28 @@ std::string number(float v) {
   return std::string(buf, r.ptr);
 }
 
+// Writes `path` through `write` under a temporary name beside it, then renames it into place,
+// so that `path` is either the old file or the complete new one. The temporary name ends as
+// `path` does: CImage picks the encoder by extension.
+void write_atomically(const std::string& path,
+                      const std::function<bool(const std::string&)>& write) {
+  const std::filesystem::path final_path(path);
+  const auto tmp =
+      (final_path.parent_path() / ("." + final_path.stem().string() + ".tmp-" +
+                                   std::to_string(::getpid()) + final_path.extension().string()))
+          .string();
+  std::error_code ec;
+  if (!write(tmp)) {
+    std::filesystem::remove(tmp, ec);
+    throw core::IoError(path, "cannot be written");
+  }
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    throw core::IoError(path, "cannot be moved into place: " + ec.message());
+  }
+}
+
 void write_png(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& png_path) {
   const auto w = static_cast<int>(grid.getSizeX()), h = static_cast<int>(grid.getSizeY());
   mrpt::img::CImage img(w, h, mrpt::img::CH_GRAY);
@@ -40,21 +63,16 @@ void write_png(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& p
     for (int cx = 0; cx < w; ++cx)
       *img.ptr<std::uint8_t>(cx, h - 1 - cy) =
           grey_of(grid.getCell(static_cast<unsigned>(cx), static_cast<unsigned>(cy)));
-  // CImage picks the encoder by extension, so the temporary name ends in .png as well.
-  const std::filesystem::path final_path(png_path);
-  const auto tmp = (final_path.parent_path() / ("." + final_path.stem().string() + ".tmp-" +
-                                                std::to_string(::getpid()) + ".png"))
-                       .string();
-  std::error_code ec;
-  if (!img.saveToFile(tmp)) {
-    std::filesystem::remove(tmp, ec);
-    throw core::IoError(png_path, "cannot be written");
-  }
-  std::filesystem::rename(tmp, png_path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    throw core::IoError(png_path, "cannot be moved into place: " + ec.message());
-  }
+  write_atomically(png_path, [&](const std::string& tmp) { return img.saveToFile(tmp); });
+}
+
+void write_text(const std::string& path, const std::string& text) {
+  write_atomically(path, [&](const std::string& tmp) {
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    out << text;
+    out.close();
+    return !out.fail();
+  });
 }
 
 bool same_file(const std::string& a, const std::string& b) {
@@ -101,7 +119,7 @@ void save_map_yaml(const mrpt::maps::COccupancyGridMap2D& grid, const std::strin
       "\n" + "origin: [" + number(grid.getXMin()) + ", " + number(grid.getYMin()) + ", 0.0]\n" +
       "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n" + "mode: scale\n";
   try {
-    io::write_file_atomically(yaml_path, text);
+    write_text(yaml_path, text);
   } catch (...) {
     if (!png_existed) std::filesystem::remove(png, ec);
     throw;

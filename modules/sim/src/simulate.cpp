@@ -6,8 +6,6 @@
 #include <stdexcept>
 
 #include "meta.h"
-#include "spinpdr/io/rawlog_writer.h"
-#include "spinpdr/io/text_files.h"
 #include "spinpdr/sim/imu_errors.h"
 #include "spinpdr/sim/route.h"
 
@@ -84,32 +82,21 @@ SimCounts generate_samples(const Scenario& sc, const World& world, ImuErrorModel
   return counts;
 }
 
-SimReport simulate(const Scenario& sc, const std::string& prefix, const SimOptions& options) {
-  const World world = build_world(sc);
-  SimReport report;
-  report.files = sim_files(prefix);
+SimWalk simulate(const Scenario& sc, const World& world, const SimFiles& files,
+                 const std::function<void(const SimSample&)>& emit) {
   ImuErrorModel errors = make_error_model(sc);
-  io::RawlogWriter writer(report.files.rawlog, {true, options.gzip_level, options.sensor_label});
-  core::Track truth;
-  const auto counts = generate_samples(sc, world, errors, [&](const SimSample& s) {
-    writer.write(s.imu);
-    truth.push_back({s.t_true_s, mrpt::poses::CPose2D(s.truth.x_m, s.truth.y_m, s.truth.phi_rad)});
-  });
-  report.samples = counts.kept;
-  report.dropped = counts.dropped;
-
-  std::vector<core::TrueStep> steps;
-  for (const auto& s : world.walker->gait().steps()) steps.push_back({s.t_s, s.length_m});
-  report.meta = make_meta(sc, world, errors, report.samples, report.dropped, report.files);
-
-  writer.commit();
-  io::write_track(report.files.ground_truth, truth, ground_truth_comment(sc));
-  io::write_steps(report.files.steps, steps,
-                  "spinpdr sim true steps: t = heel strike (the torso's lowest point, where its "
-                  "vertical\nacceleration peaks) [s, UNIX]; length = path distance since the "
-                  "previous heel strike [m]");
-  io::write_file_atomically(report.files.meta, report.meta.dump(2) + "\n");
-  return report;
+  const auto counts = generate_samples(sc, world, errors, emit);
+  SimWalk walk;
+  walk.samples = counts.kept;
+  walk.dropped = counts.dropped;
+  for (const auto& s : world.walker->gait().steps()) walk.steps.push_back({s.t_s, s.length_m});
+  walk.meta = make_meta(sc, world, errors, walk.samples, walk.dropped, files);
+  walk.ground_truth_comment = ground_truth_comment(sc);
+  walk.steps_comment =
+      "spinpdr sim true steps: t = heel strike (the torso's lowest point, where its "
+      "vertical\nacceleration peaks) [s, UNIX]; length = path distance since the "
+      "previous heel strike [m]";
+  return walk;
 }
 
 }  // namespace spinpdr::sim

@@ -11,8 +11,8 @@
 #include "spinpdr/config/ini.h"
 #include "spinpdr/pipeline/run.h"
 #include "spinpdr/sim/scenario.h"
-#include "spinpdr/sim/simulate.h"
 #include "spinpdr/stats/order.h"
+#include "spinpdr/study/simulation.h"
 
 namespace spinpdr::study {
 namespace {
@@ -56,7 +56,7 @@ std::vector<SeedRun> simulate_and_run(const sim::Scenario& base, const std::stri
     auto scenario = base;
     scenario.seed = seed;
     const std::string prefix = (fs::path(work_dir) / ("seed" + std::to_string(seed))).string();
-    const auto sim = sim::simulate(scenario, prefix, {1, "IMU"});
+    const auto sim = write_simulation(scenario, prefix, {1, "IMU"});
     auto ini = config::Ini::load(run_ini);
     ini.set("input", "rawlog", sim.files.rawlog, "study");
     ini.set("input", "ground_truth", sim.files.ground_truth, "study");

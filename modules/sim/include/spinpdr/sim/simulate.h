@@ -5,8 +5,10 @@
 #include <functional>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "spinpdr/core/imu_sample.h"
+#include "spinpdr/core/track.h"
 #include "spinpdr/sim/imu_errors.h"
 #include "spinpdr/sim/magnetic.h"
 #include "spinpdr/sim/scenario.h"
@@ -42,12 +44,8 @@ struct SimCounts {
 SimCounts generate_samples(const Scenario& scenario, const World& world, ImuErrorModel& errors,
                            const std::function<void(const SimSample&)>& emit);
 
-struct SimOptions {
-  int gzip_level = 6;                ///< of the rawlog, 1 (fast) .. 9 (small)
-  std::string sensor_label = "IMU";  ///< sensorLabel of the CObservationIMU entries
-};
-
-/// The four outputs of one simulation.
+/// The four outputs of one simulation (written by study::write_simulation: the simulator
+/// itself writes no file).
 struct SimFiles {
   std::string rawlog;        ///< PREFIX.rawlog
   std::string ground_truth;  ///< PREFIX_gt.txt
@@ -56,19 +54,22 @@ struct SimFiles {
 };
 SimFiles sim_files(const std::string& prefix);
 
-struct SimReport {
-  SimFiles files;
-  std::uint64_t samples = 0;  ///< written to the rawlog (and the ground truth)
+/// Everything of a simulation apart from its samples: what the files beside the rawlog hold.
+struct SimWalk {
+  std::uint64_t samples = 0;  ///< kept, each passed to `emit`
   std::uint64_t dropped = 0;
-  nlohmann::json meta;  ///< as written to the meta file
+  std::vector<core::TrueStep> steps;  ///< heel strikes, length: path since the previous one
+  nlohmann::json meta;                ///< naming the files it was given
+  /// The header comments of the ground truth and steps files: what a simulated true pose and
+  /// true step are.
+  std::string ground_truth_comment, steps_comment;
 };
 
-/// Simulates the scenario and writes the rawlog (one CObservationIMU per kept sample, with
-/// accelerometer, gyroscope and magnetometer), the ground truth `t x y phi` (one line per kept
-/// sample, at its true sampling time), the true steps `t length` and the meta JSON. Each file
-/// is written under a temporary name and renamed into place. Deterministic: the same scenario
-/// and seed give byte-identical files.
-SimReport simulate(const Scenario& scenario, const std::string& prefix,
-                   const SimOptions& options = {});
+/// The whole simulation of the scenario in the world build_world made for it, without any
+/// file: every kept sample goes to `emit` (generate_samples), then the true steps and the meta
+/// data, which name `files`, are returned. Deterministic: the same scenario and seed give the
+/// same samples and the same SimWalk.
+SimWalk simulate(const Scenario& scenario, const World& world, const SimFiles& files,
+                 const std::function<void(const SimSample&)>& emit);
 
 }  // namespace spinpdr::sim
