@@ -143,6 +143,20 @@ TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {
   EXPECT_THROW(write_file_atomically("/nonexistent-spinpdr/a.json", "x"), core::IoError);
 }
 
+TEST(TextFiles, AFailedRenameSaysWhy) {
+  test::TempDir dir;
+  std::filesystem::create_directory(dir.file("taken"));
+  try {
+    write_file_atomically(dir.file("taken"), "x");
+    ADD_FAILURE() << "no error";
+  } catch (const core::IoError& e) {
+    // The reason of the rename, not that of removing the temporary file afterwards ("Success").
+    EXPECT_NE(std::string(e.what()).find("cannot be moved into place: Is a directory"),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(TextFiles, AtomicTextFileAppearsOnlyOnCommit) {
   test::TempDir dir;
   {

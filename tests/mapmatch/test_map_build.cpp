@@ -132,6 +132,9 @@ TEST(MapBuild, BadOutputsAreRefusedAndLeaveNothing) {
   expect_error(dir.file("plan.yaml"), dir.file("plan.png"), "is the source map");
   EXPECT_EQ(test::read_bytes(dir.file("plan.png")), before);
   expect_error(dir.file("no/such/folder/plan.yaml"), "", "cannot be written");
+  std::filesystem::create_directory(dir.file("taken.yaml"));
+  expect_error(dir.file("taken.yaml"), "", "cannot be moved into place: Is a directory");
+  std::filesystem::remove(dir.file("taken.yaml"));
   std::size_t files = 0;
   for (const auto& e : std::filesystem::directory_iterator(dir.path())) {
     ++files;

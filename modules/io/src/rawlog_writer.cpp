@@ -129,7 +129,8 @@ void RawlogWriter::commit() {
   }
   std::filesystem::rename(tmp_path_, path_, ec);
   if (ec) {
-    std::filesystem::remove(tmp_path_, ec);
+    std::error_code ignored;  // keeps ec, the reason the rename failed
+    std::filesystem::remove(tmp_path_, ignored);
     throw core::IoError(path_, "cannot be moved into place: " + ec.message());
   }
 }

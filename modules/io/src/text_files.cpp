@@ -124,7 +124,8 @@ void AtomicTextFile::commit() {
   }
   std::filesystem::rename(tmp_, path_, ec);
   if (ec) {
-    std::filesystem::remove(tmp_, ec);
+    std::error_code ignored;  // keeps ec, the reason the rename failed
+    std::filesystem::remove(tmp_, ignored);
     throw core::IoError(path_, "cannot be moved into place: " + ec.message());
   }
   committed_ = true;
@@ -146,7 +147,8 @@ void write_file_atomically(const std::string& path, const std::string& content) 
   std::error_code ec;
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp, ec);
+    std::error_code ignored;  // keeps ec, the reason the rename failed
+    std::filesystem::remove(tmp, ignored);
     throw core::IoError(path, "cannot be moved into place: " + ec.message());
   }
 }

@@ -51,7 +51,8 @@ void write_atomically(const std::string& path,
   }
   std::filesystem::rename(tmp, path, ec);
   if (ec) {
-    std::filesystem::remove(tmp, ec);
+    std::error_code ignored;  // keeps ec, the reason the rename failed
+    std::filesystem::remove(tmp, ignored);
     throw core::IoError(path, "cannot be moved into place: " + ec.message());
   }
 }
