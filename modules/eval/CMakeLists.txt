@@ -3,7 +3,7 @@ spinpdr_add_module(eval
     src/metrics.cpp
     src/run_metrics.cpp
   PUBLIC_DEPS
-    spinpdr::io
+    spinpdr::core
     spinpdr::stats
     mrpt::poses
     nlohmann_json::nlohmann_json

@@ -6,6 +6,8 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "spinpdr/core/errors.h"
+
 namespace spinpdr::eval {
 namespace {
 
@@ -48,20 +50,20 @@ TEST(RunMetrics, AnAlgorithmWritesEverySchemaKeyInTheSchemasOrder) {
 
 TEST(RunMetrics, AnAlgorithmReadsBackAsItWasWritten) {
   const auto j = to_json(full());
-  EXPECT_EQ(to_json(algorithm_metrics_from_json(j, "x")), j);
+  EXPECT_EQ(to_json(algorithm_metrics_from_json(j, "x", "a")), j);
   // The least an entry holds: no error, not relative, nulls.
   AlgorithmMetrics bare;
   bare.steps = 4;
   const auto b = to_json(bare);
   EXPECT_FALSE(b.contains("aligned_to"));
   EXPECT_TRUE(b["closure_pct"].is_null());
-  EXPECT_EQ(to_json(algorithm_metrics_from_json(b, "x")), b);
+  EXPECT_EQ(to_json(algorithm_metrics_from_json(b, "x", "a")), b);
   // Relative, but aligned to nothing: the key is there, null.
   bare.relative = true;
   const auto r = to_json(bare);
   ASSERT_TRUE(r.contains("aligned_to"));
   EXPECT_TRUE(r["aligned_to"].is_null());
-  EXPECT_EQ(to_json(algorithm_metrics_from_json(r, "x")), r);
+  EXPECT_EQ(to_json(algorithm_metrics_from_json(r, "x", "a")), r);
 }
 
 TEST(RunMetrics, ARunReadsBackAsItWasWritten) {
@@ -92,14 +94,15 @@ TEST(RunMetrics, AFileWithoutTheSchemaNamesTheKey) {
   auto j = to_json(full());
   j.erase("steps");
   try {
-    algorithm_metrics_from_json(j, "out/metrics.json: fused");
+    algorithm_metrics_from_json(j, "out/metrics.json", "fused");
     FAIL() << "no error";
-  } catch (const std::runtime_error& e) {
+  } catch (const core::IoError& e) {
+    EXPECT_EQ(e.path(), "out/metrics.json");
     EXPECT_STREQ(e.what(), "out/metrics.json: fused: \"steps\" is missing");
   }
   j = to_json(full());
   j["closure_pct"] = "high";
-  EXPECT_THROW(algorithm_metrics_from_json(j, "x"), std::runtime_error);
+  EXPECT_THROW(algorithm_metrics_from_json(j, "x", "a"), core::IoError);
 }
 
 // The README's table of the keys is the one the code writes.

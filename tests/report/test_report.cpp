@@ -195,6 +195,24 @@ TEST(Report, MissingRunFilesAreWarningsNotFailures) {
   EXPECT_NE(all.find("loop_b/step_signal.txt: cannot be opened"), std::string::npos) << all;
 }
 
+TEST(Report, AMetricsFileOfAnotherSchemaIsNamedWithItsKey) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_a");
+  m.erase("walk_start_s");
+  test::write_bytes(out + "/loop_a/metrics.json", m.dump(2));
+  const auto r = write_report(out, small());
+  std::string all;
+  for (const auto& w : r.warnings) all += w + "\n";
+  EXPECT_NE(all.find("loop_a/metrics.json: \"walk_start_s\" is missing"), std::string::npos) << all;
+  EXPECT_NE(all.find("another spinpdr version"), std::string::npos) << all;
+  // The other run is drawn and its tables filled; loop_a's cells say nothing was read.
+  const std::string md = test::read_bytes(out + "/report.md");
+  EXPECT_TRUE(fs::exists(out + "/loop_b/fig_map.png"));
+  EXPECT_FALSE(fs::exists(out + "/loop_a/fig_map.png"));
+  EXPECT_NE(md.find("| loop_b |"), std::string::npos) << md;
+}
+
 TEST(Report, WithoutSummaryEveryRunFolderIsReported) {
   test::TempDir dir;
   const std::string out = ReportBatch::get().copy_to(dir);

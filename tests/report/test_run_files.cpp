@@ -43,15 +43,15 @@ TEST(RunFiles, ThinnedTrackKeepsItsEnds) {
 
 TEST(RunFiles, PdrTracksAreDrawnFromTheParticleFiltersStartAndItsOwnTracksAsTheyAre) {
   const core::Track t = {{0.0, {0.0, 0.0, 0.0}}, {1.0, {1.0, 0.0, 0.0}}};
-  nlohmann::ordered_json m;
-  m["map_start"] = {{"x_m", 8.0}, {"y_m", 0.8}, {"heading_offset_deg", 90.0}};
+  eval::RunMetrics m;
+  m.particle["map_start"] = {{"x_m", 8.0}, {"y_m", 0.8}, {"heading_offset_deg", 90.0}};
   const auto pdr = placed_for_map(m, "spincal", t);
   EXPECT_NEAR(pdr.front().pose.x(), 8.0, 1e-12);
   EXPECT_NEAR(pdr.back().pose.x(), 8.0, 1e-12);  // turned a quarter left: one metre north
   EXPECT_NEAR(pdr.back().pose.y(), 1.8, 1e-12);
   for (const char* in_map : {"spincal_pf", "spincal_pf_smooth"})
     EXPECT_EQ(placed_for_map(m, in_map, t).back().pose.x(), 1.0) << in_map;
-  EXPECT_EQ(placed_for_map(nlohmann::ordered_json::object(), "spincal", t).back().pose.x(), 1.0);
+  EXPECT_EQ(placed_for_map(eval::RunMetrics{}, "spincal", t).back().pose.x(), 1.0);
 }
 
 }  // namespace

@@ -47,12 +47,7 @@ nlohmann::ordered_json read_json(const std::string& path) {
 
 // metrics.json as the run wrote it; a file that does not have its schema is an IoError.
 eval::RunMetrics read_run_metrics(const std::string& path) {
-  const auto j = read_json(path);
-  try {
-    return eval::run_metrics_from_json(j, path);
-  } catch (const std::runtime_error& e) {
-    throw core::IoError(path, e.what() + path.size() + 2);  // without its leading "path: "
-  }
+  return eval::run_metrics_from_json(read_json(path), path);
 }
 
 template <typename T>

@@ -1,7 +1,8 @@
 #include "spinpdr/eval/run_metrics.h"
 
 #include <sstream>
-#include <stdexcept>
+
+#include "spinpdr/core/errors.h"
 
 namespace spinpdr::eval {
 namespace {
@@ -13,25 +14,31 @@ Json or_null(const std::optional<T>& v) {
   return v ? Json(*v) : Json(nullptr);
 }
 
-[[noreturn]] void fail(const std::string& where, const std::string& key, const std::string& why) {
-  throw std::runtime_error(where + ": \"" + key + "\" " + why);
+// Where in a metrics file a key is: the file, and the entry inside it ("" at the top).
+struct Where {
+  const std::string& file;
+  std::string inside;
+};
+
+[[noreturn]] void fail(const Where& w, const std::string& key, const std::string& why) {
+  throw core::IoError(w.file, w.inside + "\"" + key + "\" " + why);
 }
 
 // A key that must be there, of type T or (for optionals) null.
 template <typename T>
-T required(const nlohmann::json& j, const char* key, const std::string& where) {
-  if (!j.is_object() || !j.contains(key)) fail(where, key, "is missing");
+T required(const nlohmann::json& j, const char* key, const Where& w) {
+  if (!j.is_object() || !j.contains(key)) fail(w, key, "is missing");
   try {
     return j.at(key).get<T>();
   } catch (const nlohmann::json::exception&) {
-    fail(where, key, "has the wrong type");
+    fail(w, key, "has the wrong type");
   }
 }
 
 template <typename T>
-std::optional<T> nullable(const nlohmann::json& j, const char* key, const std::string& where) {
+std::optional<T> nullable(const nlohmann::json& j, const char* key, const Where& w) {
   if (!j.is_object() || !j.contains(key) || j.at(key).is_null()) return std::nullopt;
-  return required<T>(j, key, where);
+  return required<T>(j, key, w);
 }
 
 }  // namespace
@@ -99,7 +106,9 @@ Json to_json(const AlgorithmMetrics& m) {
   return j;
 }
 
-AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& where) {
+AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& file,
+                                             const std::string& algorithm) {
+  const Where where{file, algorithm + ": "};
   AlgorithmMetrics m;
   const auto status = required<std::string>(j, "status", where);
   if (status != "ok" && status != "error") fail(where, "status", "is neither ok nor error");
@@ -183,7 +192,8 @@ Json to_json(const RunMetrics& m) {
   return j;
 }
 
-RunMetrics run_metrics_from_json(const Json& j, const std::string& where) {
+RunMetrics run_metrics_from_json(const Json& j, const std::string& file) {
+  const Where where{file, ""}, in_steps{file, "steps: "};
   RunMetrics m;
   m.run = required<std::string>(j, "run", where);
   m.rawlog = required<std::string>(j, "rawlog", where);
@@ -198,15 +208,14 @@ RunMetrics run_metrics_from_json(const Json& j, const std::string& where) {
   m.calibration = j.value("calibration", Json(nullptr));
   m.calibration_3d = j.value("calibration_3d", Json(nullptr));
   const auto steps = required<nlohmann::json>(j, "steps", where);
-  m.steps.detected = required<std::size_t>(steps, "detected", where + ": steps");
-  m.steps.during_spin_ignored =
-      required<std::size_t>(steps, "during_spin_ignored", where + ": steps");
-  m.steps.true_steps = nullable<std::size_t>(steps, "true", where + ": steps");
-  m.steps.error = nullable<long long>(steps, "error", where + ": steps");
+  m.steps.detected = required<std::size_t>(steps, "detected", in_steps);
+  m.steps.during_spin_ignored = required<std::size_t>(steps, "during_spin_ignored", in_steps);
+  m.steps.true_steps = nullable<std::size_t>(steps, "true", in_steps);
+  m.steps.error = nullable<long long>(steps, "error", in_steps);
   const auto& algorithms = j.contains("algorithms") ? j.at("algorithms") : Json();
   if (!algorithms.is_object()) fail(where, "algorithms", "is not an object");
   for (const auto& [name, a] : algorithms.items())
-    m.algorithms.emplace_back(name, algorithm_metrics_from_json(a, where + ": " + name));
+    m.algorithms.emplace_back(name, algorithm_metrics_from_json(a, file, name));
   m.warnings = required<std::vector<std::string>>(j, "warnings", where);
   m.diagnostics = j.value("diagnostics", Json(nullptr));
   for (const char* key : {"perturb", "map", "map_start"})

@@ -58,7 +58,7 @@ Batch read_batch(const std::string& out, std::vector<std::string>& warnings) {
       if (e.is_directory() && fs::exists(e.path() / "metrics.json"))
         dirs.push_back(e.path().filename().string());
     std::sort(dirs.begin(), dirs.end());
-    for (const auto& d : dirs) b.runs.push_back({d, d, "ok", "", nullptr, {}, {}});
+    for (const auto& d : dirs) b.runs.push_back({d, d, "ok", "", std::nullopt, {}, {}});
     return b;
   }
   const Json j = read_json(summary);
@@ -163,12 +163,21 @@ void run_tasks(const std::vector<Task>& tasks, std::vector<Slot>& slots) {
 }
 
 void RunFigures::render_all() {
-  run_.metrics = read_json(path("metrics.json"));
-  const Json& m = run_.metrics;
-  t0_s_ = m.value("t0_s", 0.0);
-  walk_start_s_ = m.value("walk_start_s", t0_s_);
+  // Strict: a metrics.json of another schema (an older spinpdr) is named with the key that
+  // differs rather than drawn from guessed defaults.
+  const std::string file = path("metrics.json");
+  const Json j = read_json(file);
+  try {
+    run_.metrics = eval::run_metrics_from_json(j, file);
+  } catch (const core::IoError& e) {
+    throw core::IoError(file, std::string(e.what()).substr(file.size() + 2) +
+                                  " (written by another spinpdr version?)");
+  }
+  const eval::RunMetrics& m = *run_.metrics;
+  t0_s_ = m.t0_s;
+  walk_start_s_ = m.walk_start_s;
   algorithms_ = detail::algorithms_of(m);
-  const std::string map_path = string_or(m, "map", "");
+  const std::string map_path = string_or(m.particle, "map", "");
   if (!map_path.empty() && options_.map_loader) {
     guarded(run_.notes, "map", [&] {
       map_ = options_.map_loader(map_path);
@@ -205,10 +214,10 @@ void RunFigures::map_figure(Made& made) const {
   for (const auto& a : algorithms_)
     if (a.ok && exists("track_" + a.name + ".txt")) {
       auto track = detail::read_track_thinned(path("track_" + a.name + ".txt"), kFigureRows);
-      if (f.map) track = detail::placed_for_map(run_.metrics, a.name, std::move(track));
+      if (f.map) track = detail::placed_for_map(*run_.metrics, a.name, std::move(track));
       f.tracks.push_back({a.name, std::move(track)});
     }
-  const std::string truth = string_or(run_.metrics, "ground_truth", "");
+  const std::string truth = run_.metrics->ground_truth.value_or("");
   if (!truth.empty()) {
     // The tracks start with the walk; so does the truth drawn beside them. At most 10 poses
     // a second: a 100 Hz truth of a long walk is not read into memory whole for a drawing.
@@ -220,7 +229,7 @@ void RunFigures::map_figure(Made& made) const {
         walking.push_back(p);
     f.ground_truth = core::Track(walking.begin(), walking.end());
   }
-  const std::string waypoints = string_or(run_.metrics, "waypoints", "");
+  const std::string waypoints = run_.metrics->waypoints.value_or("");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
   add(made, "fig_map.png",
       "Tracks of every algorithm" + std::string(truth.empty() ? "" : ", ground truth in black") +
@@ -274,7 +283,7 @@ Eigen::Matrix2d matrix_of(const Json& j) {
 }
 
 void RunFigures::spin_figure(Made& made) const {
-  const Json& cal = run_.metrics.at("calibration");
+  const Json& cal = run_.metrics->calibration;
   if (!exists("spin_field.txt")) throw core::IoError(path("spin_field.txt"), "not found");
   render::SpinFieldFigure f;
   f.title = run_.name + ": spin calibration";
@@ -286,10 +295,10 @@ void RunFigures::spin_figure(Made& made) const {
     f.A_per_uT2 = matrix_of(cal["A"]);
     f.radius_uT = cal.at("radius").get<double>();
     const Json* soft = nullptr;
-    const Json& m = run_.metrics;  // const: the other figures read it at the same time
-    if (m.contains("diagnostics") && m["diagnostics"].contains("spin_soft_iron") &&
-        m["diagnostics"]["spin_soft_iron"].is_array())
-      soft = &m["diagnostics"]["spin_soft_iron"];
+    // const: the other figures read it at the same time
+    const Json& d = run_.metrics->diagnostics;
+    if (d.is_object() && d.contains("spin_soft_iron") && d["spin_soft_iron"].is_array())
+      soft = &d["spin_soft_iron"];
     // soft_iron = radius A^(1/2) (magcal's EllipseFit) where an older run did not record it.
     f.soft_iron =
         soft ? matrix_of(*soft)
@@ -335,10 +344,12 @@ void RunFigures::particle_figures(Made& made) const {
 }
 
 void collect_algorithms(Batch& b) {
-  for (const auto& r : b.runs)
-    for (const auto& a : detail::algorithms_of(r.metrics))
+  for (const auto& r : b.runs) {
+    if (!r.metrics) continue;
+    for (const auto& a : detail::algorithms_of(*r.metrics))
       if (std::find(b.algorithms.begin(), b.algorithms.end(), a.name) == b.algorithms.end())
         b.algorithms.push_back(a.name);
+  }
 }
 
 }  // namespace

@@ -2,8 +2,11 @@
 // What the report pages show, gathered before any page is written.
 #include <nlohmann/json.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
+
+#include "spinpdr/eval/run_metrics.h"
 
 namespace spinpdr::report::detail {
 
@@ -17,10 +20,10 @@ struct FigureFile {
 
 struct RunEntry {
   std::string name;
-  std::string dir;                 ///< relative to OUT
-  std::string status;              ///< "ok" | "error"
-  std::string error;               ///< the run's error, when status is "error"
-  nlohmann::ordered_json metrics;  ///< null when not read
+  std::string dir;                          ///< relative to OUT
+  std::string status;                       ///< "ok" | "error"
+  std::string error;                        ///< the run's error, when status is "error"
+  std::optional<eval::RunMetrics> metrics;  ///< empty when not read
   std::vector<FigureFile> figures;
   std::vector<std::string> notes;  ///< this run's warnings (missing or malformed files)
 };

@@ -119,19 +119,17 @@ std::vector<render::ParticleSnapshot> read_particles(const std::string& path) {
   return out;
 }
 
-std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics) {
+std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics) {
   std::vector<AlgorithmStatus> out;
-  const auto it = metrics.find("algorithms");
-  if (it == metrics.end() || !it->is_object()) return out;
-  for (auto a = it->begin(); a != it->end(); ++a)
-    out.push_back({a.key(), a->is_object() && a->value("status", "") == "ok"});
+  for (const auto& [name, a] : metrics.algorithms) out.push_back({name, a.ok});
   return out;
 }
 
-core::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+core::Track placed_for_map(const eval::RunMetrics& metrics, const std::string& algorithm,
                            core::Track track) {
-  const auto it = metrics.find("map_start");
-  if (it == metrics.end() || !it->is_object() || eval::is_map_filtered(algorithm)) return track;
+  const auto it = metrics.particle.find("map_start");
+  if (it == metrics.particle.end() || !it->is_object() || eval::is_map_filtered(algorithm))
+    return track;
   return eval::place_track(track, it->value("x_m", 0.0), it->value("y_m", 0.0),
                            it->value("heading_offset_deg", 0.0) * core::kDegToRad);
 }

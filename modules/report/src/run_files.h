@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "spinpdr/core/track.h"
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/render/figures.h"
 
 namespace spinpdr::report::detail {
@@ -30,13 +31,13 @@ struct AlgorithmStatus {
   std::string name;
   bool ok = false;
 };
-std::vector<AlgorithmStatus> algorithms_of(const nlohmann::ordered_json& metrics);
+std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics);
 
 /// An algorithm's track as the map figure draws it: a PDR track begins at its own origin, so
 /// it is placed where the particle stage placed it for its wall count (metrics.json
 /// "map_start": x_m, y_m, heading_offset_deg); the filter's own tracks (`*_pf`,
 /// `*_pf_smooth`), already in the map's frame, and runs without "map_start" stay as they are.
-core::Track placed_for_map(const nlohmann::ordered_json& metrics, const std::string& algorithm,
+core::Track placed_for_map(const eval::RunMetrics& metrics, const std::string& algorithm,
                            core::Track track);
 
 }  // namespace spinpdr::report::detail

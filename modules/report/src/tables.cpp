@@ -11,12 +11,6 @@ namespace {
 
 const char* const kNone = "-";
 
-std::optional<double> number(const nlohmann::ordered_json& j, const char* key) {
-  const auto it = j.find(key);
-  if (it == j.end() || !it->is_number()) return std::nullopt;
-  return it->get<double>();
-}
-
 std::string fixed(double v, int decimals) {
   std::ostringstream o;
   o << std::fixed << std::setprecision(decimals) << v;
@@ -24,12 +18,8 @@ std::string fixed(double v, int decimals) {
 }
 
 // The algorithm's metrics in a run, or nullptr when the run has none for it.
-const nlohmann::ordered_json* algorithm(const RunEntry& run, const std::string& name) {
-  if (!run.metrics.is_object()) return nullptr;
-  const auto a = run.metrics.find("algorithms");
-  if (a == run.metrics.end() || !a->is_object()) return nullptr;
-  const auto m = a->find(name);
-  return m == a->end() ? nullptr : &*m;
+const eval::AlgorithmMetrics* algorithm(const RunEntry& run, const std::string& name) {
+  return run.metrics ? eval::find(run.metrics->algorithms, name) : nullptr;
 }
 
 Table empty_table(const Batch& batch, const std::string& first) {
@@ -49,11 +39,11 @@ Table heading_table(const Batch& batch) {
     std::vector<std::string> row = {run.name};
     for (std::size_t i = 0; i < batch.algorithms.size(); ++i) {
       const auto* m = algorithm(run, batch.algorithms[i]);
-      const auto v = m ? number(*m, "heading_vs_reference_rad") : std::nullopt;
+      const auto v = m ? m->heading_vs_reference_rad : std::nullopt;
       if (run.status != "ok") {
         row.push_back("error");
       } else if (!v) {
-        row.push_back(m && m->value("status", "") == "error" ? "error" : kNone);
+        row.push_back(m && !m->ok ? "error" : kNone);
       } else {
         row.push_back(fixed(*v * core::kRadToDeg, 2));
         sum[i] += *v * core::kRadToDeg;
@@ -76,14 +66,13 @@ Table closure_table(const Batch& batch) {
   t.header.insert(t.header.begin() + 1, "walked [m]");
   for (const auto& run : batch.runs) {
     std::vector<std::string> row = {run.name};
-    const auto walked =
-        run.metrics.is_object() ? number(run.metrics, "walked_distance_m") : std::nullopt;
+    const auto walked = run.metrics ? run.metrics->walked_distance_m : std::nullopt;
     row.push_back(walked ? fixed(*walked, 1) : kNone);
     for (const auto& name : batch.algorithms) {
       const auto* m = algorithm(run, name);
-      const auto e = m ? number(*m, "closure_error_m") : std::nullopt;
-      const auto pct = m ? number(*m, "closure_pct") : std::nullopt;
-      if (run.status != "ok" || (m && m->value("status", "") == "error")) {
+      const auto e = m ? m->closure_error_m : std::nullopt;
+      const auto pct = m ? m->closure_pct : std::nullopt;
+      if (run.status != "ok" || (m && !m->ok)) {
         row.push_back("error");
       } else if (!e) {
         row.push_back(kNone);

@@ -77,9 +77,12 @@ struct RunMetrics {
 
 nlohmann::ordered_json to_json(const AlgorithmMetrics& m);
 nlohmann::ordered_json to_json(const RunMetrics& m);
-/// Throws std::runtime_error "WHERE: ..." when `j` does not have the schema.
-AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& where);
-RunMetrics run_metrics_from_json(const nlohmann::ordered_json& j, const std::string& where);
+/// Throws core::IoError "FILE: ALGORITHM: \"key\" is missing" (or "has the wrong type") when
+/// `j`, read from `file`, does not have the schema.
+AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& file,
+                                             const std::string& algorithm);
+/// The same for a whole metrics.json: "FILE: \"key\" ...", "FILE: steps: ...".
+RunMetrics run_metrics_from_json(const nlohmann::ordered_json& j, const std::string& file);
 
 /// One row of the schema table (README "metrics.json"): key, unit, meaning.
 struct SchemaRow {
