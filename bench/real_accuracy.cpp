@@ -47,7 +47,7 @@ int main(int argc, char** argv) try {
     else if (!r.ok)
       std::cerr << "real_accuracy: error: run " << r.name << ": " << r.error << "\n";
     else
-      ok.push_back({r.name, spinpdr::eval::to_json(r.metrics)});
+      ok.push_back({r.name, r.metrics});
   }
   fs::remove_all(work);
   if (ok.empty()) {

@@ -61,19 +61,21 @@ TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   const auto all = closure_table(runs_);
   EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed", "gridded"}), 4) << to_markdown(all);
   for (const auto& r : runs_) {
-    const auto& c = r.metrics["calibration_3d"];
+    const auto& c = r.metrics.calibration_3d;
     // Every trial starts with the phone tumbled in the hand: the 3-D fit uses that motion.
     EXPECT_EQ(c["source"], "motion") << r.name;
     // Walking starts after the tumble and the standing that follows (the first waypoint is
     // passed 60-62 s into every trial).
-    const double walk_s = r.metrics["walk_start_s"].get<double>() - r.metrics["t0_s"].get<double>();
+    const double walk_s = r.metrics.walk_start_s - r.metrics.t0_s;
     EXPECT_GT(walk_s, 55.0) << r.name;
     EXPECT_LT(walk_s, 64.0) << r.name;
-    EXPECT_EQ(r.metrics["algorithms"]["fused"]["status"], "ok") << r.name;
+    const auto* fused = eval::find(r.metrics.algorithms, "fused");
+    ASSERT_TRUE(fused) << r.name;
+    EXPECT_TRUE(fused->ok) << r.name;
   }
   // Trial 01/1 re-calibrates its magnetometer 7 s in (|h| drops from 50 to 20 uT): the fit
   // starts after it.
-  const auto& first = runs_.front().metrics["calibration_3d"];
+  const auto& first = runs_.front().metrics.calibration_3d;
   ASSERT_TRUE(first["jump_s"].is_number());
   EXPECT_NEAR(first["jump_s"].get<double>(), 7.0, 0.5);
   EXPECT_GT(first["window_s"][0].get<double>(), first["jump_s"].get<double>());
@@ -86,9 +88,10 @@ TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
   // them.
   std::size_t dropped_in_all = 0;
   for (const auto& r : runs_) {
-    const auto& m = r.metrics["algorithms"]["smoothed"];
-    ASSERT_EQ(m["status"], "ok") << r.name;
-    const auto waypoints = io::read_waypoints(r.metrics["waypoints"].get<std::string>());
+    const auto* m = eval::find(r.metrics.algorithms, "smoothed");
+    ASSERT_TRUE(m && m->ok) << r.name;
+    ASSERT_TRUE(r.metrics.waypoints) << r.name;
+    const auto waypoints = io::read_waypoints(*r.metrics.waypoints);
     std::vector<std::pair<double, double>> stands;
     for (std::size_t k = 1; k < waypoints.size(); ++k)
       if (waypoints[k].x_m == waypoints[k - 1].x_m && waypoints[k].y_m == waypoints[k - 1].y_m)
@@ -109,7 +112,7 @@ TEST_F(RealIpin, SmoothedLeavesOutStepsOnlyWhereThePersonStood) {
       EXPECT_TRUE(standing) << r.name << ": the step at " << t_s << " s was left out";
     }
     EXPECT_EQ(next, track.size()) << r.name << ": the track has a pose at no step";
-    EXPECT_EQ(m["standing_steps_dropped"].get<std::size_t>(), dropped) << r.name;
+    EXPECT_EQ(m->standing_steps_dropped, std::optional<std::size_t>(dropped)) << r.name;
     dropped_in_all += dropped;
   }
   // [smoothed] standing_ratio = 0.4 drops 18 of the 48; a quarter is the least we accept.
@@ -143,11 +146,12 @@ TEST_F(RealIpin, GriddedMeetsTheGoalsWithTheStepConstantOfTheOtherTrials) {
   ASSERT_EQ(loo.runs.size(), 6u);
   std::vector<double> closure, p75, aligned;
   for (const auto& r : loo.runs) {
-    const auto& m = r.metrics["algorithms"]["gridded"];
-    ASSERT_EQ(m["status"], "ok") << r.name;
-    closure.push_back(m["closure_pct"].get<double>());
-    p75.push_back(m["waypoint_p75_m"].get<double>());
-    aligned.push_back(m["waypoint_aligned_p75_m"].get<double>());
+    const auto* m = eval::find(r.metrics.algorithms, "gridded");
+    ASSERT_TRUE(m && m->ok && m->closure_pct && m->waypoint_p75_m && m->waypoint_aligned_p75_m)
+        << r.name;
+    closure.push_back(*m->closure_pct);
+    p75.push_back(*m->waypoint_p75_m);
+    aligned.push_back(*m->waypoint_aligned_p75_m);
   }
   EXPECT_LE(*stats::median(closure), 3.0);
   EXPECT_LE(*stats::median(p75), 3.5);

@@ -3,6 +3,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <optional>
 
 #include "spinpdr/study/study.h"
 #include "test_support.h"
@@ -11,12 +12,23 @@ namespace spinpdr::study {
 namespace {
 
 TEST(StudyTables, FusedGateTableShowsTheSharesAndDashesWhereFusedDidNotRun) {
-  RecordingRun ran{"walk", nlohmann::ordered_json::parse(R"({"algorithms": {"fused": {
-      "status": "ok", "diagnostics": {"mag_samples": 10, "mag_undisturbed_pct": 49.14,
-      "mag_turn_ok_pct": 3.38, "mag_used_pct": 0}}}})")};
-  RecordingRun failed{
-      "flat", nlohmann::ordered_json::parse(R"({"algorithms": {"fused": {"status": "error"}}})")};
-  RecordingRun absent{"none", nlohmann::ordered_json::parse(R"({"algorithms": {}})")};
+  const auto run_with = [](const std::string& name, const std::optional<bool>& fused_ok) {
+    RecordingRun r;
+    r.name = name;
+    if (fused_ok) {
+      eval::AlgorithmMetrics fused;
+      fused.ok = *fused_ok;
+      if (fused.ok)
+        fused.diagnostics = {{"mag_samples", 10.0},
+                             {"mag_undisturbed_pct", 49.14},
+                             {"mag_turn_ok_pct", 3.38},
+                             {"mag_used_pct", 0.0}};
+      r.metrics.algorithms.emplace_back("fused", fused);
+    }
+    return r;
+  };
+  const auto ran = run_with("walk", true), failed = run_with("flat", false),
+             absent = run_with("none", std::nullopt);
   const std::string t = fused_gate_table({ran, failed, absent});
   EXPECT_NE(t.find("| walk | 49.1 | 3.4 | 0.0 |\n"), std::string::npos) << t;
   EXPECT_NE(t.find("| flat | - | - | - |\n"), std::string::npos) << t;
@@ -37,8 +49,9 @@ TEST(RealSteps, OxfordPlacementsWithin2PercentOfTheTruth) {
     ASSERT_FALSE(file.empty()) << "no Oxford walk for " << placement << " in " << data;
     const auto r = import_and_run(io::ImportFormat::kOxford, file, "[heading]\nalgorithms =\n",
                                   dir.file(placement));
-    const double truth = r.metrics["steps"]["true"].get<double>();
-    const double detected = r.metrics["steps"]["detected"].get<double>();
+    ASSERT_TRUE(r.metrics.steps.true_steps) << placement << ": the importer's true steps";
+    const double truth = static_cast<double>(*r.metrics.steps.true_steps);
+    const double detected = static_cast<double>(r.metrics.steps.detected);
     EXPECT_LE(std::abs(detected - truth), 0.02 * truth) << placement;
   }
 }
@@ -56,7 +69,7 @@ TEST(RealSteps, XsensChestWalksOf28Steps) {
                                   "[heading]\nalgorithms =\n",
                                   dir.file("x" + std::to_string(walks)));
     // The data set says 28 steps; test2 counts 30 (its first and last shuffles pass 11 m/s^2).
-    EXPECT_LE(std::abs(r.metrics["steps"]["detected"].get<int>() - 28), 2) << f;
+    EXPECT_LE(std::abs(static_cast<int>(r.metrics.steps.detected) - 28), 2) << f;
     ++walks;
   }
   EXPECT_EQ(walks, 5);

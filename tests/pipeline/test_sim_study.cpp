@@ -13,6 +13,9 @@
 namespace spinpdr::study {
 namespace {
 
+constexpr eval::Figure kClosure = &eval::AlgorithmMetrics::closure_pct;
+constexpr eval::Figure kAte = &eval::AlgorithmMetrics::ate_rmse_m;
+
 // Seeds 1-10 of a committed scenario, each run with a committed run INI (paths relative to
 // the source tree).
 std::vector<SeedRun> ten_seeds(const test::TempDir& dir, const std::string& scenario,
@@ -28,8 +31,8 @@ TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
   const auto runs =
       ten_seeds(dir, "config_ini/scenarios/paper_loop150.ini", "config_ini/paper_chest.ini");
   ASSERT_EQ(runs.size(), 10u);
-  const double spincal = median_over_seeds(runs, "spincal", "closure_pct");
-  const double magnetic = median_over_seeds(runs, "magnetic", "closure_pct");
+  const double spincal = median_over_seeds(runs, "spincal", kClosure);
+  const double magnetic = median_over_seeds(runs, "magnetic", kClosure);
   // The goals: spincal's median closure at most 0.5 % (the paper reports 0.95-1.28 %
   // on real data), the raw magnetic heading at least 5 times worse, every step count within 1.
   EXPECT_LE(spincal, 0.5);
@@ -37,7 +40,7 @@ TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
   EXPECT_LE(worst_step_error(runs), 1);
   // And the paper's claim: its method has the best closure of the six.
   for (const char* other : {"magnetic", "rotvec", "heuristic", "madgwick", "mahony"})
-    EXPECT_LT(spincal, median_over_seeds(runs, other, "closure_pct")) << other;
+    EXPECT_LT(spincal, median_over_seeds(runs, other, kClosure)) << other;
 }
 
 // The goal for the methods beyond the paper: where anomalies beside the corridors turn
@@ -49,9 +52,9 @@ TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
   const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
                               "config_ini/sim/indoor_disturbed.ini");
   ASSERT_EQ(runs.size(), 10u);
-  const double spincal = median_over_seeds(runs, "spincal", "closure_pct");
-  const double fused = median_over_seeds(runs, "fused", "closure_pct");
-  const double truth = median_over_seeds(runs, "truth", "closure_pct");
+  const double spincal = median_over_seeds(runs, "spincal", kClosure);
+  const double fused = median_over_seeds(runs, "fused", kClosure);
+  const double truth = median_over_seeds(runs, "truth", kClosure);
   EXPECT_LE(fused, 0.5 * spincal);
   EXPECT_LE(fused, 1.0);
   // Not met trivially: the anomalies do break the paper's method here (measured 1.38 % against
@@ -68,10 +71,9 @@ TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
   const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
                               "config_ini/sim/indoor_disturbed.ini");
   ASSERT_EQ(runs.size(), 10u);
-  EXPECT_LE(median_over_seeds(runs, "smoothed", "closure_pct"),
-            median_over_seeds(runs, "fused", "closure_pct"));
-  EXPECT_LE(median_over_seeds(runs, "smoothed", "ate_rmse_m"),
-            median_over_seeds(runs, "fused", "ate_rmse_m"));
+  EXPECT_LE(median_over_seeds(runs, "smoothed", kClosure),
+            median_over_seeds(runs, "fused", kClosure));
+  EXPECT_LE(median_over_seeds(runs, "smoothed", kAte), median_over_seeds(runs, "fused", kAte));
 }
 
 // The simulator turns the Earth's field by its [magnetic] declination_deg and the estimators
@@ -97,7 +99,8 @@ TEST(SimStudy, EveryMagneticHeadingTurnsBackTheDeclinationItIsGiven) {
   ASSERT_EQ(untold.size(), 1u);
   ASSERT_EQ(told.size(), 1u);
   const auto rmse_deg = [](const std::vector<SeedRun>& runs, const char* algo) {
-    return runs[0].metrics["algorithms"][algo]["heading_rmse_rad"].get<double>() * 180.0 / M_PI;
+    const auto* m = eval::find(runs[0].metrics.algorithms, algo);
+    return m && m->heading_rmse_rad ? *m->heading_rmse_rad * 180.0 / M_PI : std::nan("");
   };
   // Told, the methods on the spin-calibrated field head as on the walk without declination
   // (measured within 0.02 deg); untold, their RMSE takes the 12 deg bias (measured 15.3-15.5

@@ -72,8 +72,7 @@ LeaveOneOut ipin_leave_one_out(const std::vector<std::string>& trials,
     const std::vector<Override> constants = {
         {"step_length", "k", exact(pooled.k)},
         {"step_length", "weinberg_k", exact(pooled.weinberg_k)}};
-    loo.runs.push_back(
-        {names[i], eval::to_json(run_text(work_dir, names[i], run_ini_body, constants).metrics)});
+    loo.runs.push_back({names[i], run_text(work_dir, names[i], run_ini_body, constants).metrics});
   }
   return loo;
 }
@@ -89,14 +88,15 @@ std::string leave_one_out_table(const LeaveOneOut& loo) {
     s << std::fixed << std::setprecision(2) << v;
     return s.str();
   };
-  for (const auto& [name, unused] : loo.runs.front().metrics["algorithms"].items()) {
+  for (const auto& [name, unused] : loo.runs.front().metrics.algorithms) {
     (void)unused;
     std::vector<double> closure, p75, aligned;
     for (const auto& r : loo.runs) {
-      const auto& a = r.metrics["algorithms"][name];
-      if (a["closure_pct"].is_number()) closure.push_back(a["closure_pct"]);
-      if (a["waypoint_p75_m"].is_number()) p75.push_back(a["waypoint_p75_m"]);
-      if (a["waypoint_aligned_p75_m"].is_number()) aligned.push_back(a["waypoint_aligned_p75_m"]);
+      const auto* a = eval::find(r.metrics.algorithms, name);
+      if (!a) continue;
+      if (a->closure_pct) closure.push_back(*a->closure_pct);
+      if (a->waypoint_p75_m) p75.push_back(*a->waypoint_p75_m);
+      if (a->waypoint_aligned_p75_m) aligned.push_back(*a->waypoint_aligned_p75_m);
     }
     o << "| " << name << " | " << fixed(median(closure)) << " | " << fixed(median(p75)) << " | "
       << fixed(median(aligned)) << " |\n";

@@ -18,11 +18,11 @@ namespace spinpdr::study {
 namespace {
 
 std::vector<double> figures(const std::vector<SeedRun>& runs, const std::string& algorithm,
-                            const std::string& key) {
+                            eval::Figure figure) {
   std::vector<double> v;
   for (const auto& r : runs) {
-    const auto& a = r.metrics["algorithms"];
-    if (a.contains(algorithm) && a[algorithm][key].is_number()) v.push_back(a[algorithm][key]);
+    const auto* a = eval::find(r.metrics.algorithms, algorithm);
+    if (a && a->*figure) v.push_back(*(a->*figure));
   }
   return v;
 }
@@ -62,22 +62,20 @@ std::vector<SeedRun> simulate_and_run(const sim::Scenario& base, const std::stri
     ini.set("input", "ground_truth", sim.files.ground_truth, "study");
     ini.set("input", "true_steps", sim.files.steps, "study");
     const auto cfg = pipeline::RunConfig::load(ini);
-    out.push_back(
-        {seed, eval::to_json(pipeline::run(cfg, (fs::path(work_dir) / "out").string()).metrics)});
+    out.push_back({seed, pipeline::run(cfg, (fs::path(work_dir) / "out").string()).metrics});
   }
   return out;
 }
 
 double median_over_seeds(const std::vector<SeedRun>& runs, const std::string& algorithm,
-                         const std::string& key) {
-  return median(figures(runs, algorithm, key));
+                         eval::Figure figure) {
+  return median(figures(runs, algorithm, figure));
 }
 
 long long worst_step_error(const std::vector<SeedRun>& runs) {
   long long worst = 0;
   for (const auto& r : runs) {
-    const auto& e = r.metrics["steps"]["error"];
-    if (e.is_number()) worst = std::max(worst, std::llabs(e.get<long long>()));
+    if (const auto e = r.metrics.steps.error) worst = std::max(worst, std::llabs(*e));
   }
   return worst;
 }
@@ -87,15 +85,16 @@ std::string seed_summary_table(const std::vector<SeedRun>& runs) {
   o << "| algorithm | median closure % | worst closure % | median ATE m | median final m | "
        "runs ok |\n|---|---:|---:|---:|---:|---:|\n";
   if (runs.empty()) return o.str();
-  for (const auto& [name, unused] : runs.front().metrics["algorithms"].items()) {
+  using eval::AlgorithmMetrics;
+  for (const auto& [name, unused] : runs.front().metrics.algorithms) {
     (void)unused;
-    const auto closure = figures(runs, name, "closure_pct");
+    const auto closure = figures(runs, name, &AlgorithmMetrics::closure_pct);
     const double worst =
         closure.empty() ? std::nan("") : *std::max_element(closure.begin(), closure.end());
     o << "| " << name << " | " << fixed(median(closure), 2) << " | " << fixed(worst, 2) << " | "
-      << fixed(median_over_seeds(runs, name, "ate_rmse_m"), 2) << " | "
-      << fixed(median_over_seeds(runs, name, "final_error_m"), 2) << " | " << closure.size() << "/"
-      << runs.size() << " |\n";
+      << fixed(median_over_seeds(runs, name, &AlgorithmMetrics::ate_rmse_m), 2) << " | "
+      << fixed(median_over_seeds(runs, name, &AlgorithmMetrics::final_error_m), 2) << " | "
+      << closure.size() << "/" << runs.size() << " |\n";
   }
   return o.str();
 }

@@ -27,7 +27,7 @@ RecordingRun import_and_run(io::ImportFormat format, const std::string& input,
   const auto outcome = pipeline::run(cfg, (fs::path(work_dir) / "out").string());
   std::string why;
   auto fit = pipeline::fit_step_length(outcome, why);
-  return {name, eval::to_json(outcome.metrics), outcome.steps, std::move(fit)};
+  return {name, outcome.metrics, outcome.steps, std::move(fit)};
 }
 
 std::vector<std::string> files_in(const std::string& dir, const std::string& suffix) {
@@ -46,15 +46,15 @@ std::string step_count_table(const std::vector<RecordingRun>& runs) {
   std::ostringstream o;
   o << "| recording | true steps | detected | error | error % |\n|---|---:|---:|---:|---:|\n";
   for (const auto& r : runs) {
-    const auto& s = r.metrics["steps"];
-    o << "| " << r.name << " | " << (s["true"].is_null() ? "-" : s["true"].dump()) << " | "
-      << s["detected"].dump() << " | ";
-    if (s["true"].is_null()) {
+    const auto& s = r.metrics.steps;
+    o << "| " << r.name << " | " << (s.true_steps ? std::to_string(*s.true_steps) : "-") << " | "
+      << s.detected << " | ";
+    if (!s.true_steps || !s.error) {
       o << "- | - |\n";
       continue;
     }
-    const double truth = s["true"].get<double>();
-    const double err = s["error"].get<double>();
+    const double truth = static_cast<double>(*s.true_steps);
+    const double err = static_cast<double>(*s.error);
     o << std::showpos << err << std::noshowpos << " | " << std::fixed << std::setprecision(1)
       << std::showpos << (truth > 0 ? 100.0 * err / truth : 0.0) << std::noshowpos
       << std::defaultfloat << " |\n";
@@ -68,12 +68,14 @@ std::string fused_gate_table(const std::vector<RecordingRun>& runs) {
     << std::fixed << std::setprecision(1);
   for (const auto& r : runs) {
     o << "| " << r.name;
-    const auto& a = r.metrics["algorithms"];
-    const bool ran = a.contains("fused") && a["fused"].value("status", "") == "ok" &&
-                     a["fused"].contains("diagnostics");
+    const auto* fused = eval::find(r.metrics.algorithms, "fused");
     for (const char* key : {"mag_undisturbed_pct", "mag_turn_ok_pct", "mag_used_pct"}) {
-      if (ran && a["fused"]["diagnostics"].contains(key))
-        o << " | " << a["fused"]["diagnostics"][key].get<double>();
+      std::optional<double> v;
+      if (fused && fused->ok)
+        for (const auto& [name, value] : fused->diagnostics)
+          if (name == key) v = value;
+      if (v)
+        o << " | " << *v;
       else
         o << " | -";
     }
@@ -108,7 +110,7 @@ ClosureTable closure_table(const std::vector<RecordingRun>& runs,
                            const std::vector<std::string>& except) {
   ClosureTable t;
   for (const auto& r : runs)
-    for (const auto& [name, m] : r.metrics["algorithms"].items())
+    for (const auto& [name, m] : r.metrics.algorithms)
       if (std::find(t.algorithms.begin(), t.algorithms.end(), name) == t.algorithms.end() &&
           std::find(except.begin(), except.end(), name) == except.end())
         t.algorithms.push_back(name);
@@ -117,11 +119,9 @@ ClosureTable closure_table(const std::vector<RecordingRun>& runs,
     std::vector<std::optional<double>> row;
     std::string best;
     double best_pct = 0.0;
-    const auto& algos = r.metrics["algorithms"];
     for (const auto& a : t.algorithms) {
-      std::optional<double> v;
-      if (algos.contains(a) && algos[a]["closure_pct"].is_number())
-        v = algos[a]["closure_pct"].get<double>();
+      const auto* m = eval::find(r.metrics.algorithms, a);
+      const std::optional<double> v = m ? m->closure_pct : std::nullopt;
       if (v && (best.empty() || *v < best_pct)) {
         best = a;
         best_pct = *v;

@@ -10,19 +10,20 @@
 namespace spinpdr::study {
 namespace {
 
-const char* const kKeys[] = {"closure_pct", "waypoint_p75_m", "waypoint_aligned_p75_m"};
+using eval::AlgorithmMetrics;
+const eval::Figure kFigures[] = {&AlgorithmMetrics::closure_pct, &AlgorithmMetrics::waypoint_p75_m,
+                                 &AlgorithmMetrics::waypoint_aligned_p75_m};
 
-std::string fixed1(const nlohmann::ordered_json& v) {
-  if (!v.is_number()) return "-";
+std::string fixed1(const std::optional<double>& v) {
+  if (!v) return "-";
   std::ostringstream o;
-  o << std::fixed << std::setprecision(1) << v.get<double>();
+  o << std::fixed << std::setprecision(1) << *v;
   return o.str();
 }
 
-std::string cell(const nlohmann::ordered_json& a) {
+std::string cell(const AlgorithmMetrics& a) {
   std::string s;
-  for (int i = 0; i < 3; ++i)
-    s += (i ? " / " : "") + fixed1(a.contains(kKeys[i]) ? a[kKeys[i]] : nullptr);
+  for (int i = 0; i < 3; ++i) s += (i ? " / " : "") + fixed1(a.*kFigures[i]);
   return s;
 }
 
@@ -31,10 +32,8 @@ std::string median_cell(const std::vector<RecordingRun>& runs, const std::string
   for (int i = 0; i < 3; ++i) {
     std::vector<double> v;
     for (const auto& r : runs) {
-      const auto& all = r.metrics["algorithms"];
-      if (all.contains(algorithm) && all[algorithm].contains(kKeys[i]) &&
-          all[algorithm][kKeys[i]].is_number())
-        v.push_back(all[algorithm][kKeys[i]].get<double>());
+      const auto* a = eval::find(r.metrics.algorithms, algorithm);
+      if (a && a->*kFigures[i]) v.push_back(*(a->*kFigures[i]));
     }
     // A median over fewer runs than the table has would flatter the method: none then.
     const auto m = v.size() == runs.size() ? stats::quantile(v, 0.5) : std::nullopt;
@@ -49,7 +48,7 @@ std::string waypoint_table(const std::vector<RecordingRun>& runs, const std::str
                            bool median_row) {
   std::vector<std::string> algos;
   for (const auto& r : runs)
-    for (const auto& [name, a] : r.metrics["algorithms"].items())
+    for (const auto& [name, a] : r.metrics.algorithms)
       if (std::find(algos.begin(), algos.end(), name) == algos.end()) algos.push_back(name);
   std::ostringstream o;
   o << "| " << run_column << " |";
@@ -59,9 +58,10 @@ std::string waypoint_table(const std::vector<RecordingRun>& runs, const std::str
   o << '\n';
   for (const auto& r : runs) {
     o << "| " << r.name << " |";
-    const auto& all = r.metrics["algorithms"];
-    for (const auto& a : algos)
-      o << ' ' << (all.contains(a) ? cell(all[a]) : std::string("-")) << " |";
+    for (const auto& a : algos) {
+      const auto* m = eval::find(r.metrics.algorithms, a);
+      o << ' ' << (m ? cell(*m) : std::string("-")) << " |";
+    }
     o << '\n';
   }
   if (median_row) {

@@ -37,6 +37,10 @@ struct AlgorithmMetrics {
   std::optional<std::size_t> reseeds;                       ///< the particle filter's own tracks
 };
 
+/// One figure of an algorithm's metrics, for tables and studies that pick one:
+/// `&AlgorithmMetrics::closure_pct`.
+using Figure = std::optional<double> AlgorithmMetrics::*;
+
 /// A run's algorithms by name, in run order.
 using AlgorithmList = std::vector<std::pair<std::string, AlgorithmMetrics>>;
 /// The entry of `algorithm`, or null.

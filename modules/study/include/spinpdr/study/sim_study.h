@@ -1,10 +1,9 @@
 #pragma once
-#include <nlohmann/json.hpp>
-
 #include <cstdint>
 #include <string>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/sim/scenario.h"
 
 namespace spinpdr::study {
@@ -12,7 +11,7 @@ namespace spinpdr::study {
 /// One seed of a simulated scenario, run through the pipeline.
 struct SeedRun {
   std::uint64_t seed = 0;
-  nlohmann::ordered_json metrics;  ///< the run's metrics.json
+  eval::RunMetrics metrics;  ///< the run's metrics.json
 };
 
 /// Simulates `scenario_ini` once per seed into `work_dir` and runs each rawlog with the run
@@ -31,7 +30,7 @@ std::string seed_summary_table(const std::vector<SeedRun>& runs);
 
 /// The median of an algorithm's figure over the seeds that have it; NaN if none does.
 double median_over_seeds(const std::vector<SeedRun>& runs, const std::string& algorithm,
-                         const std::string& key);
+                         eval::Figure figure);
 
 /// The largest |detected - true| step count over the seeds.
 long long worst_step_error(const std::vector<SeedRun>& runs);

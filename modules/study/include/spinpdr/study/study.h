@@ -1,10 +1,9 @@
 #pragma once
-#include <nlohmann/json.hpp>
-
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/step_fit.h"
@@ -15,7 +14,7 @@ namespace spinpdr::study {
 /// a scratch folder: the figures of that run.
 struct RecordingRun {
   std::string name;                        ///< the input's file name without extension
-  nlohmann::ordered_json metrics;          ///< the run's metrics.json
+  eval::RunMetrics metrics;                ///< the run's metrics.json
   std::vector<pdr::StepEvent> steps = {};  ///< every step detected while walking (steps.csv)
   /// fit-steps' constants for this run; nullopt where fit_step_length gives none (walked
   /// distance unknown, or no step to fit)
