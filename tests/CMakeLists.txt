@@ -27,8 +27,8 @@ target_link_libraries(test_io_alloc PRIVATE spinpdr_test_support GTest::gtest_ma
 spinpdr_warnings(test_io_alloc)
 gtest_discover_tests(test_io_alloc DISCOVERY_TIMEOUT 60)
 
-add_executable(test_core core/test_angles.cpp)
-target_link_libraries(test_core PRIVATE spinpdr::core GTest::gtest_main)
+add_executable(test_core core/test_angles.cpp core/test_atomic_file.cpp)
+target_link_libraries(test_core PRIVATE spinpdr::core spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_core)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 

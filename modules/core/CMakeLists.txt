@@ -3,6 +3,7 @@
 spinpdr_add_module(core
   SOURCES
     src/angles.cpp
+    src/atomic_file.cpp
     src/errors.cpp
   PUBLIC_DEPS
     Eigen3::Eigen

@@ -2,7 +2,6 @@
 
 #include <mrpt/core/Clock.h>
 #include <mrpt/serialization/CArchive.h>
-#include <unistd.h>
 #include <zlib.h>
 
 #include <algorithm>
@@ -10,6 +9,7 @@
 #include <cstring>
 #include <filesystem>
 
+#include "spinpdr/core/atomic_file.h"
 #include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
@@ -54,7 +54,7 @@ struct RawlogWriter::Stream : public mrpt::serialization::CArchive {
 namespace {
 
 std::string temporary_name(const std::string& path) {
-  return path + ".tmp-" + std::to_string(::getpid());
+  return core::temp_path_for(path);
 }
 
 }  // namespace

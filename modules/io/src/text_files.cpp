@@ -1,7 +1,5 @@
 #include "spinpdr/io/text_files.h"
 
-#include <unistd.h>
-
 #include <cerrno>
 #include <charconv>
 #include <cmath>
@@ -12,6 +10,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/core/atomic_file.h"
 #include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
@@ -103,7 +102,7 @@ void write_numbers(std::ostream& out, std::initializer_list<double> values, int 
 }
 
 AtomicTextFile::AtomicTextFile(const std::string& path)
-    : path_(path), tmp_(path + ".tmp-" + std::to_string(::getpid())) {
+    : path_(path), tmp_(core::temp_path_for(path)) {
   out_.open(tmp_, std::ios::binary | std::ios::trunc);
   if (!out_) throw core::IoError(path_, std::string("cannot be written: ") + std::strerror(errno));
 }
@@ -117,40 +116,23 @@ AtomicTextFile::~AtomicTextFile() {
 
 void AtomicTextFile::commit() {
   out_.close();
-  std::error_code ec;
   if (!out_) {
-    std::filesystem::remove(tmp_, ec);
+    std::error_code ignored;
+    std::filesystem::remove(tmp_, ignored);
     throw core::IoError(path_, "write failed");
   }
-  std::filesystem::rename(tmp_, path_, ec);
-  if (ec) {
-    std::error_code ignored;  // keeps ec, the reason the rename failed
-    std::filesystem::remove(tmp_, ignored);
-    throw core::IoError(path_, "cannot be moved into place: " + ec.message());
-  }
+  core::move_into_place(tmp_, path_);
   committed_ = true;
 }
 
 void write_file_atomically(const std::string& path, const std::string& content) {
-  const std::string tmp = path + ".tmp-" + std::to_string(::getpid());
-  {
+  core::write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     if (!out) throw core::IoError(path, std::string("cannot be written: ") + std::strerror(errno));
     out.write(content.data(), static_cast<std::streamsize>(content.size()));
     out.close();
-    if (!out) {
-      std::error_code ec;
-      std::filesystem::remove(tmp, ec);
-      throw core::IoError(path, "write failed");
-    }
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;  // keeps ec, the reason the rename failed
-    std::filesystem::remove(tmp, ignored);
-    throw core::IoError(path, "cannot be moved into place: " + ec.message());
-  }
+    if (!out) throw core::IoError(path, "write failed");
+  });
 }
 
 TrackWriter::TrackWriter(const std::string& path, Format format, const std::string& comment)

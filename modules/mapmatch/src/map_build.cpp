@@ -1,5 +1,4 @@
 // Grids built from MRPT simplemaps, and grids written as ROS map_server maps.
-#include <unistd.h>
 
 #include <mrpt/img/CImage.h>
 #include <mrpt/maps/CSimpleMap.h>
@@ -9,9 +8,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <functional>
 
 #include "serialised_file.h"
+#include "spinpdr/core/atomic_file.h"
 #include "spinpdr/core/errors.h"
 #include "spinpdr/mapmatch/map_file.h"
 
@@ -34,29 +33,6 @@ std::string number(float v) {
   return std::string(buf, r.ptr);
 }
 
-// Writes `path` through `write` under a temporary name beside it, then renames it into place,
-// so that `path` is either the old file or the complete new one. The temporary name ends as
-// `path` does: CImage picks the encoder by extension.
-void write_atomically(const std::string& path,
-                      const std::function<bool(const std::string&)>& write) {
-  const std::filesystem::path final_path(path);
-  const auto tmp =
-      (final_path.parent_path() / ("." + final_path.stem().string() + ".tmp-" +
-                                   std::to_string(::getpid()) + final_path.extension().string()))
-          .string();
-  std::error_code ec;
-  if (!write(tmp)) {
-    std::filesystem::remove(tmp, ec);
-    throw core::IoError(path, "cannot be written");
-  }
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::error_code ignored;  // keeps ec, the reason the rename failed
-    std::filesystem::remove(tmp, ignored);
-    throw core::IoError(path, "cannot be moved into place: " + ec.message());
-  }
-}
-
 void write_png(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& png_path) {
   const auto w = static_cast<int>(grid.getSizeX()), h = static_cast<int>(grid.getSizeY());
   mrpt::img::CImage img(w, h, mrpt::img::CH_GRAY);
@@ -64,15 +40,17 @@ void write_png(const mrpt::maps::COccupancyGridMap2D& grid, const std::string& p
     for (int cx = 0; cx < w; ++cx)
       *img.ptr<std::uint8_t>(cx, h - 1 - cy) =
           grey_of(grid.getCell(static_cast<unsigned>(cx), static_cast<unsigned>(cy)));
-  write_atomically(png_path, [&](const std::string& tmp) { return img.saveToFile(tmp); });
+  core::write_atomically(png_path, [&](const std::string& tmp) {
+    if (!img.saveToFile(tmp)) throw core::IoError(png_path, "cannot be written");
+  });
 }
 
 void write_text(const std::string& path, const std::string& text) {
-  write_atomically(path, [&](const std::string& tmp) {
+  core::write_atomically(path, [&](const std::string& tmp) {
     std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
     out << text;
     out.close();
-    return !out.fail();
+    if (out.fail()) throw core::IoError(path, "cannot be written");
   });
 }
 
