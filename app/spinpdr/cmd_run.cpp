@@ -57,16 +57,21 @@ void print_summary(const batch::RunResult& r) {
   std::cout << "run " << m.run << ": " << m.samples << " samples, " << m.steps.detected << " steps";
   if (m.steps.true_steps) std::cout << " (true " << *m.steps.true_steps << ")";
   std::cout << "; outputs in " << r.out_dir << "\n";
+  // A closure of an open walk is only how far it went: the cells say so rather than show it.
+  if (!m.closed) std::cout << "  closure: n/a (not a loop: " << m.closed_why << ")\n";
+  const auto closure = [&](const std::optional<double>& v) {
+    return m.closed ? cell(v, 2) : std::string("n/a");
+  };
   std::cout << "  " << std::left << std::setw(12) << "algorithm" << std::right << std::setw(12)
-            << "distance_m" << std::setw(11) << "closure_m" << std::setw(11) << "closure_%"
-            << std::setw(9) << "ate_m" << std::setw(10) << "final_m"
+            << "distance_m" << std::setw(11) << "dist_err_%" << std::setw(11) << "closure_m"
+            << std::setw(11) << "closure_%" << std::setw(9) << "ate_m" << std::setw(10) << "final_m"
             << "  status\n";
   for (const auto& [name, a] : m.algorithms) {
     std::cout << "  " << std::left << std::setw(12) << name << std::right << std::setw(12)
-              << cell(a.distance_m, 2) << std::setw(11) << cell(a.closure_error_m, 2)
-              << std::setw(11) << cell(a.closure_pct, 2) << std::setw(9) << cell(a.ate_rmse_m, 2)
-              << std::setw(10) << cell(a.final_error_m, 2) << "  " << (a.ok ? "ok" : "error")
-              << "\n";
+              << cell(a.distance_m, 2) << std::setw(11) << cell(a.distance_error_pct, 1)
+              << std::setw(11) << closure(a.closure_error_m) << std::setw(11)
+              << closure(a.closure_pct) << std::setw(9) << cell(a.ate_rmse_m, 2) << std::setw(10)
+              << cell(a.final_error_m, 2) << "  " << (a.ok ? "ok" : "error") << "\n";
   }
   std::cout << std::flush;
 }

@@ -5,6 +5,7 @@ spinpdr_add_module(pipeline
     src/algorithms.cpp
     src/calibration.cpp
     src/calibration3d.cpp
+    src/closed_walk.cpp
     src/batch_lane.cpp
     src/diagnostics.cpp
     src/lane.cpp

@@ -75,9 +75,9 @@ TEST_F(Batch, ABadRunAmongGoodOnesIsRecordedAndTheOthersComplete) {
 
   const std::string csv = spinpdr::test::read_bytes(out("o") + "/summary.csv");
   EXPECT_EQ(csv.substr(0, csv.find('\n')),
-            "run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,"
-            "waypoint_p75_m,status");
-  EXPECT_NE(csv.find("\nbad,,,,,,,,error\n"), std::string::npos) << csv;
+            "run,algorithm,steps,distance_m,distance_error_pct,closed,closure_error_m,closure_pct,"
+            "ate_rmse_m,final_error_m,waypoint_p75_m,status");
+  EXPECT_NE(csv.find("\nbad,,,,,,,,,,,error\n"), std::string::npos) << csv;
   // A walk with ground truth but no waypoints: ATE filled, waypoint_p75_m empty.
   EXPECT_NE(csv.find("\nw1,magnetic,"), std::string::npos) << csv;
   EXPECT_LT(csv.find("\nw1,spincal,"), csv.find("\nw1,magnetic,")) << "metrics.json's order";
@@ -137,8 +137,8 @@ TEST_F(Batch, AShardWithoutRunsWritesAnEmptySummary) {
   EXPECT_EQ(s.runs_total, 0u);
   EXPECT_EQ(s.shard->text(), "5/8");
   EXPECT_EQ(spinpdr::test::read_bytes(out("none/deeper") + "/summary.csv"),
-            "run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,"
-            "waypoint_p75_m,status\n");
+            "run,algorithm,steps,distance_m,distance_error_pct,closed,closure_error_m,closure_pct,"
+            "ate_rmse_m,final_error_m,waypoint_p75_m,status\n");
 }
 
 TEST_F(Batch, MergeRefusesDuplicatesMissingShardsAndExistingFolders) {

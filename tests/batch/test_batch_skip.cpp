@@ -62,8 +62,8 @@ TEST(SkipMissing, RunsWithAMissingInputAreSkippedWithThePathAndDoNotFail) {
   EXPECT_EQ(j["runs"][1]["status"], "skipped");
   EXPECT_EQ(j["runs"][1]["error"], r.results[1].error);
   const std::string csv = spinpdr::test::read_bytes(out + "/summary.csv");
-  EXPECT_NE(csv.find("\ngone,,,,,,,,skipped\n"), std::string::npos) << csv;
-  EXPECT_NE(csv.find("\ngone_source,,,,,,,,skipped\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ngone,,,,,,,,,,,skipped\n"), std::string::npos) << csv;
+  EXPECT_NE(csv.find("\ngone_source,,,,,,,,,,,skipped\n"), std::string::npos) << csv;
   EXPECT_NE(csv.find("\nw1,magnetic,"), std::string::npos) << csv;
 
   // The summary reads back as written, and a merge keeps the skipped runs as skipped.

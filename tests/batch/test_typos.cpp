@@ -44,6 +44,7 @@ const std::vector<Typo>& typos() {
       {"particle_filter", "enable", "enabled", "false"},
       {"perturb", "heading_bias", "heading_bias_deg", "0"},
       {"output", "sample_rate", "sample_rate_hz", "10"},
+      {"evaluation", "closd", "closed", "auto"},
   };
   return all;
 }

@@ -213,6 +213,25 @@ TEST(Report, AMetricsFileOfAnotherSchemaIsNamedWithItsKey) {
   EXPECT_NE(md.find("| loop_b |"), std::string::npos) << md;
 }
 
+TEST(Report, AnOpenWalkShowsNoClosureButItsFinalError) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_b");
+  m["closed"] = false;
+  m["closed_why"] = "[evaluation] closed = false";
+  m["algorithms"]["spincal"]["final_error_m"] = 1.25;
+  test::write_bytes(out + "/loop_b/metrics.json", m.dump(2));
+  auto o = small();
+  o.figures = {"map"};
+  write_report(out, o);
+  const std::string md = test::read_bytes(out + "/report.md");
+  const auto row = md.find("| loop_b | ", md.find("Table 3"));
+  ASSERT_NE(row, std::string::npos) << md;
+  const std::string line = md.substr(row, md.find('\n', row) - row);
+  EXPECT_NE(line.find("n/a (not a loop); final 1.25 m"), std::string::npos) << line;
+  EXPECT_EQ(line.find(" m ("), std::string::npos) << line;  // no closure figure at all
+}
+
 TEST(Report, WithoutSummaryEveryRunFolderIsReported) {
   test::TempDir dir;
   const std::string out = ReportBatch::get().copy_to(dir);

@@ -14,8 +14,8 @@ namespace spinpdr::batch {
 namespace {
 
 const char* kCsvHeader =
-    "run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,waypoint_p75_m,"
-    "status\n";
+    "run,algorithm,steps,distance_m,distance_error_pct,closed,closure_error_m,closure_pct,"
+    "ate_rmse_m,final_error_m,waypoint_p75_m,status\n";
 
 // RFC 4180: quote a cell holding a comma, a quote or a line break.
 std::string csv_cell(const std::string& s) {
@@ -140,14 +140,17 @@ std::string summary_csv(const Summary& s, const std::string& out_dir) {
   csv << kCsvHeader;
   for (const auto& r : s.runs) {
     if (!r.ok) {
-      csv << csv_cell(r.name) << ",,,,,,,," << (r.skipped ? "skipped" : "error") << '\n';
+      csv << csv_cell(r.name) << ",,,,,,,,,,," << (r.skipped ? "skipped" : "error") << '\n';
       continue;
     }
     const std::string path = out_dir + "/" + r.dir + "/metrics.json";
-    for (const auto& [algo, a] : read_run_metrics(path).algorithms) {
-      csv << csv_cell(r.name) << ',' << csv_cell(algo) << ',' << a.steps;
+    const auto m = read_run_metrics(path);
+    for (const auto& [algo, a] : m.algorithms) {
+      csv << csv_cell(r.name) << ',' << csv_cell(algo) << ',' << a.steps << ','
+          << number_cell(a.distance_m) << ',' << number_cell(a.distance_error_pct) << ','
+          << (m.closed ? "true" : "false");
       for (const auto& v :
-           {a.distance_m, a.closure_error_m, a.closure_pct, a.ate_rmse_m, a.waypoint_p75_m})
+           {a.closure_error_m, a.closure_pct, a.ate_rmse_m, a.final_error_m, a.waypoint_p75_m})
         csv << ',' << number_cell(v);
       csv << ',' << (a.ok ? "ok" : "error") << '\n';
     }

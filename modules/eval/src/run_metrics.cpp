@@ -48,9 +48,13 @@ const std::vector<SchemaRow>& algorithm_schema() {
       {"status", "-", "`ok`, or `error` when the algorithm could not run (then `error` says why)"},
       {"steps", "-", "steps in its track (batch methods: those kept)"},
       {"distance_m", "m", "distance its track walked"},
-      {"closure_error_m", "m", "distance from its first pose to its last"},
-      {"closure_pct", "%", "closure over the distance walked (`distance_source`)"},
-      {"distance_source", "-", "`ground_truth`, `waypoints` or `estimated` (its own distance)"},
+      {"closure_error_m", "m",
+       "distance from its first pose to its last; null unless the walk is `closed`"},
+      {"closure_pct", "%", "closure over the distance walked (`distance_source`); loops only"},
+      {"distance_error_pct", "%",
+       "its distance minus the walked one, over the walked one (null when that is unknown)"},
+      {"distance_source", "-",
+       "`ground_truth`, `waypoints`, `true_distance_m` ([input]) or `estimated` (its own)"},
       {"ate_rmse_m", "m", "position RMSE against the ground truth after SE(2) alignment"},
       {"final_error_m", "m", "last-pose error, the track started on the truth"},
       {"heading_vs_reference_rad", "rad",
@@ -86,6 +90,7 @@ Json to_json(const AlgorithmMetrics& m) {
             {"distance_m", or_null(m.distance_m)},
             {"closure_error_m", or_null(m.closure_error_m)},
             {"closure_pct", or_null(m.closure_pct)},
+            {"distance_error_pct", or_null(m.distance_error_pct)},
             {"distance_source", or_null(m.distance_source)},
             {"ate_rmse_m", or_null(m.ate_rmse_m)},
             {"final_error_m", or_null(m.final_error_m)},
@@ -118,6 +123,7 @@ AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std:
   m.distance_m = nullable<double>(j, "distance_m", where);
   m.closure_error_m = nullable<double>(j, "closure_error_m", where);
   m.closure_pct = nullable<double>(j, "closure_pct", where);
+  m.distance_error_pct = nullable<double>(j, "distance_error_pct", where);
   m.distance_source = nullable<std::string>(j, "distance_source", where);
   m.ate_rmse_m = nullable<double>(j, "ate_rmse_m", where);
   m.final_error_m = nullable<double>(j, "final_error_m", where);
@@ -182,6 +188,8 @@ Json to_json(const RunMetrics& m) {
             {"waypoints", or_null(m.waypoints)},
             {"walked_distance_m", or_null(m.walked_distance_m)},
             {"walked_distance_source", or_null(m.walked_distance_source)},
+            {"closed", m.closed},
+            {"closed_why", m.closed_why},
             {"calibration", m.calibration},
             {"calibration_3d", m.calibration_3d},
             {"steps", steps},
@@ -205,6 +213,8 @@ RunMetrics run_metrics_from_json(const Json& j, const std::string& file) {
   m.waypoints = nullable<std::string>(j, "waypoints", where);
   m.walked_distance_m = nullable<double>(j, "walked_distance_m", where);
   m.walked_distance_source = nullable<std::string>(j, "walked_distance_source", where);
+  m.closed = required<bool>(j, "closed", where);
+  m.closed_why = required<std::string>(j, "closed_why", where);
   m.calibration = j.value("calibration", Json(nullptr));
   m.calibration_3d = j.value("calibration_3d", Json(nullptr));
   const auto steps = required<nlohmann::json>(j, "steps", where);

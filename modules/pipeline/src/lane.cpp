@@ -108,9 +108,12 @@ eval::AlgorithmMetrics Lane::finish(const LaneContext& c) {
   const double estimated = distance_m();
   const double distance = known ? ref.length_m : estimated;
   m.distance_m = estimated;
-  m.closure_error_m = track_.closure_error_m();
   m.distance_source = known ? ref.length_source : "estimated";
-  if (distance > 0.0) m.closure_pct = 100.0 * *m.closure_error_m / distance;
+  if (known) m.distance_error_pct = 100.0 * (estimated - ref.length_m) / ref.length_m;
+  if (ref.closed) {
+    m.closure_error_m = track_.closure_error_m();
+    if (distance > 0.0) m.closure_pct = 100.0 * *m.closure_error_m / distance;
+  }
   if (c.truth_known) {
     const auto e = track_.truth_errors();
     m.ate_rmse_m = e.ate_rmse_m;

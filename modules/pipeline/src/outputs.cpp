@@ -1,6 +1,7 @@
 #include "spinpdr/pipeline/outputs.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <iomanip>
 #include <sstream>
@@ -10,6 +11,7 @@
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
+#include "spinpdr/pipeline/closed_walk.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -149,6 +151,14 @@ eval::AlgorithmMetrics RunWriter::slot_metrics(Slot& s, const LaneContext& conte
 
 TrackReference RunWriter::make_reference() {
   TrackReference ref;
+  WalkEnds ends;
+  if (truth_) ends.ground_truth_m = truth_->walking_closure_m();
+  if (waypoints_ && !waypoints_->empty())
+    ends.waypoints_m = std::hypot(waypoints_->back().x_m - waypoints_->front().x_m,
+                                  waypoints_->back().y_m - waypoints_->front().y_m);
+  const auto verdict = judge_closed(config_.evaluation.closed, ends);
+  ref.closed = verdict.closed;
+  ref.closed_why = verdict.why;
   if (truth_) {
     ref.length_m = truth_->walking_length_m();
     ref.length_source = "ground_truth";
@@ -166,6 +176,11 @@ TrackReference RunWriter::make_reference() {
       ref.length_m = eval::path_length_m(path);
       ref.length_source = "waypoints";
     }
+  }
+  // The user's measured route wins over what the truth's or waypoints' path adds up to.
+  if (config_.input.true_distance_m > 0.0) {
+    ref.length_m = config_.input.true_distance_m;
+    ref.length_source = "true_distance_m";
   }
   return ref;
 }
@@ -209,6 +224,8 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   m.waypoints = path_or_null(config_.input.waypoints);
   if (ref.length_m > 0.0) m.walked_distance_m = ref.length_m;
   m.walked_distance_source = path_or_null(ref.length_source);
+  m.closed = ref.closed;
+  m.closed_why = ref.closed_why;
   m.calibration = calibrations_.spin.report;
   m.calibration_3d = calibrations_.field.report;
   m.steps = steps_metrics();

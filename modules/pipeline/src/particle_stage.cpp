@@ -101,12 +101,17 @@ eval::AlgorithmMetrics track_metrics(const core::Track& track, const TrackRefere
   eval::AlgorithmMetrics m;
   m.steps = track.empty() ? 0 : track.size() - 1;
   m.distance_m = eval::path_length_m(track);
-  m.closure_error_m = eval::closure_error_m(track);
   m.distance_source = "estimated";
   const bool known = ref.length_m > 0.0;
-  const double distance = known ? ref.length_m : eval::path_length_m(track);
-  if (known) m.distance_source = ref.length_source;
-  if (distance > 0.0) m.closure_pct = 100.0 * eval::closure_error_m(track) / distance;
+  const double distance = known ? ref.length_m : *m.distance_m;
+  if (known) {
+    m.distance_source = ref.length_source;
+    m.distance_error_pct = 100.0 * (*m.distance_m - ref.length_m) / ref.length_m;
+  }
+  if (ref.closed) {
+    m.closure_error_m = eval::closure_error_m(track);
+    if (distance > 0.0) m.closure_pct = 100.0 * *m.closure_error_m / distance;
+  }
   if (ref.truth) {
     const auto e = eval::compare_to_ground_truth(track, *ref.truth);
     m.ate_rmse_m = e.ate_rmse_m;

@@ -49,6 +49,7 @@ InputParams InputParams::load(const config::Ini& ini) {
   s.get_path("true_steps", p.true_steps);
   s.get_path("waypoints", p.waypoints);
   s.get("sensor_label", p.sensor_label);
+  s.get("true_distance_m", p.true_distance_m, 0.0, 1e7);
   s.finish();
   if (has_rawlog) p.find_side_files();
   return p;
@@ -118,11 +119,22 @@ OutputParams OutputParams::load(const config::Ini& ini) {
   return p;
 }
 
+EvaluationParams EvaluationParams::load(const config::Ini& ini) {
+  static const config::Choices<ClosedWalk> kClosed = {
+      {"auto", ClosedWalk::automatic}, {"true", ClosedWalk::yes}, {"false", ClosedWalk::no}};
+  EvaluationParams p;
+  config::Section s(ini, "evaluation");
+  s.get_choice("closed", p.closed, kClosed);
+  s.finish();
+  return p;
+}
+
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
-      "input",    "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
-      "madgwick", "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
-      "smoothed", "gridded", "render",         "particle_filter", "perturb", "output"};
+      "input",     "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
+      "madgwick",  "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
+      "smoothed",  "gridded", "render",         "particle_filter", "perturb", "output",
+      "evaluation"};
   return names;
 }
 
@@ -144,6 +156,7 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.smoothed = pdr::SmoothedParams::load(ini);
   c.gridded = pdr::GridParams::load(ini);
   c.output = OutputParams::load(ini);
+  c.evaluation = EvaluationParams::load(ini);
   c.particle_filter = mapmatch::FilterParams::load(ini);
   c.perturb = mapmatch::PerturbParams::load(ini);
   check_particle_filter(c, ini);

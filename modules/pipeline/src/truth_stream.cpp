@@ -37,6 +37,7 @@ bool TruthStream::read_one() {
   const auto& last = state_.last_read;
   if (last && last->t_s >= walk_start_s_)
     state_.walking_length_m += std::hypot(p.pose.x() - last->pose.x(), p.pose.y() - last->pose.y());
+  if (!state_.first_walking && p.t_s >= walk_start_s_) state_.first_walking = p;
   state_.last_read = p;
   state_.window.push_back(p);
   return true;
@@ -59,6 +60,14 @@ std::optional<mrpt::poses::CPose2D> TruthStream::at(double t_s) {
     return std::nullopt;  // before the truth starts
   }
   return eval::interpolate_in(w.begin(), w.end(), t_s);
+}
+
+std::optional<double> TruthStream::walking_closure_m() {
+  walking_length_m();
+  const auto& a = state_.first_walking;
+  const auto& b = state_.last_read;
+  if (!a || !b) return std::nullopt;
+  return std::hypot(b->pose.x() - a->pose.x(), b->pose.y() - a->pose.y());
 }
 
 double TruthStream::walking_length_m() {

@@ -22,6 +22,16 @@ const eval::AlgorithmMetrics* algorithm(const RunEntry& run, const std::string& 
   return run.metrics ? eval::find(run.metrics->algorithms, name) : nullptr;
 }
 
+// An open walk has no closure to judge; its final error and distance error, where known.
+std::string open_walk_cell(const eval::AlgorithmMetrics* m) {
+  std::string s = "n/a (not a loop)";
+  if (m && m->final_error_m) s += "; final " + fixed(*m->final_error_m, 2) + " m";
+  if (m && m->distance_error_pct)
+    s += "; distance " + std::string(*m->distance_error_pct >= 0 ? "+" : "") +
+         fixed(*m->distance_error_pct, 1) + " %";
+  return s;
+}
+
 Table empty_table(const Batch& batch, const std::string& first) {
   Table t;
   t.header.push_back(first);
@@ -70,14 +80,15 @@ Table closure_table(const Batch& batch) {
     row.push_back(walked ? fixed(*walked, 1) : kNone);
     for (const auto& name : batch.algorithms) {
       const auto* m = algorithm(run, name);
-      const auto e = m ? m->closure_error_m : std::nullopt;
-      const auto pct = m ? m->closure_pct : std::nullopt;
       if (run.status != "ok" || (m && !m->ok)) {
         row.push_back("error");
-      } else if (!e) {
+      } else if (run.metrics && !run.metrics->closed) {
+        row.push_back(open_walk_cell(m));
+      } else if (!m || !m->closure_error_m) {
         row.push_back(kNone);
       } else {
-        row.push_back(fixed(*e, 2) + " m (" + (pct ? fixed(*pct, 2) : std::string("?")) + " %)");
+        row.push_back(fixed(*m->closure_error_m, 2) + " m (" +
+                      (m->closure_pct ? fixed(*m->closure_pct, 2) : std::string("?")) + " %)");
       }
     }
     t.rows.push_back(row);

@@ -49,11 +49,11 @@ nlohmann::ordered_json to_json(const Summary& s);
 Summary summary_from_json(const nlohmann::json& j, const std::string& where);
 Summary read_summary(const std::string& out_dir);
 
-/// OUT/summary.csv: `run,algorithm,steps,distance_m,closure_error_m,closure_pct,ate_rmse_m,
-/// waypoint_p75_m,status`, a row per run and algorithm from OUT/<dir>/metrics.json, in the
-/// order of the summary and of the algorithms in metrics.json; empty cells for null metrics;
-/// a failed run is one row with an empty algorithm and status `error`, a skipped one the same
-/// with status `skipped`.
+/// OUT/summary.csv: `run,algorithm,steps,distance_m,distance_error_pct,closed,closure_error_m,
+/// closure_pct,ate_rmse_m,final_error_m,waypoint_p75_m,status`, a row per run and algorithm from
+/// OUT/<dir>/metrics.json, in the order of the summary and of the algorithms in metrics.json; empty
+/// cells for null metrics; a failed run is one row with an empty algorithm and status `error`, a
+/// skipped one the same with status `skipped`.
 std::string summary_csv(const Summary& s, const std::string& out_dir);
 
 /// Writes OUT/summary.json and OUT/summary.csv, each atomically.

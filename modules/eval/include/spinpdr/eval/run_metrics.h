@@ -18,8 +18,9 @@ struct AlgorithmMetrics {
   std::optional<std::string> error;
   std::size_t steps = 0;                           ///< the steps its track has
   std::optional<double> distance_m;                ///< the distance its track walked [m]
-  std::optional<double> closure_error_m;           ///< from its start to its end [m]
+  std::optional<double> closure_error_m;           ///< from its start to its end, loops only [m]
   std::optional<double> closure_pct;               ///< closure over the distance walked [%]
+  std::optional<double> distance_error_pct;        ///< its distance against the walked one [%]
   std::optional<std::string> distance_source;      ///< "ground_truth" | "waypoints" | "estimated"
   std::optional<double> ate_rmse_m;                ///< after SE(2) alignment to the truth [m]
   std::optional<double> final_error_m;             ///< last pose, track started on the truth [m]
@@ -69,6 +70,8 @@ struct RunMetrics {
   std::optional<std::string> ground_truth, waypoints;  ///< the files, when there are
   std::optional<double> walked_distance_m;             ///< from the truth or waypoints [m]
   std::optional<std::string> walked_distance_source;
+  bool closed = false;     ///< a loop, whose closure error is judged
+  std::string closed_why;  ///< what says so, e.g. "the ground truth ends 0.4 m from its start"
   /// The fits' own reports (their keys depend on how the fit went; see the README).
   nlohmann::ordered_json calibration, calibration_3d;
   StepMetrics steps;

@@ -16,7 +16,9 @@ struct TrackReference {
   const core::Track* truth = nullptr;
   const std::vector<core::Waypoint>* waypoints = nullptr;
   double length_m = 0.0;      ///< the distance walked when known, else 0
-  std::string length_source;  ///< "ground_truth" or "waypoints"
+  std::string length_source;  ///< "ground_truth", "waypoints" or "true_distance_m"
+  bool closed = false;        ///< a loop: closure is judged (closed_walk.h)
+  std::string closed_why;     ///< what says it is or is not one
 };
 
 /// Rejects `[particle_filter] algorithms` and `mag_algorithm` that `[heading]` does not run,

@@ -34,6 +34,9 @@ struct InputParams {
   std::string true_steps;            ///< `t_s [length_m]`; empty: none
   std::string waypoints;             ///< `t x y floor`; empty: none
   std::string sensor_label;          ///< IMU label to read; empty: the first one in the file
+  /// The distance walked, when the user knows it (a measured route) and there is no truth:
+  /// the distance and its error are then judged against it. 0: not known.
+  double true_distance_m = 0.0;  ///< [m]
 
   static InputParams load(const config::Ini& ini);
   /// Fills ground_truth, true_steps and waypoints that were not given from the files beside
@@ -63,6 +66,22 @@ struct OutputParams {
   static OutputParams load(const config::Ini& ini);
 };
 
+/// [evaluation] closed: whether the walk ends where it started, so that its closure error
+/// means something. auto: when its ground truth (or else its waypoints) ends within
+/// kClosedWithin_m of its start; without either, a walk is not taken as closed.
+enum class ClosedWalk { automatic, yes, no };
+
+/// [evaluation]: how a run's tracks are judged.
+struct EvaluationParams {
+  /// A loop ends where it began up to where the person stopped; the sensor's own place on
+  /// the body moves 0.5 m at most. 2 m also keeps a walk that only comes back near its start
+  /// (the next room) out of the closed ones.
+  static constexpr double kClosedWithin_m = 2.0;
+  ClosedWalk closed = ClosedWalk::automatic;
+
+  static EvaluationParams load(const config::Ini& ini);
+};
+
 /// Everything one run needs, from one INI file, typed and checked once at load: every
 /// section is read whether or not its algorithm runs, so that a typo fails before anything is
 /// written. Unknown sections and keys are errors. ([render] belongs to the report and is read
@@ -84,6 +103,7 @@ struct RunConfig {
   pdr::SmoothedParams smoothed;                  ///< [smoothed]
   pdr::GridParams gridded;                       ///< [gridded]
   OutputParams output;                           ///< [output]
+  EvaluationParams evaluation;                   ///< [evaluation]
   mapmatch::FilterParams particle_filter;        ///< [particle_filter]
   mapmatch::PerturbParams perturb;               ///< [perturb]
 

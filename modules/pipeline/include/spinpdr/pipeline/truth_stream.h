@@ -24,6 +24,9 @@ class TruthStream {
   /// Reads the rest of the file and returns the path length from walk_start_s on [m] (what
   /// eval::path_length_m gives for the truth's poses from the start of walking).
   double walking_length_m();
+  /// Reads the rest of the file and returns how far its last pose is from its first pose at
+  /// or after walk_start_s [m]; nullopt when no pose is that late.
+  std::optional<double> walking_closure_m();
 
  private:
   bool read_one();  // appends the next pose; false at the end of the file
@@ -32,6 +35,7 @@ class TruthStream {
     bool at_end = false;
     bool dropped = false;  ///< poses were dropped from the window's front
     std::optional<core::TimedPose> last_read;
+    std::optional<core::TimedPose> first_walking;  ///< the first pose at or after walk_start_s
     double walking_length_m = 0.0;
   };
   double walk_start_s_, history_s_;
