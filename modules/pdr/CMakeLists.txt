@@ -16,6 +16,7 @@ spinpdr_add_module(pdr
     src/grid.cpp
     src/turn_check.cpp
     src/walk_start.cpp
+    src/gravity_axis.cpp
   PUBLIC_DEPS
     spinpdr::core
     spinpdr::config
