@@ -18,6 +18,7 @@ spinpdr_add_module(pipeline
     src/step_fit.cpp
     src/track_output.cpp
     src/truth_stream.cpp
+    src/walk_warnings.cpp
     src/truth_heading.cpp
   PUBLIC_DEPS
     spinpdr::pdr

@@ -12,6 +12,7 @@
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/closed_walk.h"
+#include "spinpdr/pipeline/walk_warnings.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -229,6 +230,14 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   m.calibration = calibrations_.spin.report;
   m.calibration_3d = calibrations_.field.report;
   m.steps = steps_metrics();
+  StepFacts facts;
+  facts.acc_samples = acc_samples_;
+  facts.detected = step_events_.size();
+  facts.true_steps = m.steps.true_steps;
+  for (const double l : step_lengths_m_) facts.estimated_distance_m += l;
+  if (ref.length_m > 0.0) facts.walked_distance_m = ref.length_m;
+  facts.walked_distance_source = ref.length_source;
+  for (const auto& w : step_warnings(facts)) warnings.push_back(config_.name + ": " + w);
   m.warnings = warnings;
   m.diagnostics = diagnostics_.finish();
   io::write_file_atomically(out_dir_ + "/metrics.json", eval::to_json(m).dump(2) + "\n");

@@ -11,6 +11,7 @@
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/io/imu_reader.h"
+#include "spinpdr/pdr/gravity_axis.h"
 #include "spinpdr/pdr/step_detector.h"
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/outputs.h"
@@ -25,6 +26,7 @@ struct FirstPass {
   double rate_hz = 0.0;
   std::uint64_t samples = 0;
   Calibrations calibrations;
+  std::optional<pdr::GravityAxis> gravity;  ///< where gravity lay while still, if it was
 };
 
 // The step detector over the first pass's accelerometer, for the walk start.
@@ -44,6 +46,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   MotionData motion;
   std::vector<std::pair<double, double>> acc_norms;
   SampleChecks checks(cfg.input.rawlog);
+  pdr::GravityAxisCheck gravity;
   core::ImuSample s;
   std::vector<double> dts;
   double last_t = 0.0;
@@ -54,6 +57,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
     last_t = s.t_s;
     ++fp.samples;
     if (s.t_s - fp.t0_s > kSpinSearch_s) break;
+    gravity.update(s);
     const auto b = pdr::to_body(s, body_from_sensor);
     if (b.has_acc) acc_norms.emplace_back(b.t_s, b.acc_mps2.norm());
     if (!b.has_gyr || !b.has_mag) continue;
@@ -70,6 +74,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   if (dts.empty()) throw core::IoError(cfg.input.rawlog, "only one usable IMU sample");
   std::nth_element(dts.begin(), dts.begin() + dts.size() / 2, dts.end());
   fp.rate_hz = 1.0 / dts[dts.size() / 2];
+  fp.gravity = gravity.result();
   Calibrations& c = fp.calibrations;
   c.spin = calibrate_spin(data, fp.t0_s, cfg.spin_calibration);
   c.walk = find_walk_windows(motion, c.spin, first_pass_steps(cfg, fp.rate_hz, acc_norms), fp.t0_s,
@@ -117,6 +122,10 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   SampleFeed feed(cfg.input.rawlog, cfg.input.sensor_label, r);
   const FirstPass fp = first_pass(cfg, r);
 
+  // Wrong axes give plausible-looking nonsense (no spin, a tilted field): said before anything.
+  if (fp.gravity)
+    if (const auto w = pdr::axes_warning(*fp.gravity, cfg.sensor))
+      outcome.warnings.push_back(cfg.name + ": " + *w);
   RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
   for (std::vector<pdr::BodySample> batch; feed.next_batch(batch);)
     for (const auto& b : batch) writer.add(b);

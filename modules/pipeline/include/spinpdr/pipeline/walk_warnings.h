@@ -1,0 +1,29 @@
+#pragma once
+// Warnings about a run's steps that a user needs before trusting any track of it.
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace spinpdr::pipeline {
+
+/// What a run knows of its steps when it ends.
+struct StepFacts {
+  std::size_t acc_samples = 0;  ///< samples with an accelerometer
+  std::size_t detected = 0;     ///< steps while walking
+  std::optional<std::size_t> true_steps;
+  double estimated_distance_m = 0.0;        ///< the step lengths' sum [m]
+  std::optional<double> walked_distance_m;  ///< from the truth, waypoints or the INI [m]
+  std::string walked_distance_source;       ///< "ground_truth", "waypoints", "true_distance_m"
+};
+
+/// Off by more than this share of the truth, a step count or a distance is a setup problem
+/// (a threshold, a step constant for another person or phone), not the noise of a good one:
+/// the step detector and a fitted step length are within a few per cent on real walks.
+constexpr double kStepWarning_pct = 20.0;
+
+/// One line each: no steps at all; a step count or a distance more than kStepWarning_pct off
+/// its truth, with what to change. Without accelerometer samples, nothing (the run says so).
+std::vector<std::string> step_warnings(const StepFacts& facts);
+
+}  // namespace spinpdr::pipeline

@@ -1,0 +1,48 @@
+#include "spinpdr/pipeline/walk_warnings.h"
+
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace spinpdr::pipeline {
+namespace {
+
+std::string signed_pct(double pct) {
+  std::ostringstream o;
+  o << std::showpos << std::fixed << std::setprecision(0) << pct << " %";
+  return o.str();
+}
+
+}  // namespace
+
+std::vector<std::string> step_warnings(const StepFacts& f) {
+  std::vector<std::string> out;
+  if (f.acc_samples == 0) return out;
+  if (f.detected == 0) {
+    out.push_back(
+        "no steps detected while walking: every track is empty; check [sensor] up_axis (spinpdr "
+        "info shows the gravity axis) and [step_detection] min_peak_mps2 against the recording's "
+        "step_signal.txt");
+    return out;
+  }
+  if (f.true_steps && *f.true_steps > 0) {
+    const double truth = static_cast<double>(*f.true_steps);
+    const double pct = 100.0 * (static_cast<double>(f.detected) - truth) / truth;
+    if (std::abs(pct) > kStepWarning_pct)
+      out.push_back(std::to_string(f.detected) + " steps detected against " +
+                    std::to_string(*f.true_steps) + " true steps (" + signed_pct(pct) +
+                    "): check [step_detection] min_peak_mps2 and min_interval_s");
+  }
+  if (f.walked_distance_m && *f.walked_distance_m > 0.0) {
+    const double pct =
+        100.0 * (f.estimated_distance_m - *f.walked_distance_m) / *f.walked_distance_m;
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << "the steps add up to " << f.estimated_distance_m
+      << " m against " << *f.walked_distance_m << " m walked (" << f.walked_distance_source << ", "
+      << signed_pct(pct) << "): fit [step_length] to this walker with `spinpdr fit-steps`";
+    if (std::abs(pct) > kStepWarning_pct) out.push_back(o.str());
+  }
+  return out;
+}
+
+}  // namespace spinpdr::pipeline

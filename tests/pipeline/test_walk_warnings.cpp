@@ -1,0 +1,92 @@
+// The warnings a user needs before trusting a run: wrong axes, no steps, steps or distance
+// far off their truth.
+#include "spinpdr/pipeline/walk_warnings.h"
+
+#include <gtest/gtest.h>
+
+#include "spinpdr/config/ini.h"
+#include "spinpdr/pipeline/run.h"
+#include "test_support.h"
+
+namespace spinpdr::pipeline {
+namespace {
+
+const std::string kSource = SPINPDR_SOURCE_DIR;
+
+std::string all(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
+TEST(StepWarnings, NoStepsIsSaidWithWhatToCheck) {
+  StepFacts f;
+  f.acc_samples = 1000;
+  const auto w = step_warnings(f);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("no steps detected"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("up_axis"), std::string::npos) << w[0];
+  // Without an accelerometer the run already says why there are no steps.
+  EXPECT_TRUE(step_warnings(StepFacts{}).empty());
+}
+
+TEST(StepWarnings, CountAndDistanceWarnOnlyBeyondTwentyPercent) {
+  StepFacts f;
+  f.acc_samples = 1000;
+  f.detected = 120;
+  f.true_steps = 100;
+  f.estimated_distance_m = 120.0;
+  f.walked_distance_m = 100.0;
+  f.walked_distance_source = "ground_truth";
+  EXPECT_TRUE(step_warnings(f).empty()) << all(step_warnings(f));  // 20 % is not beyond
+  f.detected = 79;
+  f.estimated_distance_m = 121.0;
+  const auto w = step_warnings(f);
+  ASSERT_EQ(w.size(), 2u) << all(w);
+  EXPECT_NE(w[0].find("79 steps detected against 100 true steps (-21 %)"), std::string::npos)
+      << w[0];
+  EXPECT_NE(w[1].find("121.0 m against 100.0 m walked (ground_truth, +21 %)"), std::string::npos)
+      << w[1];
+  EXPECT_NE(w[1].find("spinpdr fit-steps"), std::string::npos) << w[1];
+}
+
+RunOutcome run_ini(const test::TempDir& dir, const std::string& body) {
+  test::write_bytes(dir.file("run.ini"), body);
+  return run(RunConfig::load(config::Ini::load(dir.file("run.ini"))), dir.file("out"));
+}
+
+TEST(RunWarnings, WrongUpAxisIsNamedWithTheLineToWrite) {
+  test::TempDir dir;
+  const auto out = run_ini(dir, "[input]\nrawlog = " + kSource +
+                                    "/rawlogs/xsens_k_calibration_test1.rawlog\n"
+                                    "[sensor]\nup_axis = +y\nforward_axis = +z\n"
+                                    "[heading]\nalgorithms = magnetic\n");
+  const std::string w = all(out.metrics.warnings);
+  EXPECT_NE(w.find("gravity lies along +x"), std::string::npos) << w;
+  EXPECT_NE(w.find("write up_axis = +x in [sensor]"), std::string::npos) << w;
+  EXPECT_EQ(all(out.warnings), w);  // what the CLI prints is what metrics.json keeps
+
+  // The right axes: no word about them.
+  const auto right = run_ini(dir, "[input]\nrawlog = " + kSource +
+                                      "/rawlogs/xsens_k_calibration_test1.rawlog\n"
+                                      "[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                      "[heading]\nalgorithms = magnetic\n");
+  EXPECT_EQ(all(right.metrics.warnings).find("gravity"), std::string::npos)
+      << all(right.metrics.warnings);
+}
+
+TEST(RunWarnings, ARunWithoutStepsSaysSo) {
+  test::TempDir dir;
+  // A peak threshold no chest walk reaches.
+  const auto out = run_ini(dir, "[input]\nrawlog = " + kSource +
+                                    "/rawlogs/xsens_k_calibration_test1.rawlog\n"
+                                    "[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                    "[step_detection]\nmin_peak_mps2 = 40\n"
+                                    "[heading]\nalgorithms = magnetic\n");
+  EXPECT_EQ(out.metrics.steps.detected, 0u);
+  EXPECT_NE(all(out.metrics.warnings).find("no steps detected"), std::string::npos)
+      << all(out.metrics.warnings);
+}
+
+}  // namespace
+}  // namespace spinpdr::pipeline
