@@ -108,7 +108,7 @@ spinpdr_cli_test(run_malformed_number 1 "bad_number.ini:4: \\[step_length\\] k: 
 spinpdr_cli_test(run_missing_rawlog 1 "error: run nowhere: [^ ]*/run/nowhere.rawlog: no such file.*1 of 1 runs done, 1 failed"
                  run ${_run}/missing_rawlog.ini --out ${_run}/out)
 spinpdr_cli_test(run_real_walk 0
-                 "warning: .*spincal cannot run: no spin found.*28 steps.*spincal .* error.*magnetic .* ok"
+                 "warning: .*spincal: no spin found.*it uses the field as the sensor calibrated it instead.*28 steps.*spincal .* ok.*magnetic .* ok"
                  run ${_run}/xsens.ini --out ${_run}/out)
 
 set(_paper ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini)
@@ -157,7 +157,7 @@ spinpdr_cli_test(batch_bad_shard 2 "--shard: --shard 2/2: K must be in 0..1.*Usa
 spinpdr_cli_test(batch_bad_set 1 "error: --set k=1: expected section.key=value"
                  run ${_batch}/three.ini --set k=1)
 spinpdr_cli_test(batch_demo 0
-                 "run paper_loop150: 14080 samples.*run xsens_k_calibration_test1: 1821 samples, 28 steps.*spincal .* error"
+                 "run paper_loop150: 14080 samples.*spincal: no spin found.*run xsens_k_calibration_test1: 1821 samples, 28 steps.*spincal .* ok"
                  run ${PROJECT_SOURCE_DIR}/config_ini/demo.ini --out ${_batch}/demo --jobs 2)
 # [batch] skip_missing: a missing input is a skipped run (one line on stderr), not a failure
 file(WRITE ${_batch}/skip.ini

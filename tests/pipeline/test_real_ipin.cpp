@@ -160,3 +160,49 @@ TEST_F(RealIpin, GriddedMeetsTheGoalsWithTheStepConstantOfTheOtherTrials) {
 
 }  // namespace
 }  // namespace spinpdr::study
+
+namespace spinpdr::study {
+namespace {
+
+// Every method with a magnetometer input gives a track on every trial with the shipped INI.
+TEST_F(RealIpin, EveryMagnetometerMethodGivesATrackOnEveryTrial) {
+  for (const auto& r : runs_)
+    for (const auto& [name, a] : r.metrics.algorithms) {
+      EXPECT_TRUE(a.ok) << r.name << ": " << name << ": " << a.error.value_or("");
+      // rotvec and heuristic read no magnetometer: they have no calibration to name.
+      const bool gyro_only = name == "rotvec" || name == "heuristic";
+      EXPECT_EQ(a.calibration.has_value(), !gyro_only) << r.name << ": " << name;
+    }
+}
+
+// A fit rejected for its residual (here by a limit no real fit meets) leaves the run the
+// sensor's own calibration or that fit, whichever keeps |h| steadier while walking; the trial
+// keeps its re-calibration jump handling (the fit window starts after it).
+TEST_F(RealIpin, ARejectedFitFallsBackToTheSteadierCalibration) {
+  test::TempDir work;
+  const auto r =
+      import_and_run(io::ImportFormat::kIpin, files_.front(),
+                     shared_run_sections(kIpinIni) + "[spincal3d]\nmax_residual_pct = 0.1\n",
+                     work.path().string());
+  const auto& c = r.metrics.calibration_3d;
+  ASSERT_TRUE(c.contains("norm_spread_pct")) << c.dump(2);
+  const auto& spread = c["norm_spread_pct"];
+  ASSERT_TRUE(spread["factory"].is_number() && spread["rejected_fit"].is_number()) << c.dump(2);
+  const bool fit_steadier = spread["rejected_fit"].get<double>() < spread["factory"].get<double>();
+  EXPECT_EQ(c["source"], fit_steadier ? "rejected_fit" : "factory") << c.dump(2);
+  EXPECT_NE(c["fallback_from"].get<std::string>().find("do not follow an ellipsoid"),
+            std::string::npos)
+      << c.dump(2);
+  EXPECT_NEAR(c["jump_s"].get<double>(), 7.0, 0.5);  // as in the shipped run
+  for (const char* a : {"spincal3d", "fused", "smoothed", "gridded"}) {
+    const auto* m = eval::find(r.metrics.algorithms, a);
+    ASSERT_TRUE(m && m->ok) << a;
+    EXPECT_EQ(m->calibration, c["source"].get<std::string>()) << a;
+  }
+  std::string all;
+  for (const auto& w : r.metrics.warnings) all += w + "\n";
+  EXPECT_NE(all.find("3-D calibration: motion window: ellipsoid fit"), std::string::npos) << all;
+}
+
+}  // namespace
+}  // namespace spinpdr::study

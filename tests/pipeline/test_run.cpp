@@ -36,9 +36,12 @@ auto run_committed_loop(const test::TempDir& dir, const std::string& algorithms)
 }
 
 TEST(Run, RealXsensWalkWithoutSpinRunsMagneticAndReportsSpincal) {
+  // [spin_calibration] fallback = none: spincal without its spin cannot run, as the paper's
+  // method. (By default it falls back: RealXsensWalkWithoutSpinFallsBackAndSaysWhy.)
   test::TempDir dir;
   const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
                                        "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[spin_calibration]\nfallback = none\n"
                                        "[heading]\nalgorithms = spincal, magnetic\n");
   const auto out = run(cfg, dir.file("out"));
   const auto m = eval::to_json(out.metrics);
@@ -187,12 +190,48 @@ TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
   EXPECT_LT(on_grid, snapped + 5);
 }
 
+TEST(Run, RealXsensWalkWithoutSpinFallsBackAndSaysWhy) {
+  // No spin and no calibration motion: the 3-D fit of the still seconds before walking fails,
+  // and every method still gives a track, each saying which calibration it took, the run
+  // saying why.
+  test::TempDir dir;
+  const auto out = run(config_for(dir, "[input]\nrawlog = " + kXsens +
+                                           "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                           "[heading]\nalgorithms = spincal, magnetic, "
+                                           "spincal3d, fused, smoothed, gridded\n"),
+                       dir.file("out"));
+  for (const auto& [name, a] : out.metrics.algorithms) {
+    EXPECT_TRUE(a.ok) << name << ": " << a.error.value_or("");
+    ASSERT_TRUE(a.calibration) << name;
+  }
+  const auto calibration = [&](const char* a) {
+    return *eval::find(out.metrics.algorithms, a)->calibration;
+  };
+  EXPECT_EQ(calibration("magnetic"), "none (the raw field)");
+  // The sensor's own calibration, as there is no 3-D fit to take the horizontal part of.
+  EXPECT_EQ(calibration("spincal"), "fallback: factory");
+  for (const char* a : {"spincal3d", "fused", "smoothed", "gridded"})
+    EXPECT_EQ(calibration(a), "factory") << a;
+  EXPECT_EQ(out.metrics.calibration_3d["fallback_from"].get<std::string>().rfind(
+                "before_walk window: ellipsoid fit", 0),
+            0u)
+      << out.metrics.calibration_3d.dump();
+  std::string all;
+  for (const auto& w : out.warnings) all += w + "\n";
+  EXPECT_NE(all.find("spincal: no spin found"), std::string::npos) << all;
+  EXPECT_NE(all.find("3-D calibration: before_walk window: ellipsoid fit: the points are planar"),
+            std::string::npos)
+      << all;
+  EXPECT_NE(all.find("use the sensor's own calibration"), std::string::npos) << all;
+}
+
 TEST(Run, RealXsensWalkRunsSpincal3dFromItsFirstSeconds) {
   // No spin and no calibration motion: spincal3d fits the samples before walking, a few still
-  // seconds, which are no ellipsoid: it reports why rather than guessing.
+  // seconds, which are no ellipsoid: with fallback = none it reports why rather than guessing.
   test::TempDir dir;
   const auto cfg = config_for(dir, "[input]\nrawlog = " + kXsens +
                                        "\n[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                                       "[spincal3d]\nfallback = none\n"
                                        "[heading]\nalgorithms = magnetic, spincal3d, fused\n");
   const auto out = run(cfg, dir.file("out"));
   const auto m = eval::to_json(out.metrics);

@@ -46,6 +46,8 @@ std::optional<T> nullable(const nlohmann::json& j, const char* key, const Where&
 const std::vector<SchemaRow>& algorithm_schema() {
   static const std::vector<SchemaRow> rows = {
       {"status", "-", "`ok`, or `error` when the algorithm could not run (then `error` says why)"},
+      {"calibration", "-",
+       "the field calibration it used (`spin`, `motion`, `factory`, `fallback: ...`; null: none)"},
       {"steps", "-", "steps in its track (batch methods: those kept)"},
       {"distance_m", "m", "distance its track walked"},
       {"closure_error_m", "m",
@@ -86,6 +88,7 @@ std::string schema_markdown() {
 
 Json to_json(const AlgorithmMetrics& m) {
   Json j = {{"status", m.ok ? "ok" : "error"},
+            {"calibration", or_null(m.calibration)},
             {"steps", m.steps},
             {"distance_m", or_null(m.distance_m)},
             {"closure_error_m", or_null(m.closure_error_m)},
@@ -119,6 +122,7 @@ AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std:
   if (status != "ok" && status != "error") fail(where, "status", "is neither ok nor error");
   m.ok = status == "ok";
   m.error = nullable<std::string>(j, "error", where);
+  m.calibration = nullable<std::string>(j, "calibration", where);
   m.steps = required<std::size_t>(j, "steps", where);
   m.distance_m = nullable<double>(j, "distance_m", where);
   m.closure_error_m = nullable<double>(j, "closure_error_m", where);

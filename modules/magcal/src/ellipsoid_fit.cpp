@@ -15,7 +15,7 @@ using QuadricVector = Eigen::Matrix<double, 10, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
 
 EllipsoidFitResult failure(std::string why) {
-  return {std::nullopt, std::move(why)};
+  return {std::nullopt, std::move(why), std::nullopt};
 }
 
 /// Li & Griffiths (2004) with k = 4: minimise |D v|^2 subject to v1^T C1 v1 = 4J - I^2 = 1,
@@ -116,11 +116,14 @@ EllipsoidFitResult fit_ellipsoid(const std::vector<Eigen::Vector3d>& points_uT,
   for (std::size_t i = 0; i < n; ++i) calibrated[i] = fit.calibrate(points_uT[i]);
   fit.residual_rms_uT = detail::radial_rms<3>(calibrated, fit.radius_uT);
   const double residual_pct = 100.0 * fit.residual_rms_uT / fit.radius_uT;
-  if (!(residual_pct <= params.max_residual_pct))
-    return failure("ellipsoid fit: the points do not follow an ellipsoid (residual " +
-                   detail::fixed(residual_pct, 1) + "% of the radius > " +
-                   detail::fixed(params.max_residual_pct, 1) + "%)");
-  return {fit, {}};
+  if (!(residual_pct <= params.max_residual_pct)) {
+    auto r = failure("ellipsoid fit: the points do not follow an ellipsoid (residual " +
+                     detail::fixed(residual_pct, 1) + "% of the radius > " +
+                     detail::fixed(params.max_residual_pct, 1) + "%)");
+    r.rejected = fit;
+    return r;
+  }
+  return {fit, {}, std::nullopt};
 }
 
 }  // namespace spinpdr::magcal

@@ -197,6 +197,9 @@ SpinDetectionParams SpinDetectionParams::load(const config::Ini& ini) {
   s.get("smoothing_s", p.smoothing_s, 0.0, 60.0);
   s.get("min_coverage_deg", p.min_coverage_deg, 0.0, 360.0);
   s.get("max_residual_pct", p.max_residual_pct, 0.0, 100.0);
+  std::string fallback = "auto";
+  s.get_choice("fallback", fallback, {"auto", "none"});
+  p.fallback = fallback == "auto";
   s.finish();
 
   const auto origin = [&](const char* key) { return ini.find(name, key)->origin; };

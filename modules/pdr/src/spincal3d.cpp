@@ -56,7 +56,8 @@ const config::Choices<FieldWindow> kWindows = {{"auto", FieldWindow::automatic},
                                                {"spin", FieldWindow::spin},
                                                {"motion", FieldWindow::motion},
                                                {"before_walk", FieldWindow::before_walk}};
-const config::Choices<FieldFallback> kFallbacks = {{"none", FieldFallback::none},
+const config::Choices<FieldFallback> kFallbacks = {{"auto", FieldFallback::automatic},
+                                                   {"none", FieldFallback::none},
                                                    {"factory", FieldFallback::factory}};
 }  // namespace
 

@@ -21,6 +21,7 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
                                double declination_rad) {
   const FieldCalibration3d& field = c.field;
   BuiltEstimator b;
+  b.calibration = field.source;
   if (a == Algorithm::spincal3d) {
     if (!field.fitted)
       b.error = field.error;
@@ -43,6 +44,28 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
   return b;
 }
 
+// spincal without its spin: the 2-D heading from the horizontal block of the 3-D calibration
+// (its coupling to the vertical axis left out, as a spin cannot see it either), or from the
+// field as the sensor gives it.
+BuiltEstimator spin_fallback(const Calibrations& c, double declination_rad) {
+  BuiltEstimator b;
+  pdr::HorizontalCalibration h;
+  const bool from_3d = c.field.fitted && c.field.source != "factory";
+  if (from_3d) {
+    h.matrix = c.field.calibration.soft_iron.topLeftCorner<2, 2>();
+    h.centre_uT = c.field.calibration.centre_uT.head<2>();
+  }
+  b.estimator = std::make_unique<pdr::MagneticHeading>(h, declination_rad);
+  b.calibration = from_3d
+                      ? "fallback: horizontal part of the 3-D calibration (" + c.field.source + ")"
+                      : "fallback: factory";
+  b.warning = "spincal: " + c.spin.error + "; it uses " +
+              (from_3d ? "the horizontal part of the 3-D calibration (" + c.field.source + ")"
+                       : "the field as the sensor calibrated it") +
+              " instead ([spin_calibration] fallback = none turns this off)";
+  return b;
+}
+
 }  // namespace
 
 BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrations& c) {
@@ -54,14 +77,19 @@ BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrati
   BuiltEstimator b;
   switch (a) {
     case Algorithm::spincal:
-      if (!spin.fitted)
-        b.error = spin.error;
-      else
+      if (spin.fitted) {
         b.estimator = std::make_unique<pdr::MagneticHeading>(spin.horizontal, declination_rad);
+        b.calibration = "spin";
+      } else if (cfg.spin_calibration.fallback) {
+        return spin_fallback(c, declination_rad);
+      } else {
+        b.error = spin.error;
+      }
       break;
     case Algorithm::magnetic:
       b.estimator =
           std::make_unique<pdr::MagneticHeading>(pdr::HorizontalCalibration{}, declination_rad);
+      b.calibration = "none (the raw field)";
       break;
     case Algorithm::rotvec:
       b.estimator = std::make_unique<pdr::RotationVectorHeading>();
@@ -73,11 +101,13 @@ BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrati
       b.estimator =
           std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMadgwick, cfg.madgwick.beta,
                                              0.0, levelled_madgwick, r, declination_rad);
+      b.calibration = "none (the raw field)";
       break;
     case Algorithm::mahony:
       b.estimator =
           std::make_unique<pdr::MargHeading>(pdr::MargHeading::Kind::kMahony, cfg.mahony.kp,
                                              cfg.mahony.ki, levelled_mahony, r, declination_rad);
+      b.calibration = "none (the raw field)";
       break;
     case Algorithm::spincal3d:
     case Algorithm::fused:

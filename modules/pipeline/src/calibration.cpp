@@ -1,5 +1,8 @@
 #include "spinpdr/pipeline/calibration.h"
 
+#include <iomanip>
+#include <sstream>
+
 #include "spinpdr/magcal/spin_calibration.h"
 
 namespace spinpdr::pipeline {
@@ -68,6 +71,16 @@ SpinCalibration calibrate_spin(const SpinData& data, double t0_s,
     out.fitted = true;
     out.horizontal.matrix = r.fit->soft_iron;
     out.horizontal.centre_uT = r.fit->center_uT;
+    // A spin away from metal fits within a few per cent of its radius; above half the
+    // rejection limit the ellipse holds as much disturbance as hard iron.
+    const double residual_pct = 100.0 * r.fit->residual_rms_uT / r.fit->radius_uT;
+    if (residual_pct > 0.5 * params.max_residual_pct) {
+      std::ostringstream o;
+      o << std::fixed << std::setprecision(1) << "the spin's ellipse fit is poor (residual "
+        << residual_pct << " % of the radius; rejected above " << params.max_residual_pct
+        << " %): spincal's heading may be off by degrees; spin away from metal and furniture";
+      out.warning = o.str();
+    }
   } else {
     out.error = r.error;
   }

@@ -1,6 +1,8 @@
 // The first pass's 3-D calibration for spincal3d and fused, and the walk start.
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 
 #include "spinpdr/core/angles.h"
 #include "spinpdr/magcal/ellipsoid_fit.h"
@@ -63,6 +65,68 @@ std::optional<pdr::FieldReference> field_reference(const MotionData& d,
   if (dips.empty()) return std::nullopt;
   // norms holds every sample that dips holds, and more.
   return pdr::FieldReference{*stats::median(norms), *stats::median(dips)};
+}
+
+// How much the calibrated field's norm swings while walking, as a share of its median [%]: a
+// calibrated field keeps its norm as the sensor turns, a hard iron left in it makes it swing
+// by twice its size. The 10th to the 90th percentile, so that a passing disturbance does not
+// decide. From the walk's start (or from the first sample when the walk starts after them).
+std::optional<double> norm_spread_pct(const MotionData& d, const pdr::FieldCalibration& cal,
+                                      double from_s) {
+  std::vector<double> norms;
+  for (std::size_t i = index_at(d.t_s, from_s); i < d.t_s.size(); ++i)
+    norms.push_back(cal.apply(d.mag_uT[i]).norm());
+  if (norms.size() < 2)
+    for (const auto& h : d.mag_uT) norms.push_back(cal.apply(h).norm());
+  const auto lo = stats::quantile(norms, 0.1), mid = stats::quantile(norms, 0.5),
+             hi = stats::quantile(norms, 0.9);
+  if (!lo || !mid || !hi || !(*mid > 0.0)) return std::nullopt;
+  return 100.0 * (*hi - *lo) / *mid;
+}
+
+std::string pct_text(const std::optional<double>& v) {
+  if (!v) return "unknown";
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1) << *v << " %";
+  return o.str();
+}
+
+// [spincal3d] fallback = auto when the fit failed: the sensor's own calibration or the
+// rejected fit, whichever keeps the field's norm steadier while walking. Never fails: the
+// sensor's own calibration is always there.
+void fall_back(FieldCalibration3d& f, std::optional<magcal::EllipsoidFit>& fit, const MotionData& d,
+               const WalkWindows& walk, const magcal::EllipsoidFitResult& r) {
+  const auto factory = norm_spread_pct(d, pdr::FieldCalibration{}, walk.walk_start_s);
+  std::optional<double> rejected;
+  if (r.rejected)
+    rejected =
+        norm_spread_pct(d, {r.rejected->soft_iron, r.rejected->center_uT}, walk.walk_start_s);
+  const bool use_fit = rejected && (!factory || *rejected < *factory);
+  const std::string failed = f.source + " window: " + r.error;
+  f.fitted = true;
+  if (use_fit) {
+    fit = r.rejected;
+    f.calibration = {fit->soft_iron, fit->center_uT};
+  } else {
+    f.calibration = pdr::FieldCalibration{};
+  }
+  f.report_extra = {
+      {"fallback_from", failed},
+      {"norm_spread_pct",
+       {{"factory", factory ? nlohmann::ordered_json(*factory) : nlohmann::ordered_json(nullptr)},
+        {"rejected_fit",
+         rejected ? nlohmann::ordered_json(*rejected) : nlohmann::ordered_json(nullptr)}}}};
+  f.source = use_fit ? "rejected_fit" : "factory";
+  std::string compared =
+      "the field's norm swings " + pct_text(use_fit ? rejected : factory) + " while walking";
+  if (rejected)
+    compared += ", against " + pct_text(use_fit ? factory : rejected) + " with " +
+                (use_fit ? "the sensor's own" : "the rejected fit");
+  else
+    compared += "; no fit to compare";
+  f.warning = "3-D calibration: " + failed + "; spincal3d, fused, smoothed and gridded use " +
+              (use_fit ? "that fit anyway" : "the sensor's own calibration") + " (" + compared +
+              "); [spincal3d] fallback = none turns this off";
 }
 
 struct Window {
@@ -181,6 +245,8 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
       f.source = "factory";
       f.fitted = true;
       f.calibration = pdr::FieldCalibration{};
+    } else if (p.fallback == pdr::FieldFallback::automatic && d.mag_uT.size() >= 10) {
+      fall_back(f, fit, d, walk, r);
     } else {
       f.error = f.source + " window " + std::to_string(f.start_s) + "-" + std::to_string(f.end_s) +
                 " s: " + r.error;
@@ -192,6 +258,7 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
     if (f.reference && fit) f.reference->norm_uT = fit->radius_uT;
   }
   f.report = fit_report(f, fit ? &*fit : nullptr);
+  for (const auto& [key, value] : f.report_extra.items()) f.report[key] = value;
   f.report["motion_window_s"] =
       walk.motion_s ? nlohmann::ordered_json({walk.motion_s->first, walk.motion_s->second})
                     : nlohmann::ordered_json(nullptr);

@@ -49,8 +49,10 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
   setup.waypoints = waypoints_ ? &*waypoints_ : nullptr;
   setup.heading_bias_rad = config.perturb.heading_bias_deg * core::kDegToRad;  // [perturb]
   for (const Algorithm id : config.heading.algorithms) {
-    Slot slot{id, nullptr, ""};
+    Slot slot{id, nullptr, "", "", ""};
     auto built = make_estimator(id, config, calibrations);
+    slot.warning = built.warning;
+    slot.calibration = built.calibration;
     if (built.estimator || built.batch_estimator) {
       setup.track_comment = "spinpdr " + name(id) + " track of run " + config_.name;
       setup.attitude = info(id).attitude;
@@ -203,6 +205,9 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   std::vector<std::pair<std::string, const core::Track*>> tracks;
   for (auto& s : slots_) {
     m.algorithms.emplace_back(name(s.id), slot_metrics(s, context));
+    if (s.error.empty() && !s.calibration.empty())
+      m.algorithms.back().second.calibration = s.calibration;
+    if (!s.warning.empty() && s.error.empty()) warnings.push_back(config_.name + ": " + s.warning);
     if (!s.error.empty())
       warnings.push_back(config_.name + ": " + name(s.id) + " cannot run: " + s.error);
     else if (s.lane->kept_track())

@@ -126,6 +126,10 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
   if (fp.gravity)
     if (const auto w = pdr::axes_warning(*fp.gravity, cfg.sensor))
       outcome.warnings.push_back(cfg.name + ": " + *w);
+  if (!fp.calibrations.spin.warning.empty())
+    outcome.warnings.push_back(cfg.name + ": " + fp.calibrations.spin.warning);
+  if (!fp.calibrations.field.warning.empty())
+    outcome.warnings.push_back(cfg.name + ": " + fp.calibrations.field.warning);
   RunWriter writer(cfg, outcome.out_dir, fp.calibrations, fp.rate_hz);
   for (std::vector<pdr::BodySample> batch; feed.next_batch(batch);)
     for (const auto& b : batch) writer.add(b);

@@ -16,6 +16,9 @@ namespace spinpdr::eval {
 struct AlgorithmMetrics {
   bool ok = true;  ///< "status": "ok", or "error" (then `error` says why)
   std::optional<std::string> error;
+  /// The field calibration it used: "spin", a 3-D source ("motion", "factory", ...), a
+  /// "fallback: ..." after a failed fit, or "none (the raw field)"; null: no magnetometer.
+  std::optional<std::string> calibration;
   std::size_t steps = 0;                           ///< the steps its track has
   std::optional<double> distance_m;                ///< the distance its track walked [m]
   std::optional<double> closure_error_m;           ///< from its start to its end, loops only [m]

@@ -44,6 +44,9 @@ struct EllipsoidFitParams {
 struct EllipsoidFitResult {
   std::optional<EllipsoidFit> fit;
   std::string error;  ///< empty on success
+  /// An ellipsoid that was found but failed the residual test: not a calibration to trust,
+  /// but a candidate for a caller that has nothing better (it compares it with others).
+  std::optional<EllipsoidFit> rejected;
   bool ok() const { return fit.has_value(); }
 };
 

@@ -29,6 +29,10 @@ struct SpinDetectionParams {
   double smoothing_s = 0.5;         ///< centred moving-average length of the rate [s]; 0: none
   double min_coverage_deg = 270.0;  ///< of the ellipse fit, see EllipseFitParams
   double max_residual_pct = 20.0;   ///< of the ellipse fit, see EllipseFitParams
+  /// `fallback`: without a spin or its fit, spincal takes the horizontal part of the 3-D
+  /// calibration (or the sensor's own) with a warning (true, "auto"), or cannot run (false,
+  /// "none").
+  bool fallback = true;
 
   /// Defaults overlaid with [spin_calibration] (absent section: defaults). Throws
   /// config::ConfigError for bad values, unknown keys, or only one of start_s/end_s.

@@ -74,8 +74,8 @@ double dip_angle_rad(const Eigen::Vector3d& field_uT, const Eigen::Vector3d& up)
 enum class FieldWindow { automatic, spin, motion, before_walk };
 const std::string& to_string(FieldWindow window);  ///< "auto" | "spin" | "motion" | "before_walk"
 /// What the 3-D calibration falls back to without a fit (Spincal3dParams::fallback).
-enum class FieldFallback { none, factory };
-const std::string& to_string(FieldFallback fallback);  ///< "none" | "factory"
+enum class FieldFallback { automatic, none, factory };
+const std::string& to_string(FieldFallback fallback);  ///< "auto" | "none" | "factory"
 
 /// [spincal3d]: the 3-D ellipsoid calibration (its window is chosen in the pipeline's first
 /// pass from these keys) and the tilt-compensated heading.
@@ -100,11 +100,14 @@ struct Spincal3dParams {
   /// Of the ellipsoid fit: a radial residual above this share of the radius is an error [%].
   double max_residual_pct = 10.0;
   double min_thickness_ratio = 0.1;  ///< flatter point sets are planar: no 3-D fit [-]
-  /// When no fit is possible (a walk with no calibration motion): none (spincal3d and fused
-  /// cannot run), or factory, which trusts the sensor's own calibration (Xsens units, an
-  /// Android MAGN stream) as it comes, with the gate's reference from the samples before
-  /// walking.
-  FieldFallback fallback = FieldFallback::none;
+  /// When no fit is possible, or the fit is poor (a walk with no calibration motion, a
+  /// disturbed one): auto takes, of the sensor's own calibration (Xsens units, an Android
+  /// MAGN stream, as they come) and the rejected fit, the one whose field norm is the
+  /// steadier while walking (a calibrated field's norm does not change as the sensor turns),
+  /// with a warning; factory always takes the sensor's own; none gives no calibration
+  /// (spincal3d, fused, smoothed and gridded cannot run). The gate's reference then comes from
+  /// the samples before walking.
+  FieldFallback fallback = FieldFallback::automatic;
 
   static Spincal3dParams load(const config::Ini& ini);  ///< [spincal3d]
 };

@@ -15,6 +15,9 @@ struct BuiltEstimator {
   std::unique_ptr<pdr::HeadingEstimator> estimator;
   std::unique_ptr<pdr::BatchHeadingEstimator> batch_estimator;
   std::string error;
+  std::string warning;  ///< built, but on a fallback: what failed and what it uses instead
+  /// The field calibration it uses (metrics.json "calibration"); empty: no magnetometer.
+  std::string calibration;
   /// Whichever was built, or null.
   pdr::HeadingEstimator* get() const { return estimator ? estimator.get() : batch_estimator.get(); }
 };

@@ -32,6 +32,7 @@ struct SpinCalibration {
   pdr::HorizontalCalibration horizontal;  ///< h = M (raw - centre), in uT
   nlohmann::ordered_json report;          ///< metrics.json "calibration"
   std::string error;                      ///< why spincal cannot run; empty when fitted
+  std::string warning;                    ///< fitted, but poorly: what a user should know
 };
 
 /// Finds the spin (or takes [spin_calibration] start_s/end_s) and fits the ellipse to the
@@ -52,7 +53,8 @@ struct FieldCalibration3d {
   /// Which samples were fitted: "spin_override" ([spin_calibration] start_s/end_s), "motion"
   /// (the calibration motion), "spin_2d" (a flat spin: its ellipse, the up axis left as
   /// measured), "before_walk" (the samples before walking), "factory" (no fit: the sensor's
-  /// own calibration, [spincal3d] fallback = factory).
+  /// own calibration, [spincal3d] fallback = factory or auto), "rejected_fit" (fallback =
+  /// auto: the fit that failed its residual test, steadier than the sensor's own).
   std::string source;
   double start_s = 0.0, end_s = 0.0;  ///< the fitted samples, seconds from the first sample
   std::optional<double> jump_s;       ///< the last re-calibration jump before start_s
@@ -60,6 +62,9 @@ struct FieldCalibration3d {
   std::optional<pdr::FieldReference> reference;  ///< nullopt: no quasi-static sample for the dip
   nlohmann::ordered_json report;                 ///< metrics.json "calibration_3d"
   std::string error;                             ///< why spincal3d cannot run; empty when fitted
+  /// With [spincal3d] fallback = auto after a failed fit: what was used instead, and why.
+  std::string warning;
+  nlohmann::ordered_json report_extra;  ///< the fallback's own figures, added to `report`
 };
 
 /// The calibration window ("calibration motion" detection) and walk start, before the fit.

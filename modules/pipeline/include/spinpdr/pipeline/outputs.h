@@ -46,6 +46,8 @@ class RunWriter {
     Algorithm id;
     std::unique_ptr<Lane> lane;
     std::string error;
+    std::string warning;      ///< built on a fallback (BuiltEstimator::warning)
+    std::string calibration;  ///< BuiltEstimator::calibration
   };
   void on_step(const pdr::StepEvent& event);
   std::optional<mrpt::poses::CPose2D> truth_at(double t_s);
