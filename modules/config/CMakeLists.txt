@@ -1,4 +1,5 @@
 spinpdr_add_module(config
   SOURCES
     src/ini.cpp
-    src/section.cpp)
+    src/section.cpp
+    src/shown_text.cpp)

@@ -142,6 +142,44 @@ TEST(Ini, MissingFileAndDirectoryAreErrors) {
   EXPECT_EQ(p, (dir.path() / "a.rawlog").string());
 }
 
+// Windows editors save UTF-8 with a byte-order mark: at the start it is no part of the text.
+TEST(Ini, LoadsAFileThatStartsWithAByteOrderMark) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("bom.ini"), "\xEF\xBB\xBF[input]\r\nrawlog = a.rawlog\r\n");
+  const auto ini = Ini::load(dir.file("bom.ini"));
+  EXPECT_EQ(ini.sections(), (std::vector<std::string>{"input"}));
+  ASSERT_NE(ini.find("input", "rawlog"), nullptr);
+  EXPECT_EQ(ini.find("input", "rawlog")->text, "a.rawlog");
+}
+
+// Anywhere else a byte-order mark is not dropped: it is an error, and the message shows it.
+TEST(Ini, AByteOrderMarkInsideTheFileIsAnErrorThatShowsIt) {
+  expect_error([] { Ini::parse("[a]\nk = 1\n\xEF\xBB\xBF[input]\n", "f.ini", "."); },
+               "f.ini:3: expected 'key = value' or '[section]', found '\\ufeff[input]'");
+  const auto ini = Ini::parse("[a]\n\xEF\xBB\xBFk = 1\n", "f.ini", ".");
+  Section s(ini, "a");
+  int k = 0;
+  s.get("k", k);
+  expect_error([&] { s.finish(); }, "f.ini:2: unknown key '\\ufeffk' in [a] (did you mean 'k'?)");
+}
+
+TEST(Section, InvisibleCharactersInAKeyOrValueAreShownEscaped) {
+  const auto ini = Ini::parse(
+      "[step_detection]\nlowpass\xE2\x80\x8B_hz = 5\nmin\xC2\xA0peak_mps2 = 11\n"
+      "[step_length]\nk = 0.05\t\xC2\xA0\n",
+      "run.ini", ".");
+  Section s(ini, "step_detection");
+  double hz = 5, peak = 11, k = 0;
+  s.get("lowpass_hz", hz);
+  s.get("min_peak_mps2", peak);
+  expect_error([&] { s.finish(); },
+               "run.ini:2: unknown key 'lowpass\\u200b_hz' in [step_detection] (did you mean "
+               "'lowpass_hz'?)");
+  Section l(ini, "step_length");
+  expect_error([&] { l.get("k", k); },
+               "run.ini:5: [step_length] k: '0.05\\t\\u00a0' is not a number");
+}
+
 TEST(Ini, OverridesReplaceValuesAndCarryTheirOrigin) {
   auto ini = Ini::parse("[step_length]\nk = 0.052\n", "run.ini", "/data");
   ini.set("step_length", "k", "0.1x", "--set");
@@ -172,6 +210,16 @@ TEST(Ini, OverridesFromTheFileNameTheirLineAndSectionsCanBeDropped) {
   EXPECT_FALSE(ini.has_section("batch"));
   EXPECT_EQ(ini.sections(), (std::vector<std::string>{"input", "sensr"}));
   EXPECT_EQ(ini.find("input", "rawlog")->text, "y.rawlog");
+}
+
+TEST(NearestName, IgnoresCharactersThatShowAsNothing) {
+  EXPECT_EQ(nearest_name("\xEF\xBB\xBFk", {"k", "kk"}), "k");
+  EXPECT_EQ(nearest_name("ax", {"t",
+                                "\xEF\xBB\xBF"
+                                "ax"}),
+            "\xEF\xBB\xBF"
+            "ax");
+  EXPECT_EQ(nearest_name("min\xC2\xA0peak", {"min_peak_mps2", "lowpass_hz"}), "min_peak_mps2");
 }
 
 TEST(NearestName, SuggestsOnlyCloseNames) {

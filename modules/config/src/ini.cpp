@@ -7,6 +7,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
+
 namespace spinpdr::config {
 namespace {
 
@@ -25,7 +27,7 @@ std::string parse_value(const std::string& raw, const std::string& where) {
     if (close == std::string::npos) throw ConfigError(where + ": unterminated quoted value");
     const std::string rest = trim(v.substr(close + 1));
     if (!rest.empty() && rest[0] != ';' && rest[0] != '#')
-      throw ConfigError(where + ": text after the closing quote: '" + rest + "'");
+      throw ConfigError(where + ": text after the closing quote: '" + shown_text(rest) + "'");
     return v.substr(1, close - 1);
   }
   for (std::size_t i = 1; i < v.size(); ++i) {
@@ -52,9 +54,11 @@ std::size_t edit_distance(const std::string& a, const std::string& b) {
 
 }  // namespace
 
-std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates) {
+std::string nearest_name(const std::string& typed, const std::vector<std::string>& candidates) {
+  // A stray zero-width or no-break space (pasted from a web page) is no part of the name.
+  const std::string word = visible_text(typed);
   const auto close_enough = [&](const std::string& a, std::size_t& best_d) {
-    const std::size_t d = edit_distance(word, a);
+    const std::size_t d = edit_distance(word, visible_text(a));
     if (d >= best_d) return false;
     best_d = d;
     return true;
@@ -70,7 +74,7 @@ std::string nearest_name(const std::string& word, const std::vector<std::string>
   // start too much to mean anything.
   if (word.size() < 3) return best;
   for (const auto& c : candidates)
-    if (c.rfind(word, 0) == 0 && (best.empty() || c.size() < best.size())) best = c;
+    if (visible_text(c).rfind(word, 0) == 0 && (best.empty() || c.size() < best.size())) best = c;
   if (!best.empty()) return best;
   best_d = limit;
   for (const auto& c : candidates) {
@@ -97,7 +101,10 @@ Ini Ini::parse(const std::string& text, const std::string& name, const std::stri
   Ini ini;
   ini.name_ = name;
   ini.base_dir_ = base_dir;
-  std::istringstream in(text);
+  // Windows editors start UTF-8 files with a byte-order mark; anywhere else it stays, so
+  // that it is an error shown as \ufeff rather than silently part of a key.
+  const bool bom = std::string_view(text).substr(0, kUtf8Bom.size()) == kUtf8Bom;
+  std::istringstream in(bom ? text.substr(kUtf8Bom.size()) : text);
   std::string line, current;
   for (int n = 1; std::getline(in, line); ++n) {
     const std::string where = name + ":" + std::to_string(n);
@@ -107,11 +114,12 @@ Ini Ini::parse(const std::string& text, const std::string& name, const std::stri
       const auto close = t.find(']');
       const std::string rest = close == std::string::npos ? "" : trim(t.substr(close + 1));
       if (close == std::string::npos || (!rest.empty() && rest[0] != ';' && rest[0] != '#'))
-        throw ConfigError(where + ": malformed section header '" + t + "'");
+        throw ConfigError(where + ": malformed section header '" + shown_text(t) + "'");
       current = trim(t.substr(1, close - 1));
       if (current.empty()) throw ConfigError(where + ": empty section name");
       if (ini.sections_.count(current))
-        throw ConfigError(where + ": section [" + current + "] appears twice (first at line " +
+        throw ConfigError(where + ": section [" + shown_text(current) +
+                          "] appears twice (first at line " +
                           std::to_string(ini.sections_[current].line) + ")");
       ini.sections_[current].line = n;
       ini.order_.push_back(current);
@@ -119,14 +127,16 @@ Ini Ini::parse(const std::string& text, const std::string& name, const std::stri
     }
     const auto eq = t.find('=');
     if (eq == std::string::npos)
-      throw ConfigError(where + ": expected 'key = value' or '[section]', found '" + t + "'");
+      throw ConfigError(where + ": expected 'key = value' or '[section]', found '" + shown_text(t) +
+                        "'");
     const std::string key = trim(t.substr(0, eq));
     if (key.empty()) throw ConfigError(where + ": missing key before '='");
-    if (current.empty()) throw ConfigError(where + ": key '" + key + "' outside of any [section]");
+    if (current.empty())
+      throw ConfigError(where + ": key '" + shown_text(key) + "' outside of any [section]");
     auto& sec = ini.sections_[current];
     if (sec.values.count(key))
-      throw ConfigError(where + ": key '" + key + "' repeated in [" + current + "] (first at " +
-                        sec.values[key].origin + ")");
+      throw ConfigError(where + ": key '" + shown_text(key) + "' repeated in [" +
+                        shown_text(current) + "] (first at " + sec.values[key].origin + ")");
     sec.values[key] = IniValue{parse_value(t.substr(eq + 1), where), where, n, base_dir};
     sec.key_order.push_back(key);
   }
@@ -175,7 +185,7 @@ void Ini::check_sections(const std::vector<std::string>& known) const {
   for (const auto& s : order_) {
     if (std::find(known.begin(), known.end(), s) != known.end()) continue;
     const auto near = nearest_name(s, known);
-    throw ConfigError(section_origin(s) + ": unknown section [" + s + "]" +
+    throw ConfigError(section_origin(s) + ": unknown section [" + shown_text(s) + "]" +
                       (near.empty() ? "" : " (did you mean [" + near + "]?)"));
   }
 }

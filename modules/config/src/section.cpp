@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
+
 namespace spinpdr::config {
 namespace {
 
@@ -58,9 +60,10 @@ bool Section::get(const std::string& key, double& value, double min, double max)
   const auto* v = lookup(key);
   if (!v) return false;
   const auto x = parse_double(v->text);
-  if (!x) fail(*v, key, "'" + v->text + "' is not a number");
+  if (!x) fail(*v, key, "'" + shown_text(v->text) + "' is not a number");
   if (*x < min || *x > max)
-    fail(*v, key, v->text + " is outside [" + number_text(min) + ", " + number_text(max) + "]");
+    fail(*v, key,
+         shown_text(v->text) + " is outside [" + number_text(min) + ", " + number_text(max) + "]");
   value = *x;
   return true;
 }
@@ -69,10 +72,11 @@ bool Section::get(const std::string& key, int& value, int min, int max) {
   const auto* v = lookup(key);
   if (!v) return false;
   const auto x = parse_integer(v->text);
-  if (!x) fail(*v, key, "'" + v->text + "' is not a whole number");
+  if (!x) fail(*v, key, "'" + shown_text(v->text) + "' is not a whole number");
   if (*x < min || *x > max)
     fail(*v, key,
-         v->text + " is outside [" + std::to_string(min) + ", " + std::to_string(max) + "]");
+         shown_text(v->text) + " is outside [" + std::to_string(min) + ", " + std::to_string(max) +
+             "]");
   value = static_cast<int>(*x);
   return true;
 }
@@ -87,7 +91,8 @@ bool Section::get(const std::string& key, bool& value) {
   } else if (t == "false" || t == "no" || t == "off" || t == "0") {
     value = false;
   } else {
-    fail(*v, key, "'" + v->text + "' is not a boolean (true/false, yes/no, on/off, 1/0)");
+    fail(*v, key,
+         "'" + shown_text(v->text) + "' is not a boolean (true/false, yes/no, on/off, 1/0)");
   }
   return true;
 }
@@ -108,7 +113,7 @@ bool Section::get_choice(const std::string& key, std::string& value,
     for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
     const auto near = nearest_name(v->text, choices);
     fail(*v, key,
-         "'" + v->text + "' is not one of " + all +
+         "'" + shown_text(v->text) + "' is not one of " + all +
              (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
   }
   value = v->text;
@@ -124,10 +129,11 @@ bool Section::get_list(const std::string& key, std::vector<std::string>& value) 
     std::string item;
     while (std::getline(ss, item, ',')) {
       item = trim(item);
-      if (item.empty()) fail(*v, key, "empty item in the list '" + v->text + "'");
+      if (item.empty()) fail(*v, key, "empty item in the list '" + shown_text(v->text) + "'");
       items.push_back(item);
     }
-    if (v->text.back() == ',') fail(*v, key, "empty item in the list '" + v->text + "'");
+    if (v->text.back() == ',')
+      fail(*v, key, "empty item in the list '" + shown_text(v->text) + "'");
   }
   value = std::move(items);
   return true;
@@ -139,7 +145,7 @@ bool Section::get_list(const std::string& key, std::vector<double>& value) {
   std::vector<double> numbers;
   for (const auto& item : items) {
     const auto x = parse_double(item);
-    if (!x) fail(*ini_.find(name_, key), key, "'" + item + "' is not a number");
+    if (!x) fail(*ini_.find(name_, key), key, "'" + shown_text(item) + "' is not a number");
     numbers.push_back(*x);
   }
   value = std::move(numbers);
@@ -161,7 +167,7 @@ void Section::finish() const {
     if (known_.count(key)) continue;
     const auto* v = ini_.find(name_, key);
     const auto near = nearest_name(key, known);
-    throw ConfigError(v->origin + ": unknown key '" + key + "' in [" + name_ + "]" +
+    throw ConfigError(v->origin + ": unknown key '" + shown_text(key) + "' in [" + name_ + "]" +
                       (near.empty() ? "" : " (did you mean '" + near + "'?)"));
   }
 }

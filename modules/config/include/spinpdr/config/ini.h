@@ -78,7 +78,8 @@ class Ini {
 /// typo (at most a third of the word's length, at least 1); else the shortest candidate that
 /// starts with `word` (at least 3 letters: "min_rate" for "min_rate_dps"); else the candidate
 /// whose name without its last "_part" is that close ("min_rte" for "min_rate_dps", also at
-/// least 3 letters); else empty.
+/// least 3 letters); else empty. Characters that show as nothing (visible_text in
+/// shown_text.h) count in none of these comparisons.
 std::string nearest_name(const std::string& word, const std::vector<std::string>& candidates);
 
 }  // namespace spinpdr::config
