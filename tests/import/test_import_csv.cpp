@@ -207,6 +207,62 @@ TEST(CsvImport, ColumnNotInTheHeaderNamesTheIniLineAndSuggests) {
   EXPECT_FALSE(std::filesystem::exists(dir.file("out.rawlog")));
 }
 
+// Windows editors save UTF-8 with a byte-order mark: it is no part of the first column's name
+// (or the first number, without a header).
+TEST(CsvImport, AByteOrderMarkAtTheStartIsIgnored) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("log.csv"), "\xEF\xBB\xBFt,ax,ay,az\r\n0,0,0,9.8\r\n0.01,0,0,9.8\r\n");
+  auto o = test::options_from(dir, "[csv]\ntime_column = t\nacc_columns = ax, ay, az\n");
+  EXPECT_EQ(test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o).samples, 2u);
+  test::write_bytes(dir.file("log.csv"),
+                    "\xEF\xBB\xBF"
+                    "0,0,0,9.8\n0.01,0,0,9.8\n");
+  o = test::options_from(dir, "[csv]\nheader = false\ntime_column = 0\nacc_columns = 1, 2, 3\n");
+  const auto r = test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o);
+  EXPECT_EQ(r.samples, 2u);
+  EXPECT_EQ(r.malformed.count, 0u);
+}
+
+// Anywhere else the mark is data: a header name that holds one is shown with it.
+TEST(CsvImport, InvisibleCharactersInTheHeaderAreShownEscaped) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("log.csv"),
+                    "t,\xEF\xBB\xBF"
+                    "ax,ay\xE2\x80\x8B,az\xC2\xA0\n0,0,0,9.8\n");
+  const auto o = test::options_from(dir, "[csv]\ntime_column = t\nacc_columns = ax, ay, az\n");
+  const auto e =
+      error_of([&] { test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o); });
+  EXPECT_NE(e.find("import.ini:3: [csv] acc_columns: no column 'ax' in the header at " +
+                   dir.file("log.csv") +
+                   ":1 (did you mean '\\ufeffax'?); it has t, \\ufeffax, ay\\u200b, az\\u00a0"),
+            std::string::npos)
+      << e;
+}
+
+// A header that did not split holds the delimiter it was written with: the message names it.
+TEST(CsvImport, AHeaderOfOneFieldSuggestsTheDelimiterItHolds) {
+  test::TempDir dir;
+  test::write_bytes(dir.file("log.csv"), "t;ax;ay;az;mx;my;mz;n\n0;0;0;9.8;1;2;3;0\n");
+  const auto o = test::options_from(dir, "[csv]\ntime_column = t\nacc_columns = ax, ay, az\n");
+  EXPECT_EQ(error_of([&] { test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o); }),
+            dir.file("import.ini") + ":2: [csv] time_column: no column 't' in the header at " +
+                dir.file("log.csv") +
+                ":1; the header is one field; it holds ';' 7 times: set delimiter = semicolon");
+  test::write_bytes(dir.file("log.csv"), "t\tax\tay\taz\n0\t0\t0\t9.8\n");
+  EXPECT_NE(error_of([&] {
+              test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o);
+            }).find("; the header is one field; it holds '\\t' 3 times: set delimiter = tab"),
+            std::string::npos);
+  test::write_bytes(dir.file("log.csv"), "0|0|0|9.8\n");
+  const auto no_header =
+      test::options_from(dir, "[csv]\nheader = false\ntime_column = 0\nacc_columns = 1, 2, 3\n");
+  EXPECT_EQ(
+      error_of([&] { test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), no_header); }),
+      dir.file("log.csv") +
+          ":1: has 1 fields, but [csv] uses column 3; the first line is one field; it "
+          "holds '|' 3 times: set delimiter = |");
+}
+
 TEST(CsvImport, IndexBeyondTheFirstRowIsAConfigError) {
   test::TempDir dir;
   test::write_bytes(dir.file("log.txt"), "1,2,3\n");

@@ -61,6 +61,38 @@ TEST(TextFiles, MalformedLinesAreErrorsWithFileAndLine) {
   EXPECT_THROW(read_track(dir.file("missing.txt")), core::IoError);
 }
 
+// A byte-order mark (Windows editors) starts a file, and is data anywhere else: an error that
+// shows it, as it shows a no-break space between numbers.
+TEST(TextFiles, AByteOrderMarkStartsAFileAndIsShownEscapedElsewhere) {
+  test::TempDir dir;
+  const auto p = dir.file("bom.txt");
+  test::write_bytes(p, "\xEF\xBB\xBF# t x y phi\r\n1 0 0 0\r\n");
+  EXPECT_EQ(read_track(p).size(), 1u);
+  test::write_bytes(p,
+                    "\xEF\xBB\xBF"
+                    "1 0.5\n2\n");
+  EXPECT_EQ(read_steps(p).size(), 2u);
+  test::write_bytes(p,
+                    "\xEF\xBB\xBF"
+                    "1 0 0 0\n");
+  EXPECT_EQ(read_waypoints(p).size(), 1u);
+  const auto message = [&](const std::string& text) {
+    test::write_bytes(p, text);
+    try {
+      read_track(p);
+    } catch (const core::IoError& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no error)");
+  };
+  EXPECT_EQ(message("1 0 0 0\n\xEF\xBB\xBF"
+                    "2 0 0 0\n"),
+            p + ":2: '\\ufeff2' is not a finite number");
+  EXPECT_EQ(message("1 0 0\xC2\xA0"
+                    "0\n"),
+            p + ":1: '0\\u00a00' is not a finite number");
+}
+
 TEST(TextFiles, NumbersTakeALeadingPlusAndRejectPartWordsAndNonFinite) {
   test::TempDir dir;
   const auto p = dir.file("t.txt");

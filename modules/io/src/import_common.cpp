@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
@@ -194,6 +195,9 @@ bool LineReader::next(std::string& line) {
   ++line_;
   unterminated_ = in_.eof();
   if (!line.empty() && line.back() == '\r') line.pop_back();
+  // Windows editors start UTF-8 files with a byte-order mark; on a later line it is data (and
+  // shown as \ufeff in the message about it).
+  if (line_ == 1 && line.rfind(config::kUtf8Bom, 0) == 0) line.erase(0, config::kUtf8Bom.size());
   return true;
 }
 

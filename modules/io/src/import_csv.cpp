@@ -1,9 +1,11 @@
 #include "spinpdr/io/import_csv.h"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/angles.h"
 #include "spinpdr/core/errors.h"
 #include "spinpdr/core/units.h"
@@ -52,7 +54,7 @@ void load_delimiter(config::Section& s, const config::Ini& ini, CsvImportOptions
   } else if (d.size() == 1) {
     o.delimiter = d[0];
   } else if (!o.merge_blanks) {
-    throw ConfigError(key_origin(ini, "delimiter") + ": '" + d +
+    throw ConfigError(key_origin(ini, "delimiter") + ": '" + config::shown_text(d) +
                       "' is not one character, tab, space, semicolon, comma or whitespace "
                       "(an unquoted ';' starts a comment: write \";\" or semicolon)");
   }
@@ -77,6 +79,39 @@ void load_sensor(config::Section& s, const config::Ini& ini, const std::string& 
   }
 }
 
+// The value of `delimiter =` that means `c` (an unquoted ';' would start a comment).
+std::string delimiter_value(char c) {
+  switch (c) {
+    case ';':
+      return "semicolon";
+    case '\t':
+      return "tab";
+    case ',':
+      return "comma";
+    case ' ':
+      return "whitespace";
+    default:
+      return std::string(1, c);
+  }
+}
+
+// For a first line that split into one field: the likely delimiter it holds, most frequent
+// first, e.g. "; the header is one field; it holds ';' 7 times: set delimiter = semicolon".
+std::string delimiter_hint(const std::string& line, const CsvImportOptions& o, const char* what) {
+  char best = 0;
+  std::size_t best_n = 0;
+  for (const char c : {';', '\t', ',', '|', ' '}) {
+    if ((c == o.delimiter && !o.merge_blanks) || (o.merge_blanks && (c == ' ' || c == '\t')))
+      continue;
+    const auto n = static_cast<std::size_t>(std::count(line.begin(), line.end(), c));
+    if (n > best_n) best = c, best_n = n;
+  }
+  if (best_n == 0) return {};
+  return std::string("; the ") + what + " is one field; it holds '" +
+         config::shown_text(std::string(1, best)) + "' " + std::to_string(best_n) +
+         (best_n == 1 ? " time" : " times") + ": set delimiter = " + delimiter_value(best);
+}
+
 // Header names (or indices) to field indices; -1 for none.
 struct Columns {
   int time = -1;
@@ -84,27 +119,35 @@ struct Columns {
   int max_index = -1;
 };
 
+// `hint` ends the message when the header is one field (delimiter_hint).
 int resolve(const std::string& ref, const std::string& origin,
-            const std::vector<std::string>* header, const std::string& where) {
+            const std::vector<std::string>* header, const std::string& where,
+            const std::string& hint) {
   if (!header) {
     long long i = -1;
     if (parse_integer(ref, i) != CellStatus::kOk || i < 0 || i > 100000)
-      throw ConfigError(origin + ": '" + ref + "' is not a 0-based column index (header = false)");
+      throw ConfigError(origin + ": '" + config::shown_text(ref) +
+                        "' is not a 0-based column index (header = false)");
     return static_cast<int>(i);
   }
   for (std::size_t i = 0; i < header->size(); ++i)
     if ((*header)[i] == ref) return static_cast<int>(i);
+  if (header->size() == 1 && !hint.empty())
+    throw ConfigError(origin + ": no column '" + config::shown_text(ref) + "' in the header at " +
+                      where + hint);
   const auto near = config::nearest_name(ref, *header);
   std::string all;
-  for (const auto& h : *header) all += (all.empty() ? "" : ", ") + h;
-  throw ConfigError(origin + ": no column '" + ref + "' in the header at " + where +
-                    (near.empty() ? "" : " (did you mean '" + near + "'?)") + "; it has " + all);
+  for (const auto& h : *header) all += (all.empty() ? "" : ", ") + config::shown_text(h);
+  throw ConfigError(origin + ": no column '" + config::shown_text(ref) + "' in the header at " +
+                    where +
+                    (near.empty() ? "" : " (did you mean '" + config::shown_text(near) + "'?)") +
+                    "; it has " + all);
 }
 
 Columns resolve_all(const CsvImportOptions& o, const std::vector<std::string>* header,
-                    const std::string& where) {
+                    const std::string& where, const std::string& hint) {
   Columns c;
-  c.time = resolve(o.time_column.refs.at(0), o.time_column.origin, header, where);
+  c.time = resolve(o.time_column.refs.at(0), o.time_column.origin, header, where, hint);
   c.max_index = c.time;
   const CsvSensor* sensors[3] = {&o.acc, &o.gyr, &o.mag};
   for (int k = 0; k < 3; ++k) {
@@ -112,7 +155,7 @@ Columns resolve_all(const CsvImportOptions& o, const std::vector<std::string>* h
     if (sensors[k]->columns.empty()) continue;
     for (int i = 0; i < 3; ++i) {
       c.sensor[k][i] =
-          resolve(sensors[k]->columns.refs[i], sensors[k]->columns.origin, header, where);
+          resolve(sensors[k]->columns.refs[i], sensors[k]->columns.origin, header, where, hint);
       c.max_index = std::max(c.max_index, c.sensor[k][i]);
     }
   }
@@ -194,7 +237,8 @@ AxisMap parse_axis_map(const std::vector<std::string>& items) {
       a = a.substr(1);
     }
     if (a.size() != 1 || a[0] < 'x' || a[0] > 'z')
-      throw std::invalid_argument("'" + items[i] + "' is not x, y or z with an optional sign");
+      throw std::invalid_argument("'" + config::shown_text(items[i]) +
+                                  "' is not x, y or z with an optional sign");
     m.index[i] = a[0] - 'x';
     if (used[m.index[i]]) throw std::invalid_argument("axis " + a + " appears twice");
     used[m.index[i]] = true;
@@ -248,16 +292,15 @@ void import_csv(const std::string& path, const CsvImportOptions& o, SampleSink& 
     split_fields(line, o.delimiter, o.merge_blanks, f);
     const std::string where = path + ":" + std::to_string(in.line_number());
     if (!have_columns) {
-      if (o.header) {
-        if (in.line_number() == 1 && line.rfind("\xEF\xBB\xBF", 0) == 0)
-          f[0].remove_prefix(3);  // UTF-8 byte order mark
+      if (o.header)
         for (const auto& cell : f) header.emplace_back(trim_cell(cell));
-      }
-      c = resolve_all(o, o.header ? &header : nullptr, where);
+      const std::string hint =
+          f.size() == 1 ? delimiter_hint(line, o, o.header ? "header" : "first line") : "";
+      c = resolve_all(o, o.header ? &header : nullptr, where, hint);
       expected = o.header ? header.size() : f.size();
       if (c.max_index >= static_cast<int>(expected))
         throw ConfigError(where + ": has " + std::to_string(expected) +
-                          " fields, but [csv] uses column " + std::to_string(c.max_index));
+                          " fields, but [csv] uses column " + std::to_string(c.max_index) + hint);
       have_columns = true;
       if (o.header) continue;
     }

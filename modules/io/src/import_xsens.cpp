@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/errors.h"
 
 namespace spinpdr::io {
@@ -71,7 +72,8 @@ bool read_groups(const std::vector<std::string_view>& f, const XsensColumns& c,
       if (status != CellStatus::kOk) {
         report.malformed.add(
             in.line_number(),
-            line_problem(in, "'" + std::string(trim_cell(f[c.group[k][i]])) + "' is not a number"));
+            line_problem(
+                in, "'" + config::shown_text(trim_cell(f[c.group[k][i]])) + "' is not a number"));
         return false;
       }
     }

@@ -13,6 +13,8 @@
 #include <cstdint>
 #include <optional>
 
+#include "spinpdr/config/shown_text.h"
+
 namespace spinpdr::io::detail {
 namespace {
 
@@ -183,9 +185,7 @@ std::string check_class_name(std::string_view ahead) {
   if (ahead.size() < 1 + n) return {};
   const std::string_view name = ahead.substr(1, n);
   if (name == "nullptr" || find_class(name) != nullptr) return {};
-  std::string shown;
-  for (const char c : name) shown += (c >= 0x20 && c < 0x7F) ? c : '?';
-  return "an object of unknown class '" + shown + "' (a damaged object)";
+  return "an object of unknown class '" + config::shown_text(name) + "' (a damaged object)";
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/atomic_file.h"
 #include "spinpdr/core/errors.h"
 
@@ -42,6 +43,10 @@ bool next_row(std::istream& in, const std::string& path, int& line_no, std::stri
               std::vector<double>& v) {
   while (std::getline(in, line)) {
     ++line_no;
+    // A byte-order mark (Windows editors) only at the start of the file; elsewhere it is a
+    // word that is not a number, and the message shows it.
+    if (line_no == 1 && line.rfind(config::kUtf8Bom, 0) == 0)
+      line.erase(0, config::kUtf8Bom.size());
     const auto first = line.find_first_not_of(" \t\r");
     if (first == std::string::npos || line[first] == '#') continue;
     v.clear();
@@ -57,7 +62,8 @@ bool next_row(std::istream& in, const std::string& path, int& line_no, std::stri
       const auto r = std::from_chars(word + (*word == '+' ? 1 : 0), p, x);
       if (r.ptr != p || r.ec != std::errc() || !std::isfinite(x))
         throw core::IoError(place(path, line_no),
-                            "'" + std::string(word, p) + "' is not a finite number");
+                            "'" + config::shown_text(std::string_view(word, p - word)) +
+                                "' is not a finite number");
       v.push_back(x);
     }
     return true;

@@ -88,8 +88,9 @@ void split_fields(std::string_view line, char delimiter, bool merge_blanks,
 /// The cell without surrounding blanks, carriage return and one pair of double quotes.
 std::string_view trim_cell(std::string_view cell);
 
-/// Reads a text file line by line with line numbers, carriage returns stripped. `last` is
-/// true for a final line that has no end-of-line (a truncated file ends like that).
+/// Reads a text file line by line with line numbers, carriage returns and a UTF-8 byte-order
+/// mark at the start of the file stripped. unterminated() is true for a final line that has no
+/// end-of-line (a truncated file ends like that).
 class LineReader {
  public:
   /// Throws IoError for a missing, unreadable or directory path.
