@@ -20,7 +20,8 @@ int map_command(const MapArgs& args) {
   try {
     if (args.resolution_given && !mapmatch::is_simplemap(args.source)) {
       std::cerr << "spinpdr map: error: --resolution applies to simplemaps only; " << args.source
-                << " keeps its own cells\n";
+                << " keeps its own cells\n"
+                << help_hint("map") << "\n";
       return 2;
     }
     const auto grid = mapmatch::is_simplemap(args.source)

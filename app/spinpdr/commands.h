@@ -3,6 +3,7 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 namespace spinpdr::app {
 
@@ -18,6 +19,17 @@ Action add_merge_command(CLI::App& app);
 Action add_report_command(CLI::App& app);
 Action add_run_command(CLI::App& app);
 Action add_sim_command(CLI::App& app);
+
+/// The line a usage error ends with: "run 'spinpdr SUB --help' for the options" (or, with no
+/// subcommand, the pointer to the list of subcommands).
+std::string help_hint(const std::string& subcommand);
+/// "unknown option '--outt' (did you mean '--out'?)" for the first long option in `args` that
+/// neither `cmd` nor a command above it has; empty when every one is known.
+std::string unknown_option_message(const CLI::App& cmd, const std::vector<std::string>& args);
+/// Prints a CLI11 parse error of `app` (args: the command line after the program name) as two
+/// lines on stderr, the problem and help_hint(), and returns the exit status of a usage error, 2.
+int report_usage_error(const CLI::App& app, const CLI::ParseError& e,
+                       const std::vector<std::string>& args);
 
 /// Creates the folders above an output file or prefix (throws, naming the folder, if it cannot).
 void create_output_folder(const std::string& path);

@@ -5,8 +5,11 @@
 #include <iostream>
 #include <map>
 #include <string>
+#include <vector>
 
 #include "commands.h"
+#include "spinpdr/config/ini.h"
+#include "spinpdr/config/shown_text.h"
 
 int main(int argc, char** argv) {
   CLI::App app{
@@ -26,9 +29,20 @@ int main(int argc, char** argv) {
   actions["run"] = spinpdr::app::add_run_command(app);
   actions["sim"] = spinpdr::app::add_sim_command(app);
 
+  const std::vector<std::string> args(argv + (argc > 0 ? 1 : 0), argv + argc);
+  // Without arguments the list of subcommands is what a new user needs.
+  if (args.empty()) {
+    std::cerr << "spinpdr: a subcommand is required\n\n" << app.help();
+    return 2;
+  }
   // CLI11 would report a mistyped subcommand as "a subcommand is required": name it instead.
-  if (argc > 1 && argv[1][0] != '-' && actions.count(argv[1]) == 0) {
-    std::cerr << "spinpdr: unknown subcommand '" << argv[1] << "'\n\n" << app.help();
+  if (args[0][0] != '-' && actions.count(args[0]) == 0) {
+    std::vector<std::string> names;
+    for (const auto& a : actions) names.push_back(a.first);
+    const auto near = spinpdr::config::nearest_name(args[0], names);
+    std::cerr << "spinpdr: unknown subcommand '" << spinpdr::config::shown_text(args[0]) << "'"
+              << (near.empty() ? "" : " (did you mean '" + near + "'?)") << "\n"
+              << spinpdr::app::help_hint("") << "\n";
     return 2;
   }
   try {
@@ -40,12 +54,8 @@ int main(int argc, char** argv) {
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
   } catch (const CLI::ParseError& e) {
-    // Usage errors exit 2, as POSIX tools do, with the usage of what was being parsed.
-    std::cerr << "spinpdr: " << e.what() << "\n\n";
-    const CLI::App* context = &app;
-    for (const auto* sub : app.get_subcommands()) context = sub;
-    std::cerr << (context == &app ? app.help() : context->help(app.get_name()));
-    return 2;
+    // Usage errors exit 2, as POSIX tools do.
+    return spinpdr::app::report_usage_error(app, e, args);
   }
   for (const auto* sub : app.get_subcommands()) return actions.at(sub->get_name())();
   return 2;

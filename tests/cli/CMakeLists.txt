@@ -2,19 +2,43 @@
 set(_expect ${CMAKE_CURRENT_SOURCE_DIR}/expect.cmake)
 function(spinpdr_cli_test name exit_code pattern)
   string(REPLACE ";" "|" _args "${ARGN}")  # ctest would split a ;-list into separate words
+  string(REPLACE ";" "<semicolon>" _pattern "${pattern}")  # and a pattern holding a ';'
   add_test(NAME cli.${name}
            COMMAND ${CMAKE_COMMAND} -DEXE=$<TARGET_FILE:spinpdr> -DEXIT=${exit_code}
-                   "-DPATTERN=${pattern}" "-DARGS=${_args}" "-DCLEAN=${SPINPDR_CLI_CLEAN}"
-                   "-DABSENT=${SPINPDR_CLI_ABSENT}"
+                   "-DPATTERN=${_pattern}" "-DARGS=${_args}" "-DCLEAN=${SPINPDR_CLI_CLEAN}"
+                   "-DABSENT=${SPINPDR_CLI_ABSENT}" "-DREJECT=${SPINPDR_CLI_REJECT}"
                    -P ${_expect})
 endfunction()
 
 set(_demo ${PROJECT_SOURCE_DIR}/rawlogs/xsens_k_calibration_test1.rawlog)
 spinpdr_cli_test(help 0 "Subcommands:.*info" --help)
 spinpdr_cli_test(version 0 "spinpdr ${PROJECT_VERSION} \\(MRPT 2\\.5" --version)
-spinpdr_cli_test(no_subcommand 2 "A subcommand is required.*Usage: spinpdr")
-spinpdr_cli_test(unknown_subcommand 2 "unknown subcommand 'fly'.*Usage: spinpdr" fly)
-spinpdr_cli_test(unknown_option 2 "not expected: --frobnicate.*Usage: spinpdr info" info --frobnicate x)
+# Bare `spinpdr` lists the subcommands; a usage error is one line and a pointer to --help,
+# never the help itself, which would scroll the error away.
+spinpdr_cli_test(no_subcommand 2 "^spinpdr: a subcommand is required .*Usage: spinpdr")
+set(SPINPDR_CLI_REJECT "Usage:")
+spinpdr_cli_test(unknown_subcommand 2
+                 "^spinpdr: unknown subcommand 'fly' run 'spinpdr --help' for the subcommands $" fly)
+spinpdr_cli_test(unknown_subcommand_suggests 2
+                 "^spinpdr: unknown subcommand 'rn' \\(did you mean 'run'\\?\\) run 'spinpdr --help'" rn)
+spinpdr_cli_test(option_without_subcommand 2
+                 "^spinpdr: unknown option '--json' run 'spinpdr --help' for the subcommands $" --json)
+spinpdr_cli_test(unknown_option 2
+                 "^spinpdr info: unknown option '--frobnicate' run 'spinpdr info --help' for the options $"
+                 info --frobnicate x)
+spinpdr_cli_test(unknown_option_suggests 2
+                 "^spinpdr run: unknown option '--outt' \\(did you mean '--out'\\?\\) run 'spinpdr run --help' for the options $"
+                 run ${_demo} --outt out)
+spinpdr_cli_test(unknown_option_with_value_suggests 2
+                 "^spinpdr sim: unknown option '--sed' \\(did you mean '--seed'\\?\\) run 'spinpdr sim --help' for the options $"
+                 sim ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini --out x --sed=3)
+# A required option missing beside an unknown one: the unknown one is the typo to name.
+spinpdr_cli_test(unknown_option_before_required 2
+                 "^spinpdr sim: unknown option '--outt' \\(did you mean '--out'\\?\\) run 'spinpdr sim --help' for the options $"
+                 sim ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini --outt x)
+spinpdr_cli_test(missing_argument 2
+                 "^spinpdr info: files is required run 'spinpdr info --help' for the options $" info)
+unset(SPINPDR_CLI_REJECT)
 spinpdr_cli_test(info_help 0 "Usage: spinpdr info.*--json" info --help)
 spinpdr_cli_test(info_missing_file 1 "error: /no/such/walk.rawlog: no such file" info /no/such/walk.rawlog)
 spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PROJECT_SOURCE_DIR}/CMakeLists.txt)
@@ -45,13 +69,17 @@ file(WRITE ${_out}/oxford_bad.csv
 set(_xsens ${_data}/xsens_k_calibration_test1_head.txt)
 set(_fusion_ini ${PROJECT_SOURCE_DIR}/config_ini/import/fusion_ahrs_csv.ini)
 spinpdr_cli_test(import_help 0 "Usage: spinpdr import .*FORMAT.*Formats:.*oxford" import --help)
+set(SPINPDR_CLI_REJECT "Usage:")
 spinpdr_cli_test(import_unknown_format 2
-                 "unknown format 'fly' \\(csv, ipin, xsens or oxford\\).*Usage: spinpdr import"
+                 "unknown format 'fly' \\(csv, ipin, xsens or oxford\\) run 'spinpdr import --help' for the options $"
                  import fly ${_xsens} -o ${_out}/never.rawlog)
-spinpdr_cli_test(import_missing_output 2 "--output is required.*Usage: spinpdr import"
+spinpdr_cli_test(import_missing_output 2
+                 "^spinpdr import: --output is required run 'spinpdr import --help' for the options $"
                  import xsens ${_xsens})
-spinpdr_cli_test(import_bad_gzip_level 2 "--gzip-level: Value 12 not in range"
+spinpdr_cli_test(import_bad_gzip_level 2
+                 "^spinpdr import: --gzip-level: Value 12 not in range .* run 'spinpdr import --help' for the options $"
                  import xsens ${_xsens} -o ${_out}/never.rawlog --gzip-level 12)
+unset(SPINPDR_CLI_REJECT)
 spinpdr_cli_test(import_missing_input 1 "spinpdr import: error: /no/such/walk.txt: no such file"
                  import xsens /no/such/walk.txt -o ${_out}/never.rawlog)
 spinpdr_cli_test(import_missing_config 1 "error: /no/such/import.ini: no such file"
@@ -87,6 +115,12 @@ spinpdr_cli_test(import_missing_input_no_folder 1 "error: /no/such/walk.txt: no 
                  import xsens /no/such/walk.txt -o ${SPINPDR_CLI_CLEAN}/b/never.rawlog)
 unset(SPINPDR_CLI_ABSENT)
 unset(SPINPDR_CLI_CLEAN)
+# A CSV written with ';' read with the default ',': the header is one field, and says why.
+file(WRITE ${_out}/semicolon.csv "t;ax;ay;az\n0;0;0;9.8\n0.01;0;0;9.8\n")
+file(WRITE ${_out}/comma.ini "[csv]\ntime_column = t\nacc_columns = ax, ay, az\n")
+spinpdr_cli_test(import_csv_wrong_delimiter 1
+                 "comma.ini:2: \\[csv\\] time_column: no column 't' in the header at [^ ]*semicolon.csv:1; the header is one field; it holds ';' 3 times: set delimiter = semicolon"
+                 import csv ${_out}/semicolon.csv -o ${_out}/never.rawlog --config ${_out}/comma.ini)
 spinpdr_cli_test(import_csv_fusion 0 "200 IMU samples labelled 'FUSION'.*units: time s, acc g, gyr deg/s, mag uT"
                  import csv ${_data}/fusion_ahrs_head.csv -o ${_out}/fusion.rawlog --config ${_fusion_ini})
 
@@ -98,7 +132,11 @@ file(WRITE ${_run}/bad_number.ini "[input]\nrawlog = ${_demo}\n[step_length]\nk 
 file(WRITE ${_run}/missing_rawlog.ini "[input]\nrawlog = nowhere.rawlog\n")
 file(WRITE ${_run}/xsens.ini
      "[input]\nrawlog = ${_demo}\n[sensor]\nup_axis = +x\nforward_axis = +z\n[step_length]\nk = 0.09\n")
+file(WRITE ${_run}/kalman.ini "[input]\nrawlog = ${_demo}\n[heading]\nalgorithms = magnetic, kalman\n")
 spinpdr_cli_test(run_help 0 "Usage: spinpdr run.*--out" run --help)
+spinpdr_cli_test(run_unknown_algorithm 1
+                 "kalman.ini:4: \\[heading\\] algorithms: unknown algorithm 'kalman' \\(valid: spincal, magnetic, rotvec, heuristic, madgwick, mahony, spincal3d, fused, smoothed, gridded, truth\\)"
+                 run ${_run}/kalman.ini --out ${_run}/out)
 spinpdr_cli_test(run_missing_ini 1 "error: /no/such/run.ini: no such file" run /no/such/run.ini)
 spinpdr_cli_test(run_unknown_key 1
                  "typo.ini:4: unknown key 'lowpas_hz' in \\[step_detection\\] \\(did you mean 'lowpass_hz'\\?\\)"
@@ -113,7 +151,10 @@ spinpdr_cli_test(run_real_walk 0
 
 set(_paper ${PROJECT_SOURCE_DIR}/config_ini/scenarios/paper_loop150.ini)
 spinpdr_cli_test(sim_help 0 "Usage: spinpdr sim.*--out.*--seed.*--set" sim --help)
-spinpdr_cli_test(sim_no_out 2 "--out is required.*Usage: spinpdr sim" sim ${_paper})
+set(SPINPDR_CLI_REJECT "Usage:")
+spinpdr_cli_test(sim_no_out 2 "^spinpdr sim: --out is required run 'spinpdr sim --help' for the options $"
+                 sim ${_paper})
+unset(SPINPDR_CLI_REJECT)
 spinpdr_cli_test(sim_missing_scenario 1 "spinpdr sim: error: /no/such/walk.ini: no such file" sim /no/such/walk.ini --out ${CMAKE_CURRENT_BINARY_DIR}/never)
 spinpdr_cli_test(sim_unknown_key 1 "error: --set walker.stride_m=1: unknown key 'stride_m' in \\[walker\\]" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set walker.stride_m=1)
 spinpdr_cli_test(sim_bad_set 1 "error: --set spin: expected section.key=value" sim ${_paper} --out ${CMAKE_CURRENT_BINARY_DIR}/never --set spin)
@@ -152,8 +193,11 @@ spinpdr_cli_test(batch_unknown_key 1
 spinpdr_cli_test(batch_dry_run 0
                  "\\[run 0: good\\] -> [^ ]*/never/good.*input.rawlog = [^ ]+  ; [^ ]*three.ini:6 .*\\[run 2: good2\\].*step_length.k = 0.3  ; --set step_length.k=0.3"
                  run ${_batch}/three.ini --out ${_batch}/never --dry-run --set step_length.k=0.3)
-spinpdr_cli_test(batch_bad_shard 2 "--shard: --shard 2/2: K must be in 0..1.*Usage: spinpdr run"
+set(SPINPDR_CLI_REJECT "Usage:")
+spinpdr_cli_test(batch_bad_shard 2
+                 "^spinpdr run: --shard: --shard 2/2: K must be in 0..1 and N at least 1 run 'spinpdr run --help' for the options $"
                  run ${_batch}/three.ini --shard 2/2)
+unset(SPINPDR_CLI_REJECT)
 spinpdr_cli_test(batch_bad_set 1 "error: --set k=1: expected section.key=value"
                  run ${_batch}/three.ini --set k=1)
 spinpdr_cli_test(batch_demo 0
@@ -194,7 +238,8 @@ spinpdr_cli_test(map_creates_folders 0 "new_map/a/building.yaml: 1080 x 1220 cel
 unset(SPINPDR_CLI_CLEAN)
 spinpdr_cli_test(map_missing_source 1 "spinpdr map: error: /no/such/plan.gridmap.gz: no such map file"
                  map /no/such/plan.gridmap.gz -o ${_maps}/never.yaml)
-spinpdr_cli_test(map_resolution_of_a_grid 2 "--resolution applies to simplemaps only"
+spinpdr_cli_test(map_resolution_of_a_grid 2
+                 "--resolution applies to simplemaps only; [^ ]* keeps its own cells run 'spinpdr map --help' for the options $"
                  map ${PROJECT_SOURCE_DIR}/share/maps/malaga-cs-fac-building.yaml --resolution 0.1
                  -o ${_maps}/never.yaml)
 spinpdr_cli_test(map_over_its_source 1 "malaga-cs-fac-building.yaml: is the source map: not overwritten"

@@ -2,7 +2,9 @@
 # (newlines folded to spaces) match PATTERN.
 # CLEAN (optional): a folder removed first, so that a test of creating it starts without it.
 # ABSENT (optional): a path that must not exist afterwards.
+# REJECT (optional): a pattern the folded output must not match (e.g. a usage error's "Usage:").
 string(REPLACE "|" ";" _args "${ARGS}")
+string(REPLACE "<semicolon>" ";" PATTERN "${PATTERN}")
 if(CLEAN)
   file(REMOVE_RECURSE "${CLEAN}")
 endif()
@@ -14,6 +16,9 @@ if(NOT _rc STREQUAL "${EXIT}")
 endif()
 if(NOT _flat MATCHES "${PATTERN}")
   message(FATAL_ERROR "output does not match '${PATTERN}':\n${_out}")
+endif()
+if(REJECT AND _flat MATCHES "${REJECT}")
+  message(FATAL_ERROR "output matches '${REJECT}', which it must not:\n${_out}")
 endif()
 message(STATUS "exit ${_rc}, output matches '${PATTERN}'")
 if(ABSENT AND EXISTS "${ABSENT}")
