@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/render/options.h"
 
 namespace spinpdr::batch {
@@ -36,7 +37,7 @@ void check_run_name(const std::string& name, const std::string& where) {
                               c == '.' || c == '+';
                      });
   if (!plain)
-    throw ConfigError(where + ": run name '" + name +
+    throw ConfigError(where + ": run name '" + config::shown_text(name) +
                       "' must be letters, digits and . _ - + only (it names a folder)");
 }
 
@@ -47,7 +48,7 @@ void apply_run_section(const config::Ini& file, const std::string& section, conf
     const auto* v = file.find(section, full);
     const auto dot = full.find('.');
     if (dot == std::string::npos || dot == 0 || dot + 1 == full.size())
-      throw ConfigError(v->origin + ": [" + section + "] '" + full +
+      throw ConfigError(v->origin + ": [" + section + "] '" + config::shown_text(full) +
                         "': expected section.key = value (e.g. step_length.k = 0.1)");
     const std::string target = full.substr(0, dot);
     if (std::find(known.begin(), known.end(), target) == known.end())

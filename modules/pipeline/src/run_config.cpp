@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/io/import.h"
 #include "spinpdr/pipeline/particle_stage.h"
 
@@ -99,12 +100,12 @@ HeadingParams HeadingParams::load(const config::Ini& ini) {
     const auto& a = names[i];
     const auto it = std::find(known.begin(), known.end(), a);
     if (it == known.end()) {
-      const auto near = config::nearest_name(a, known);
-      throw config::ConfigError(v->origin + ": [heading] algorithms: unknown algorithm '" + a +
-                                "'" + (near.empty() ? "" : " (did you mean '" + near + "'?)"));
+      throw config::ConfigError(v->origin + ": [heading] algorithms: unknown algorithm '" +
+                                config::shown_text(a) + "'" + config::choice_hint(a, known));
     }
     if (std::find(names.begin(), names.begin() + i, a) != names.begin() + i)
-      throw config::ConfigError(v->origin + ": [heading] algorithms: '" + a + "' listed twice");
+      throw config::ConfigError(v->origin + ": [heading] algorithms: '" + config::shown_text(a) +
+                                "' listed twice");
     p.algorithms.push_back(algorithm_table()[static_cast<std::size_t>(it - known.begin())].id);
   }
   return p;

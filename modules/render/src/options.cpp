@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "spinpdr/config/section.h"
+#include "spinpdr/config/shown_text.h"
 
 namespace spinpdr::render {
 
@@ -28,7 +29,7 @@ RenderOptions RenderOptions::load(const config::Ini& ini) {
       if (std::find(known.begin(), known.end(), f) != known.end()) continue;
       const auto near = config::nearest_name(f, known);
       throw config::ConfigError(ini.find("render", "figures")->origin +
-                                ": [render] figures: unknown figure '" + f +
+                                ": [render] figures: unknown figure '" + config::shown_text(f) +
                                 "' (one of map, heading, steps, spin, particles" +
                                 (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
     }
