@@ -221,6 +221,14 @@ TEST(CsvImport, AByteOrderMarkAtTheStartIsIgnored) {
   const auto r = test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o);
   EXPECT_EQ(r.samples, 2u);
   EXPECT_EQ(r.malformed.count, 0u);
+  // On a later line the mark is data, not dropped: that line is malformed.
+  test::write_bytes(dir.file("log.csv"),
+                    "0,0,0,9.8\n\xEF\xBB\xBF"
+                    "0.01,0,0,9.8\n0.02,0,0,9.8\n");
+  const auto later = test::import_into(dir, ImportFormat::kCsv, dir.file("log.csv"), o);
+  EXPECT_EQ(later.samples, 2u);
+  EXPECT_EQ(later.malformed.count, 1u);
+  EXPECT_EQ(later.malformed.first_line, 2);
 }
 
 // Anywhere else the mark is data: a header name that holds one is shown with it.
