@@ -10,6 +10,7 @@ spinpdr_add_module(pdr
     src/mounting.cpp
     src/step_detector.cpp
     src/step_length.cpp
+    src/edge_steps.cpp
     src/spincal3d.cpp
     src/fused.cpp
     src/smoothed.cpp
