@@ -153,7 +153,7 @@ TEST(SimulatedSensors, StepCountIsTheNumberOfStepCycles) {
   std::vector<double> peaks;
   double prev = 0.0, prev2 = 0.0;
   for (double t = w.start_s(); t < w.end_s(); t += 0.001) {
-    const double az = w.gait().at(t).vertical_m.dd;
+    const double az = w.gait_at(t).vertical_m.dd;
     if (prev > 2.0 && prev >= prev2 && prev > az) {
       if (!peaks.empty() && t - peaks.back() < 0.2) peaks.pop_back();  // the later top wins
       peaks.push_back(t - 0.001);
@@ -162,7 +162,7 @@ TEST(SimulatedSensors, StepCountIsTheNumberOfStepCycles) {
   }
   ASSERT_EQ(peaks.size(), steps);
   for (std::size_t k = 0; k < steps; ++k)
-    EXPECT_NEAR(peaks[k], w.gait().steps()[k].t_s, k == 0 ? 0.030 : 0.010) << k;
+    EXPECT_NEAR(peaks[k], w.steps()[k].t_s, k == 0 ? 0.030 : 0.010) << k;
 }
 
 }  // namespace

@@ -119,11 +119,40 @@ TEST(PaperStepDetector, FindsEveryStepOfTheOneHourWalk) {
     norm.push_back(s.imu.acc_mps2.norm());
   });
   std::vector<core::TrueStep> truth;
-  for (const auto& s : world.walker->gait().steps()) truth.push_back({s.t_s, s.length_m});
+  for (const auto& s : world.walker->steps()) truth.push_back({s.t_s, s.length_m});
   EXPECT_NEAR(t.back() - t.front(), 3600.0, 30.0);
   const auto c =
       check(t, norm, sc.rate_hz, truth, world.walker->walk_start_s(), world.walker->walk_end_s());
   expect_realistic(c, truth.size(), "long_1h");
+}
+
+TEST(PaperStepDetector, FindsEveryStepOfTheStartStopWalk) {
+  // Six bouts with 4 s stands: every bout is a whole walk of its own (a starting and a
+  // closing half step), the bouts add up to the route, and the person stands in between.
+  const Scenario sc = test::load("start_stop");
+  const World world = build_world(sc);
+  const Walker& w = *world.walker;
+  ASSERT_EQ(w.bouts().size(), 6u);
+  EXPECT_NEAR(w.walk_distance_m(), world.walker->path().length_m(), 1e-9);
+  for (std::size_t k = 1; k < w.bouts().size(); ++k) {
+    EXPECT_NEAR(w.bouts()[k].start_s() - w.bouts()[k - 1].end_s(), 4.0, 1e-9);
+    const double a = w.bouts()[k - 1].end_s() + 1.0, b = w.bouts()[k].start_s() - 1.0;
+    EXPECT_EQ(w.gait_at(a).s_m.v, w.gait_at(b).s_m.v) << "bout " << k;  // standing
+    EXPECT_EQ(w.gait_at(a).s_m.d, 0.0);
+  }
+  ImuErrorModel errors = make_error_model(sc);
+  std::vector<double> t, norm;
+  generate_samples(sc, world, errors, [&](const SimSample& s) {
+    t.push_back(s.imu.t_s);
+    norm.push_back(s.imu.acc_mps2.norm());
+  });
+  std::vector<core::TrueStep> truth;
+  for (const auto& s : w.steps()) truth.push_back({s.t_s, s.length_m});
+  // Detection only: expect_realistic's k pairs leave out the walk's two half steps, not the
+  // ten more between bouts.
+  const auto c = check(t, norm, sc.rate_hz, truth, w.walk_start_s(), w.walk_end_s());
+  EXPECT_EQ(c.matched, truth.size());
+  EXPECT_EQ(c.extra, 0u);
 }
 
 }  // namespace

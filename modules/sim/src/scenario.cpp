@@ -62,6 +62,8 @@ void load_scenario_section(const Ini& ini, Scenario& sc) {
   s.get("stand_before_spin_s", sc.timeline.stand_before_spin_s, 0.0, 600.0);
   s.get("stand_after_spin_s", sc.timeline.stand_after_spin_s, 0.0, 600.0);
   s.get("stand_after_walk_s", sc.timeline.stand_after_walk_s, 0.0, 600.0);
+  s.get("walking_bouts", sc.timeline.walking_bouts, 1, 100);
+  s.get("stand_between_bouts_s", sc.timeline.stand_between_bouts_s, 0.0, 600.0);
   s.finish();
 }
 

@@ -89,7 +89,7 @@ SimWalk simulate(const Scenario& sc, const World& world, const SimFiles& files,
   SimWalk walk;
   walk.samples = counts.kept;
   walk.dropped = counts.dropped;
-  for (const auto& s : world.walker->gait().steps()) walk.steps.push_back({s.t_s, s.length_m});
+  for (const auto& s : world.walker->steps()) walk.steps.push_back({s.t_s, s.length_m});
   walk.meta = make_meta(sc, world, errors, walk.samples, walk.dropped, files);
   walk.ground_truth_comment = ground_truth_comment(sc);
   walk.steps_comment =

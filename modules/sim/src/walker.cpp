@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -46,12 +47,43 @@ Walker::Walker(SmoothPath path, const WalkerParams& walker, const SpinParams& sp
       timeline_(timeline),
       spin_(spin, timeline.start_time_s + timeline.stand_before_spin_s),
       sensor_to_torso_(sensor_to_torso(sensor)) {
-  gait_ = Gait(walker, spin_.end_s() + timeline.stand_after_spin_s, path_.length_m(), gait_rng);
+  const int n = std::max(1, timeline.walking_bouts);
+  double t = spin_.end_s() + timeline.stand_after_spin_s;
+  for (int k = 0; k < n; ++k) {
+    bouts_.emplace_back(walker, t, path_.length_m() / n, gait_rng);
+    t = bouts_.back().end_s() + timeline.stand_between_bouts_s;
+  }
   pivot_height_m_ = sensor.height_m - sensor.lever_arm_m.z();
 }
 
+GaitMotion Walker::gait_at(double t_s) const {
+  GaitMotion sum = bouts_.front().at(t_s);
+  for (std::size_t k = 1; k < bouts_.size(); ++k) {
+    const GaitMotion g = bouts_[k].at(t_s);
+    sum.s_m = sum.s_m + g.s_m;
+    sum.vertical_m = sum.vertical_m + g.vertical_m;
+    sum.lateral_m = sum.lateral_m + g.lateral_m;
+    sum.yaw_rad = sum.yaw_rad + g.yaw_rad;
+    sum.pitch_rad = sum.pitch_rad + g.pitch_rad;
+    sum.roll_rad = sum.roll_rad + g.roll_rad;
+  }
+  return sum;
+}
+
+std::vector<GaitStep> Walker::steps() const {
+  std::vector<GaitStep> out;
+  for (const auto& b : bouts_) out.insert(out.end(), b.steps().begin(), b.steps().end());
+  return out;
+}
+
+double Walker::walk_distance_m() const {
+  double d = 0.0;
+  for (const auto& b : bouts_) d += b.distance_m();
+  return d;
+}
+
 SensorState Walker::sensor_at(double t_s) const {
-  const GaitMotion g = gait_.at(t_s);
+  const GaitMotion g = gait_at(t_s);
   const SpinMotion sp = spin_.at(t_s);
   const PathPoint pp = path_.at(g.s_m.v);
   const ScalarJet& s = g.s_m;
@@ -89,7 +121,7 @@ SensorState Walker::sensor_at(double t_s) const {
 }
 
 NominalPose Walker::nominal_at(double t_s) const {
-  const PathPoint pp = path_.at(gait_.at(t_s).s_m.v);
+  const PathPoint pp = path_.at(gait_at(t_s).s_m.v);
   return {pp.p_m.x(), pp.p_m.y(), core::wrap_pi(pp.psi_rad + spin_.at(t_s).yaw_rad.v)};
 }
 

@@ -2,6 +2,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <vector>
 
 #include "spinpdr/sim/gait.h"
 #include "spinpdr/sim/path.h"
@@ -38,6 +39,10 @@ struct TimelineParams {
   double stand_before_spin_s = 3.0;
   double stand_after_spin_s = 3.0;
   double stand_after_walk_s = 3.0;
+  /// Start-stop walking: the route in this many bouts of equal length, each a whole Gait
+  /// (a starting and a closing step), with stand_between_bouts_s of standing between them.
+  int walking_bouts = 1;
+  double stand_between_bouts_s = 3.0;
 };
 
 /// What the IMU experiences at one instant.
@@ -68,10 +73,16 @@ class Walker {
   double start_s() const { return timeline_.start_time_s; }
   double spin_start_s() const { return spin_.start_s(); }
   double spin_end_s() const { return spin_.end_s(); }
-  double walk_start_s() const { return gait_.start_s(); }
-  double walk_end_s() const { return gait_.end_s(); }
-  double end_s() const { return gait_.end_s() + timeline_.stand_after_walk_s; }
-  const Gait& gait() const { return gait_; }
+  double walk_start_s() const { return bouts_.front().start_s(); }
+  double walk_end_s() const { return bouts_.back().end_s(); }
+  double end_s() const { return walk_end_s() + timeline_.stand_after_walk_s; }
+  /// The walking bouts in time order (one unless TimelineParams::walking_bouts > 1).
+  const std::vector<Gait>& bouts() const { return bouts_; }
+  /// The torso motion of the whole walk: the bouts' motions added (each is at rest outside its
+  /// own time, and its distance counts on from the bouts before).
+  GaitMotion gait_at(double t_s) const;
+  std::vector<GaitStep> steps() const;  ///< every bout's steps, in time order
+  double walk_distance_m() const;
   const Spin& spin() const { return spin_; }
   const SmoothPath& path() const { return path_; }
   const Eigen::Matrix3d& sensor_to_torso_rotation() const { return sensor_to_torso_; }
@@ -82,7 +93,7 @@ class Walker {
   SensorParams sensor_;
   TimelineParams timeline_;
   Spin spin_;
-  Gait gait_;
+  std::vector<Gait> bouts_;
   Eigen::Matrix3d sensor_to_torso_;
   double pivot_height_m_ = 1.0;
 };
