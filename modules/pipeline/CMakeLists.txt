@@ -15,6 +15,7 @@ spinpdr_add_module(pipeline
     src/run_config.cpp
     src/sample_checks.cpp
     src/sample_feed.cpp
+    src/step_delay.cpp
     src/step_fit.cpp
     src/track_output.cpp
     src/truth_stream.cpp

@@ -17,10 +17,14 @@ core::TimedPose DeadReckoning::start(double t_s, double psi_rad) {
   return state_.pose;
 }
 
-core::TimedPose DeadReckoning::step(double t_s, double length_m) {
+double DeadReckoning::end_step() {
   if (!state_.step_heading.empty()) state_.last_heading_rad = state_.step_heading.mean_rad();
   state_.step_heading.clear();
-  state_.pose = {t_s, advance(state_.pose.pose, length_m, state_.last_heading_rad)};
+  return state_.last_heading_rad;
+}
+
+core::TimedPose DeadReckoning::move(double t_s, double length_m, double psi_rad) {
+  state_.pose = {t_s, advance(state_.pose.pose, length_m, psi_rad)};
   state_.distance_m += length_m;
   return state_.pose;
 }

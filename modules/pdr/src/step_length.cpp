@@ -23,6 +23,8 @@ StepLengthParams StepLengthParams::load(const config::Ini& ini) {
   s.get_choice("model", p.model, kModels);
   s.get("k", p.k, 0.0, 10.0);
   s.get("weinberg_k", p.weinberg_k, 0.0, 10.0);
+  const config::Choices<bool> edges = {{"bounded", true}, {"raw", false}};
+  s.get_choice("edge_steps", p.bound_edge_steps, edges);
   s.finish();
   return p;
 }

@@ -87,8 +87,15 @@ void Lane::on_sample(const SampleView& v) {
   }
 }
 
+void Lane::begin_step(std::size_t index) {
+  if (dr_.started()) step_headings_.emplace_back(index, dr_.end_step());
+}
+
 void Lane::on_step(const StepView& s) {
-  if (dr_.started()) step_pose(s, dr_.step(s.t_s, s.length_m));
+  if (step_headings_.empty() || step_headings_.front().first != s.index) return;
+  const double psi = step_headings_.front().second;
+  step_headings_.pop_front();
+  step_pose(s, dr_.move(s.t_s, s.length_m, psi));
 }
 
 eval::AlgorithmMetrics Lane::finish(const LaneContext& c) {

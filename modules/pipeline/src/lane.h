@@ -3,9 +3,11 @@
 #include <nlohmann/json.hpp>
 
 #include <cstdint>
+#include <deque>
 #include <memory>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "spinpdr/eval/run_metrics.h"
@@ -75,7 +77,11 @@ class Lane {
   const std::optional<double>& heading_rad() const { return psi_rad_; }
   /// Rows, heading comparisons and dead reckoning of one sample.
   void on_sample(const SampleView& v);
-  /// A walking step, once the track has started.
+  /// A walking step at its own time: takes its heading (the mean since the previous step), as
+  /// its length may become final only some steps later (step_delay.h).
+  void begin_step(std::size_t index);
+  /// That step, its length now final: moves the track along the heading begin_step took.
+  /// Steps before the track started are skipped.
   void on_step(const StepView& s);
   bool started() const { return dr_.started(); }
   /// Commits the lane's files and returns its metrics; throws core::IoError when a file cannot
@@ -121,6 +127,8 @@ class Lane {
   pdr::DeadReckoning dr_;
   HeadingStats stats_;
   std::optional<double> psi_rad_;  ///< this sample's heading
+  /// (step index, heading) of the steps begun and not yet moved along, oldest first.
+  std::deque<std::pair<std::size_t, double>> step_headings_;
 };
 
 /// The lane for what make_estimator built (which must be something): a streaming lane for

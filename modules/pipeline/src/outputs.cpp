@@ -13,6 +13,7 @@
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/closed_walk.h"
 #include "spinpdr/pipeline/walk_warnings.h"
+#include "step_delay.h"
 
 namespace spinpdr::pipeline {
 namespace {
@@ -35,6 +36,7 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
       detector_(config.step_detection, rate_hz),
       diagnostics_(out_dir_, calibrations, config.step_detection, config.output.step_signal_walk_s),
       walk_start_s_(calibrations.walk.walk_start_s) {
+  step_delay_ = std::make_unique<StepDelay>(config.step_length.bound_edge_steps);
   if (!config.input.ground_truth.empty()) truth_.emplace(config.input.ground_truth, walk_start_s_);
   if (!config.input.waypoints.empty()) waypoints_ = io::read_waypoints(config.input.waypoints);
   const double row_hz = config.output.sample_rate_hz;
@@ -90,6 +92,7 @@ void RunWriter::add(const pdr::BodySample& s) {
     v.truth = truth_at(s.t_s);
   }
   for (Lane* l : lanes_) l->on_sample(v);
+  release(step_delay_->advance(s.t_s));
   if (step) on_step(*step);
 }
 
@@ -118,12 +121,17 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
     ++spin_steps_;  // turning in place: no displacement
     return;
   }
-  const double length = pdr::step_length_m(config_.step_length, e);
-  const StepView v{step_events_.size(), e.t_s, length * config_.perturb.step_scale,  // [perturb]
-                   truth_at(e.t_s)};
+  for (Lane* l : lanes_) l->begin_step(step_events_.size());
   step_events_.push_back(e);
-  step_lengths_m_.push_back(length);
-  for (Lane* l : lanes_) l->on_step(v);
+  release(step_delay_->add(e.t_s, pdr::step_length_m(config_.step_length, e), truth_at(e.t_s)));
+}
+
+void RunWriter::release(const std::vector<StepView>& steps) {
+  for (StepView v : steps) {
+    step_lengths_m_.push_back(v.length_m);
+    v.length_m *= config_.perturb.step_scale;  // [perturb]
+    for (Lane* l : lanes_) l->on_step(v);
+  }
 }
 
 eval::StepMetrics RunWriter::steps_metrics() const {
@@ -197,6 +205,7 @@ void RunWriter::write_steps_csv() const {
 }
 
 eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
+  release(step_delay_->flush());  // the recording ends the last bout
   const TrackReference ref = make_reference();
   const LaneContext context{ref, step_events_, walk_start_s_, truth_.has_value(), aligned_to_};
   eval::RunMetrics m;

@@ -28,7 +28,12 @@ class DeadReckoning {
   bool started() const { return state_.started; }
   /// Ends a step at t_s: moves by length_m along the mean heading since the last step (or the
   /// latest heading when no sample came in between) and returns the new pose.
-  core::TimedPose step(double t_s, double length_m);
+  core::TimedPose step(double t_s, double length_m) { return move(t_s, length_m, end_step()); }
+  /// step() in two halves, for a step whose length is known only later: end_step() at the
+  /// step's time returns its heading (and starts the next step's mean), move() then takes the
+  /// step, in the same order as the end_step() calls.
+  double end_step();
+  core::TimedPose move(double t_s, double length_m, double psi_rad);
   const core::TimedPose& pose() const { return state_.pose; }  ///< the latest pose
   double distance_m() const { return state_.distance_m; }
 

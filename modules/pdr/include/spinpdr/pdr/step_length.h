@@ -14,6 +14,9 @@ struct StepLengthParams {
   StepModel model = StepModel::linear;
   double k = 0.052;          ///< linear: L = k (|a|max - |a|min) [m per m/s^2]
   double weinberg_k = 0.42;  ///< Weinberg: L = K (|a|max - |a|min)^(1/4) [m / (m/s^2)^(1/4)]
+  /// `edge_steps = bounded` (the default) caps the first and last step of each walking bout
+  /// (edge_steps.h); `raw` keeps every step as the model gives it.
+  bool bound_edge_steps = true;
 
   /// Loads [step_length]; throws config::ConfigError.
   static StepLengthParams load(const config::Ini& ini);

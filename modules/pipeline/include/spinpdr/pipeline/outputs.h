@@ -21,6 +21,8 @@ namespace spinpdr::pipeline {
 
 class Lane;
 struct LaneContext;
+struct StepView;
+class StepDelay;
 
 /// The second pass: feeds every sample to the step detector and to one lane per algorithm
 /// (see lane.h: each streams or keeps its heading file and track, and judges it), and at the
@@ -48,6 +50,8 @@ class RunWriter {
     std::string error;
   };
   void on_step(const pdr::StepEvent& event);
+  /// Steps whose lengths are final: to steps.csv's lengths and to every lane.
+  void release(const std::vector<StepView>& steps);
   std::optional<mrpt::poses::CPose2D> truth_at(double t_s);
   TrackReference make_reference();
   void write_steps_csv() const;
@@ -64,7 +68,8 @@ class RunWriter {
   std::vector<Lane*> lanes_;   ///< the slots' lanes, in order
   Lane* reference_ = nullptr;  ///< [heading] reference's lane, when it runs
   std::vector<pdr::StepEvent> step_events_;
-  std::vector<double> step_lengths_m_;
+  std::vector<double> step_lengths_m_;     ///< final (edge steps bounded), as released
+  std::unique_ptr<StepDelay> step_delay_;  ///< walking steps until their lengths are final
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
   std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
   double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
