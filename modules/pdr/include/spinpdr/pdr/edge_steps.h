@@ -7,10 +7,10 @@ namespace spinpdr::pdr {
 
 /// Bounds the first and the last step of each walking bout. Both step models read the length
 /// from the |a| range of the step, and starting from standing or stopping adds the
-/// acceleration of getting the body going or of braking it to that range: on a simulated
-/// 150 m loop the last step came out at 1.33 m against 0.6 m typical. The walking steps
-/// around an edge step have no such excess, so an edge step is capped at the median length of
-/// its neighbours in the bout (raw lengths, the other edge step included when the bout is
+/// acceleration of getting the body going or of braking it to that range: on an independent
+/// simulator's 150 m loop (issue 22) the last step came out at 1.33 m against 0.6 m typical. The
+/// walking steps around an edge step have no such excess, so an edge step is capped at the median
+/// length of its neighbours in the bout (raw lengths, the other edge step included when the bout is
 /// short: the median of three ignores one outlier).
 ///
 /// The constants below are physical, not fitted: in particular they were NOT fitted on the
