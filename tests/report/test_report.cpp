@@ -232,6 +232,25 @@ TEST(Report, AnOpenWalkShowsNoClosureButItsFinalError) {
   EXPECT_EQ(line.find(" m ("), std::string::npos) << line;  // no closure figure at all
 }
 
+TEST(Report, EachRunShowsItsWarningsAndWhyAnAlgorithmGaveNoTrack) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_a");
+  m["warnings"] = {"loop_a: gravity lies along +y (90 deg from up_axis = +x): write up_axis = +y"};
+  m["algorithms"]["magnetic"]["status"] = "error";
+  m["algorithms"]["magnetic"]["error"] = "no heading <estimate>";
+  test::write_bytes(out + "/loop_a/metrics.json", m.dump(2));
+  auto o = small();
+  o.figures = {"map"};
+  write_report(out, o);
+  const std::string md = test::read_bytes(out + "/report.md");
+  EXPECT_NE(md.find("- loop_a: gravity lies along +y"), std::string::npos) << md;
+  EXPECT_NE(md.find("- magnetic gave no track: no heading <estimate>"), std::string::npos) << md;
+  const std::string html = test::read_bytes(out + "/report.html");
+  EXPECT_NE(html.find("<li>magnetic gave no track: no heading &lt;estimate&gt;</li>"),
+            std::string::npos);
+}
+
 TEST(Report, WithoutSummaryEveryRunFolderIsReported) {
   test::TempDir dir;
   const std::string out = ReportBatch::get().copy_to(dir);

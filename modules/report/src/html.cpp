@@ -101,6 +101,17 @@ std::string html_escape(const std::string& s) {
   return o;
 }
 
+// What the run itself said (metrics.json warnings) and why an algorithm gave no track: the
+// lines a reader needs before any figure of it.
+std::vector<std::string> run_messages(const RunEntry& r) {
+  std::vector<std::string> out;
+  if (!r.metrics) return out;
+  for (const auto& w : r.metrics->warnings) out.push_back(w);
+  for (const auto& [name, a] : r.metrics->algorithms)
+    if (!a.ok) out.push_back(name + " gave no track: " + a.error.value_or("no reason recorded"));
+  return out;
+}
+
 std::string markdown_page(const Batch& b, const Table& t2, const Table& t3) {
   std::ostringstream o;
   o << "# " << b.title << "\n\n" << batch_line(b) << ".\n\n";
@@ -112,8 +123,10 @@ std::string markdown_page(const Batch& b, const Table& t2, const Table& t3) {
   for (const auto& r : b.runs) {
     o << "### " << r.name << "\n\n";
     if (r.status != "ok") o << "**error:** " << r.error << "\n\n";
+    const auto messages = run_messages(r);
+    for (const auto& m : messages) o << "- " << m << "\n";
     for (const auto& n : r.notes) o << "- warning: " << n << "\n";
-    if (!r.notes.empty()) o << '\n';
+    if (!r.notes.empty() || !messages.empty()) o << '\n';
     for (const auto& f : r.figures)
       o << "![" << f.alt << "](" << f.file << ")\n\n" << f.caption << "\n\n";
   }
@@ -140,8 +153,10 @@ std::string html_page(const Batch& b, const Table& t2, const Table& t3) {
     o << "<section id=\"run-" << html_escape(r.name) << "\">\n<h3>" << html_escape(r.name)
       << "</h3>\n";
     if (r.status != "ok") o << "<p class=\"error\">error: " << html_escape(r.error) << "</p>\n";
-    if (!r.notes.empty()) {
+    const auto messages = run_messages(r);
+    if (!r.notes.empty() || !messages.empty()) {
       o << "<ul>\n";
+      for (const auto& m : messages) o << "<li>" << html_escape(m) << "</li>\n";
       for (const auto& n : r.notes) o << "<li>warning: " << html_escape(n) << "</li>\n";
       o << "</ul>\n";
     }
