@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <utility>
 
 #include "sim_test_util.h"
 
@@ -108,16 +109,23 @@ TEST(PaperStepDetector, FindsEveryStepOfTheFloorPlanWalk) {
   check_run("office_floorplan");
 }
 
-TEST(PaperStepDetector, FindsEveryStepOfTheOneHourWalk) {
-  // Generated in memory (no files) to keep the test quick.
-  const Scenario sc = test::load("long_1h");
-  const World world = build_world(sc);
+// The simulated |a| against time, generated in memory (no files).
+std::pair<std::vector<double>, std::vector<double>> acc_norms(const Scenario& sc,
+                                                              const World& world) {
   ImuErrorModel errors = make_error_model(sc);
   std::vector<double> t, norm;
   generate_samples(sc, world, errors, [&](const SimSample& s) {
     t.push_back(s.imu.t_s);
     norm.push_back(s.imu.acc_mps2.norm());
   });
+  return {t, norm};
+}
+
+TEST(PaperStepDetector, FindsEveryStepOfTheOneHourWalk) {
+  // Generated in memory (no files) to keep the test quick.
+  const Scenario sc = test::load("long_1h");
+  const World world = build_world(sc);
+  const auto [t, norm] = acc_norms(sc, world);
   std::vector<core::TrueStep> truth;
   for (const auto& s : world.walker->steps()) truth.push_back({s.t_s, s.length_m});
   EXPECT_NEAR(t.back() - t.front(), 3600.0, 30.0);
@@ -140,12 +148,7 @@ TEST(PaperStepDetector, FindsEveryStepOfTheStartStopWalk) {
     EXPECT_EQ(w.gait_at(a).s_m.v, w.gait_at(b).s_m.v) << "bout " << k;  // standing
     EXPECT_EQ(w.gait_at(a).s_m.d, 0.0);
   }
-  ImuErrorModel errors = make_error_model(sc);
-  std::vector<double> t, norm;
-  generate_samples(sc, world, errors, [&](const SimSample& s) {
-    t.push_back(s.imu.t_s);
-    norm.push_back(s.imu.acc_mps2.norm());
-  });
+  const auto [t, norm] = acc_norms(sc, world);
   std::vector<core::TrueStep> truth;
   for (const auto& s : w.steps()) truth.push_back({s.t_s, s.length_m});
   // Detection only: expect_realistic's k pairs leave out the walk's two half steps, not the
