@@ -88,5 +88,23 @@ TEST(RunWarnings, ARunWithoutStepsSaysSo) {
       << all(out.metrics.warnings);
 }
 
+TEST(RunWarnings, APoorSpinFitIsSaidAndTheFitStillUsed) {
+  test::TempDir dir;
+  // The simulated spin fits within 3.8 % of its radius: poor against a 5 % limit (above half
+  // of it), fine against the default 20 %.
+  const std::string body = "[input]\nrawlog = " + kSource +
+                           "/rawlogs/paper_loop150.rawlog\n"
+                           "[sensor]\nup_axis = +x\nforward_axis = +z\n"
+                           "[heading]\nalgorithms = spincal\n";
+  const auto strict = run_ini(dir, body + "[spin_calibration]\nmax_residual_pct = 5\n");
+  const std::string w = all(strict.metrics.warnings);
+  EXPECT_NE(w.find("the spin's ellipse fit is poor (residual 3.8 % of the radius; rejected "
+                   "above 5.0 %)"),
+            std::string::npos)
+      << w;
+  EXPECT_EQ(eval::find(strict.metrics.algorithms, "spincal")->calibration, "spin");
+  EXPECT_EQ(all(run_ini(dir, body).metrics.warnings).find("poor"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace spinpdr::pipeline
