@@ -206,3 +206,31 @@ TEST_F(RealIpin, ARejectedFitFallsBackToTheSteadierCalibration) {
 
 }  // namespace
 }  // namespace spinpdr::study
+
+namespace spinpdr::study {
+namespace {
+
+// The shared walk over two floors by stairs (POSI floors -2, 0, -2, 0, -2): run as the six
+// one-floor trials are, it says that its figures and metrics treat it as flat.
+TEST(RealIpinFloors, AWalkOverTwoFloorsIsWarnedAbout) {
+  const auto data = test::shared_datasets_dir();
+  if (data.empty()) GTEST_SKIP() << "../shared/datasets not found beside the source tree";
+  const auto files = files_in(data + "/ipin2023-t3-floors", ".txt");
+  ASSERT_EQ(files.size(), 1u) << data + "/ipin2023-t3-floors";
+  test::TempDir work;
+  const auto r = import_and_run(io::ImportFormat::kIpin, files.front(),
+                                shared_run_sections(kIpinIni), work.path().string());
+  std::string all;
+  for (const auto& w : r.metrics.warnings) all += w + "\n";
+  EXPECT_NE(all.find("the waypoints lie on floors -2, 0 and the walk changes floor 4 times"),
+            std::string::npos)
+      << all;
+  // The one-floor trials get no such warning.
+  const auto flat =
+      import_and_run(io::ImportFormat::kIpin, files_in(data + "/ipin2023-t3", ".txt").front(),
+                     shared_run_sections(kIpinIni), work.path().string() + "/flat");
+  for (const auto& w : flat.metrics.warnings) EXPECT_EQ(w.find("floors"), std::string::npos) << w;
+}
+
+}  // namespace
+}  // namespace spinpdr::study

@@ -50,6 +50,15 @@ TEST(StepWarnings, CountAndDistanceWarnOnlyBeyondTwentyPercent) {
   EXPECT_NE(w[1].find("spinpdr fit-steps"), std::string::npos) << w[1];
 }
 
+TEST(FloorWarning, AWalkOverSeveralFloorsSaysWhichAndHowOften) {
+  EXPECT_FALSE(floor_warning({}));
+  EXPECT_FALSE(floor_warning({{0, 0, 0, 2}, {1, 5, 0, 2}}));
+  const auto w = floor_warning({{0, 0, 0, -2}, {1, 5, 0, 0}, {2, 5, 5, -2}, {3, 0, 0, -2}});
+  ASSERT_TRUE(w);
+  EXPECT_EQ(w->rfind("the waypoints lie on floors -2, 0 and the walk changes floor 2 times", 0), 0u)
+      << *w;
+}
+
 RunOutcome run_ini(const test::TempDir& dir, const std::string& body) {
   test::write_bytes(dir.file("run.ini"), body);
   return run(RunConfig::load(config::Ini::load(dir.file("run.ini"))), dir.file("out"));

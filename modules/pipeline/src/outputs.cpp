@@ -252,6 +252,8 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   if (ref.length_m > 0.0) facts.walked_distance_m = ref.length_m;
   facts.walked_distance_source = ref.length_source;
   for (const auto& w : step_warnings(facts)) warnings.push_back(config_.name + ": " + w);
+  if (waypoints_)
+    if (const auto w = floor_warning(*waypoints_)) warnings.push_back(config_.name + ": " + *w);
   m.warnings = warnings;
   m.diagnostics = diagnostics_.finish();
   io::write_file_atomically(out_dir_ + "/metrics.json", eval::to_json(m).dump(2) + "\n");

@@ -1,5 +1,6 @@
 #include "spinpdr/pipeline/walk_warnings.h"
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -43,6 +44,24 @@ std::vector<std::string> step_warnings(const StepFacts& f) {
     if (std::abs(pct) > kStepWarning_pct) out.push_back(o.str());
   }
   return out;
+}
+
+std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints) {
+  std::vector<int> floors;
+  std::size_t changes = 0;
+  for (std::size_t i = 0; i < waypoints.size(); ++i) {
+    const int f = waypoints[i].floor;
+    if (i > 0 && f != waypoints[i - 1].floor) ++changes;
+    if (std::find(floors.begin(), floors.end(), f) == floors.end()) floors.push_back(f);
+  }
+  if (changes == 0) return std::nullopt;
+  std::sort(floors.begin(), floors.end());
+  std::string list;
+  for (const int f : floors) list += (list.empty() ? "" : ", ") + std::to_string(f);
+  return "the waypoints lie on floors " + list + " and the walk changes floor " +
+         std::to_string(changes) +
+         " times: every track, the closure, the waypoint errors and the map figure treat it as "
+         "one flat floor (steps on stairs are shorter on the plan than walked)";
 }
 
 }  // namespace spinpdr::pipeline

@@ -5,6 +5,8 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/core/track.h"
+
 namespace spinpdr::pipeline {
 
 /// What a run knows of its steps when it ends.
@@ -25,5 +27,9 @@ constexpr double kStepWarning_pct = 20.0;
 /// One line each: no steps at all; a step count or a distance more than kStepWarning_pct off
 /// its truth, with what to change. Without accelerometer samples, nothing (the run says so).
 std::vector<std::string> step_warnings(const StepFacts& facts);
+
+/// When the waypoints lie on more than one floor: which floors, how often the walk changes
+/// floor, and what that does to the 2-D figures and metrics. nullopt for a walk on one floor.
+std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints);
 
 }  // namespace spinpdr::pipeline
