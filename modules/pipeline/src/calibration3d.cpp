@@ -93,9 +93,10 @@ std::string pct_text(const std::optional<double>& v) {
 
 // [spincal3d] fallback = auto when the fit failed: the sensor's own calibration or the
 // rejected fit, whichever keeps the field's norm steadier while walking. Never fails: the
-// sensor's own calibration is always there.
-void fall_back(FieldCalibration3d& f, std::optional<magcal::EllipsoidFit>& fit, const MotionData& d,
-               const WalkWindows& walk, const magcal::EllipsoidFitResult& r) {
+// sensor's own calibration is always there. Returns its figures, for the fit's report.
+nlohmann::ordered_json fall_back(FieldCalibration3d& f, std::optional<magcal::EllipsoidFit>& fit,
+                                 const MotionData& d, const WalkWindows& walk,
+                                 const magcal::EllipsoidFitResult& r) {
   const auto factory = norm_spread_pct(d, pdr::FieldCalibration{}, walk.walk_start_s);
   std::optional<double> rejected;
   if (r.rejected)
@@ -110,7 +111,7 @@ void fall_back(FieldCalibration3d& f, std::optional<magcal::EllipsoidFit>& fit, 
   } else {
     f.calibration = pdr::FieldCalibration{};
   }
-  f.report_extra = {
+  const nlohmann::ordered_json figures = {
       {"fallback_from", failed},
       {"norm_spread_pct",
        {{"factory", factory ? nlohmann::ordered_json(*factory) : nlohmann::ordered_json(nullptr)},
@@ -127,6 +128,7 @@ void fall_back(FieldCalibration3d& f, std::optional<magcal::EllipsoidFit>& fit, 
   f.warning = "3-D calibration: " + failed + "; spincal3d, fused, smoothed and gridded use " +
               (use_fit ? "that fit anyway" : "the sensor's own calibration") + " (" + compared +
               "); [spincal3d] fallback = none turns this off";
+  return figures;
 }
 
 struct Window {
@@ -214,6 +216,7 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
   FieldCalibration3d f;
   const auto window = choose_window(p, spin, walk, t0_s, f.error);
   std::optional<magcal::EllipsoidFit> fit;
+  nlohmann::ordered_json fallback;  // the fallback's figures, when it was taken
   if (window) {
     f.source = window->source;
     std::size_t first = index_at(d.t_s, window->from_s);
@@ -246,7 +249,7 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
       f.fitted = true;
       f.calibration = pdr::FieldCalibration{};
     } else if (p.fallback == pdr::FieldFallback::automatic && d.mag_uT.size() >= 10) {
-      fall_back(f, fit, d, walk, r);
+      fallback = fall_back(f, fit, d, walk, r);
     } else {
       f.error = f.source + " window " + std::to_string(f.start_s) + "-" + std::to_string(f.end_s) +
                 " s: " + r.error;
@@ -258,7 +261,7 @@ FieldCalibration3d calibrate_field_3d(const MotionData& d, const SpinCalibration
     if (f.reference && fit) f.reference->norm_uT = fit->radius_uT;
   }
   f.report = fit_report(f, fit ? &*fit : nullptr);
-  for (const auto& [key, value] : f.report_extra.items()) f.report[key] = value;
+  for (const auto& [key, value] : fallback.items()) f.report[key] = value;
   f.report["motion_window_s"] =
       walk.motion_s ? nlohmann::ordered_json({walk.motion_s->first, walk.motion_s->second})
                     : nlohmann::ordered_json(nullptr);

@@ -64,7 +64,6 @@ struct FieldCalibration3d {
   std::string error;                             ///< why spincal3d cannot run; empty when fitted
   /// With [spincal3d] fallback = auto after a failed fit: what was used instead, and why.
   std::string warning;
-  nlohmann::ordered_json report_extra;  ///< the fallback's own figures, added to `report`
 };
 
 /// The calibration window ("calibration motion" detection) and walk start, before the fit.
