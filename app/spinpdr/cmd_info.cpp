@@ -19,19 +19,23 @@ struct InfoArgs {
   io::InfoOptions options;
 };
 
-// A second pass over the first IMU stream, stopped at the first still stretch: usually a few
-// seconds into the file, so it costs far less than the summary's pass.
+// A second pass over the first IMU stream, stopped after the span a run averages over too
+// (the first minutes), so that both see the same direction.
 std::optional<pdr::GravityAxis> find_gravity_axis(const std::string& file) {
   io::ImuReader reader(file);
   pdr::GravityAxisCheck check;
   core::ImuSample s;
-  while (!check.result() && reader.next(s)) check.update(s);
+  while (!check.done() && reader.next(s)) check.update(s);
   return check.result();
 }
 
 std::string gravity_line(const std::optional<pdr::GravityAxis>& g) {
-  if (!g) return "  gravity axis: no still stretch found\n";
-  return "  gravity axis while still: " + pdr::describe_gravity_axis(*g) + "\n";
+  if (!g) return "  gravity axis: too few accelerometer samples\n";
+  if (g->direction_spread_deg > pdr::kSteadyDirectionSpread_deg)
+    return "  gravity axis: none steady (the direction spreads by " +
+           std::to_string(static_cast<int>(g->direction_spread_deg)) +
+           " deg: the sensor turned over)\n";
+  return "  gravity axis: " + pdr::describe_gravity_axis(*g) + "\n";
 }
 
 nlohmann::json gravity_json(const std::optional<pdr::GravityAxis>& g) {
@@ -40,9 +44,10 @@ nlohmann::json gravity_json(const std::optional<pdr::GravityAxis>& g) {
           {"off_axis_deg", g->off_nearest_deg},
           {"up_sensor", {g->up_sensor.x(), g->up_sensor.y(), g->up_sensor.z()}},
           {"mean_norm_mps2", g->mean_norm_mps2},
+          {"direction_spread_deg", g->direction_spread_deg},
           {"t_s", g->t_s},
-          {"since_first_s", g->since_first_s},
-          {"duration_s", g->duration_s}};
+          {"duration_s", g->duration_s},
+          {"samples", g->samples}};
 }
 
 int run_info(const InfoArgs& args) {

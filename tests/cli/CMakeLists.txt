@@ -45,12 +45,13 @@ spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PR
 spinpdr_cli_test(info_demo 0 "CObservationIMU +XSENS +1821 .*IMU fields of 'XSENS': acc 1821 gyr 1821 mag 1821" info ${_demo})
 spinpdr_cli_test(info_keeps_going 1 "no such file.*CObservationIMU" info /no/such/walk.rawlog ${_demo})
 spinpdr_cli_test(info_json 0 "\"imu_observations\": 1821" info --json ${_demo})
-# The gravity axis: the real chest-worn Xsens and the simulated paper walk are both configured
-# with up_axis = +x (config_ini/real/xsens_chest.ini, scenarios/paper_loop150.ini), and the
-# simulated torso leans forward by its lean_deg = 8.
-spinpdr_cli_test(info_gravity_axis 0 "gravity axis while still: \\+x \\(at 0\\.0 s, 11\\.5 deg off\\)"
+# The gravity axis, averaged over the first 300 s: the real chest-worn Xsens and the simulated
+# paper walk are both configured with up_axis = +x (config_ini/real/xsens_chest.ini,
+# scenarios/paper_loop150.ini); the simulated torso leans forward by its lean_deg = 8, and its
+# steps and turns add under a degree.
+spinpdr_cli_test(info_gravity_axis 0 "gravity axis: \\+x \\(12\\.1 deg off, mean over 18\\.0 s\\)"
                  info ${_demo})
-spinpdr_cli_test(info_gravity_axis_sim 0 "gravity axis while still: \\+x \\(at 0\\.0 s, 8\\.0 deg off\\)"
+spinpdr_cli_test(info_gravity_axis_sim 0 "gravity axis: \\+x \\(8\\.[0-9] deg off, mean over 140\\.0 s\\)"
                  info ${PROJECT_SOURCE_DIR}/rawlogs/paper_loop150.rawlog)
 spinpdr_cli_test(info_json_gravity_axis 0 "\"gravity_axis\": {[^}]*\"axis\": \"\\+x\""
                  info --json ${_demo})

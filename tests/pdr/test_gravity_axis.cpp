@@ -49,12 +49,34 @@ class Recording {
     for (const auto& s : samples) c.update(s);
     return c.result();
   }
+  // Turns the sensor about body x at rate_degps for duration_s, from where it stands now.
+  void turn(double rate_degps, double duration_s) {
+    for (int i = 0; i < static_cast<int>(duration_s * kRate_hz); ++i) {
+      tilt_rad_ += rate_degps * M_PI / 180.0 / kRate_hz;
+      add_body({0.0, kG_mps2 * std::sin(tilt_rad_), kG_mps2 * std::cos(tilt_rad_)});
+    }
+  }
 
   std::vector<core::ImuSample> samples;
 
  private:
   Eigen::Matrix3d sensor_from_body_;
+  double tilt_rad_ = 0.0;
 };
+
+const std::vector<std::string> kLevel = {"spincal", "magnetic"};  // as the run passes them
+const std::vector<std::string> kNone;
+
+// A measured direction `tilt_deg` from +z towards +y, as a phone held in front of the face.
+GravityAxis tilted_from_z(double tilt_deg) {
+  GravityAxis g;
+  const double r = tilt_deg * M_PI / 180.0;
+  g.up_sensor = Eigen::Vector3d(0.0, std::sin(r), std::cos(r));
+  g.nearest_axis = nearest_signed_axis(g.up_sensor);
+  g.off_nearest_deg = angle_from_axis_deg(g, g.nearest_axis);
+  g.duration_s = 200.0;
+  return g;
+}
 
 SensorParams sensor(const std::string& up, const std::string& forward) {
   SensorParams p;
@@ -73,6 +95,9 @@ TEST(GravityAxis, UpAxisIsTheAxisTheStillAccelerometerReadsPlusGOn) {
   EXPECT_EQ(g->nearest_axis, "+x");
   EXPECT_NEAR(g->off_nearest_deg, 0.0, 1e-9);
   EXPECT_NEAR(g->mean_norm_mps2, kG_mps2, 1e-9);
+  EXPECT_NEAR(g->direction_spread_deg, 0.0, 1e-4);
+  EXPECT_EQ(g->blocks, 1u);  // 2 s: one complete block, the second still open
+  EXPECT_NEAR(g->t_s, kT0_s, 1e-9);
   // The pipeline's own frame change maps the measured direction onto body up (+z).
   const Eigen::Vector3d body_up = body_from_sensor("+x", "+z") * g->up_sensor;
   EXPECT_TRUE(body_up.isApprox(Eigen::Vector3d::UnitZ(), 1e-12));
@@ -88,26 +113,37 @@ TEST(GravityAxis, CorrectAxesGiveNoWarning) {
     const auto g = r.check();
     ASSERT_TRUE(g) << up;
     EXPECT_EQ(g->nearest_axis, up);
-    EXPECT_NEAR(angle_from_axis_deg(*g, up), 0.0, 1e-6);
-    EXPECT_FALSE(axes_warning(*g, sensor(up, fwd))) << up;
+    EXPECT_FALSE(axes_warning(*g, sensor(up, fwd), kLevel)) << up;
   }
+}
+
+TEST(GravityAxis, AWalkAveragesToGravityAndItsStepsAreNoSpread) {
+  // Whole seconds of steps at 1.8 Hz: the surge and sway average out over the 20 blocks
+  // (0.2 of a period at most is left over per block), and each block points up.
+  Recording r("+z", "+y");
+  r.walk(21.0);
+  const auto g = r.check();
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->nearest_axis, "+z");
+  EXPECT_LT(g->off_nearest_deg, 2.0);
+  EXPECT_LT(g->direction_spread_deg, 3.0);
+  EXPECT_EQ(g->blocks, 20u);
+  EXPECT_FALSE(axes_warning(*g, sensor("+z", "+y"), kLevel));
 }
 
 TEST(GravityAxis, GravityAlongPlusYWithUpAxisPlusXWarnsNamingPlusY) {
   Recording r("+y", "-z");  // how the sensor really sits
-  r.walk(12.3);
-  r.still(2.0);
+  r.walk(12.0);
+  r.still(2.5);
   const auto g = r.check();
   ASSERT_TRUE(g);
   EXPECT_EQ(g->nearest_axis, "+y");
-  EXPECT_NEAR(angle_from_axis_deg(*g, "+x"), 90.0, 1e-6);
-  // The stretch starts where walking stops; the sliding window may take in the last few walking
-  // samples that happen to lie near g (a step's zero crossing), so allow 0.3 s (half a step).
-  EXPECT_NEAR(g->since_first_s, 12.3, 0.3);
-  EXPECT_NEAR(g->t_s, kT0_s + g->since_first_s, 1e-6);
-  const auto w = axes_warning(*g, sensor("+x", "-z"));
+  EXPECT_NEAR(angle_from_axis_deg(*g, "+x"), 90.0, 2.0);
+  EXPECT_NEAR(g->duration_s, 14.0, 0.02);  // 14 complete blocks
+  const auto w = axes_warning(*g, sensor("+x", "-z"), kNone);
   ASSERT_TRUE(w);
-  EXPECT_EQ(w->rfind("gravity lies along +y (90 deg from up_axis = +x while still at 12.", 0), 0u)
+  EXPECT_EQ(w->rfind("gravity lies along +y (", 0), 0u) << *w;
+  EXPECT_NE(w->find(" deg from up_axis = +x on average over the first 14 s)"), std::string::npos)
       << *w;
   EXPECT_NE(w->find("write up_axis = +y in [sensor]"), std::string::npos) << *w;
   EXPECT_EQ(w->find("forward_axis"), std::string::npos) << *w;  // -z is perpendicular to +y
@@ -120,7 +156,7 @@ TEST(GravityAxis, GravityAlongMinusZWarnsNamingMinusZ) {
   const auto g = r.check();
   ASSERT_TRUE(g);
   EXPECT_EQ(g->nearest_axis, "-z");
-  const auto w = axes_warning(*g, sensor("+z", "+y"));  // the sign is wrong: 180 deg
+  const auto w = axes_warning(*g, sensor("+z", "+y"), kNone);  // the sign is wrong: 180 deg
   ASSERT_TRUE(w);
   EXPECT_NE(w->find("(180 deg from up_axis = +z"), std::string::npos) << *w;
   EXPECT_NE(w->find("write up_axis = -z in [sensor]"), std::string::npos) << *w;
@@ -132,7 +168,7 @@ TEST(GravityAxis, SuggestedUpAlongForwardAxisSaysForwardMustChangeToo) {
   r.still(1.5);
   const auto g = r.check();
   ASSERT_TRUE(g);
-  const auto w = axes_warning(*g, sensor("+x", "+z"));
+  const auto w = axes_warning(*g, sensor("+x", "+z"), kNone);
   ASSERT_TRUE(w);
   EXPECT_NE(w->find("write up_axis = +z in [sensor], and a forward_axis perpendicular to it "
                     "(+x, -x, +y or -y; forward_axis = +z is not)"),
@@ -140,17 +176,83 @@ TEST(GravityAxis, SuggestedUpAlongForwardAxisSaysForwardMustChangeToo) {
       << *w;
 }
 
-TEST(GravityAxis, WalkWithoutAStillStretchGivesNothing) {
-  Recording r("+x", "+z");
-  r.walk(60.0);
-  EXPECT_FALSE(r.check());
-  EXPECT_FALSE(Recording("+x", "+z").check());  // and no samples at all
+TEST(GravityAxis, AHandHeldPhoneIsTiltedNotWrong) {
+  // A phone held in front of the face leans 20-60 deg from its screen normal: not a wrong
+  // up_axis (no line to write), but the level methods that are run are told they suffer.
+  for (const double tilt_deg : {35.0, 55.0, 65.0}) {
+    const auto g = tilted_from_z(tilt_deg);
+    const auto w = axes_warning(g, sensor("+z", "+y"), kLevel);
+    ASSERT_TRUE(w) << tilt_deg;
+    EXPECT_EQ(w->rfind("the sensor leans " + std::to_string(static_cast<int>(tilt_deg)) +
+                           " deg from up_axis = +z (a phone held in the hand?): spincal and "
+                           "magnetic take its two horizontal axes as level",
+                       0),
+              0u)
+        << *w;
+    EXPECT_EQ(w->find("write up_axis"), std::string::npos) << *w;
+    // Without a level method in the run the tilt harms nothing: no word.
+    EXPECT_FALSE(axes_warning(g, sensor("+z", "+y"), kNone)) << tilt_deg;
+  }
+  const auto one = axes_warning(tilted_from_z(40.0), sensor("+z", "+y"), {"magnetic"});
+  ASSERT_TRUE(one);
+  EXPECT_NE(one->find("magnetic takes its two horizontal axes as level and its heading is"),
+            std::string::npos)
+      << *one;
 }
 
-TEST(GravityAxis, StillHandWithTremorIsStill) {
+TEST(GravityAxis, ThresholdsAreThirtyDegreesTiltedAndSeventyWrong) {
+  EXPECT_FALSE(axes_warning(tilted_from_z(29.0), sensor("+z", "+y"), kLevel));
+  const auto tilted = axes_warning(tilted_from_z(31.0), sensor("+z", "+y"), kLevel);
+  ASSERT_TRUE(tilted);
+  EXPECT_EQ(tilted->rfind("the sensor leans 31 deg", 0), 0u) << *tilted;
+  const auto at69 = axes_warning(tilted_from_z(69.0), sensor("+z", "+x"), kLevel);
+  ASSERT_TRUE(at69);
+  EXPECT_EQ(at69->find("write up_axis"), std::string::npos) << *at69;
+  const auto at71 = axes_warning(tilted_from_z(71.0), sensor("+z", "+x"), kNone);
+  ASSERT_TRUE(at71);
+  EXPECT_NE(at71->find("gravity lies along +y (71 deg from up_axis = +z"), std::string::npos)
+      << *at71;
+  EXPECT_NE(at71->find("write up_axis = +y in [sensor]"), std::string::npos) << *at71;
+}
+
+TEST(GravityAxis, SensorTiltedBetweenAxesSaysNoAxisFits) {
+  GravityAxis g;
+  g.up_sensor = Eigen::Vector3d(1.0, 1.0, 0.0).normalized();
+  g.nearest_axis = nearest_signed_axis(g.up_sensor);
+  g.off_nearest_deg = angle_from_axis_deg(g, g.nearest_axis);
+  g.duration_s = 4.0;
+  EXPECT_NEAR(g.off_nearest_deg, 45.0, 1e-9);
+  const auto w = axes_warning(g, sensor("+z", "+x"), kNone);
+  ASSERT_TRUE(w);
+  EXPECT_NE(w->find("no up_axis fits"), std::string::npos) << *w;
+  EXPECT_NE(w->find("(90 deg from up_axis = +z on average over the first 4 s)"), std::string::npos)
+      << *w;
+}
+
+TEST(GravityAxis, ASensorThatTurnsOverIsNotJudged) {
+  // Turned over twice about x at 60 deg/s (a phone tumbling in a pocket): the blocks point
+  // every way, and their mean says nothing about which axis is up. Held 90 deg over instead, the
+  // sensor is steady and the wrong axis is named.
+  Recording over("+z", "+y");
+  over.turn(60.0, 12.0);
+  const auto g = over.check();
+  ASSERT_TRUE(g);
+  EXPECT_GT(g->direction_spread_deg, kSteadyDirectionSpread_deg);
+  EXPECT_FALSE(axes_warning(*g, sensor("+z", "+y"), kLevel));
+
+  Recording held("+z", "+y");
+  held.turn(90.0, 1.0);
+  held.turn(0.0, 10.0);
+  const auto h = held.check();
+  ASSERT_TRUE(h);
+  EXPECT_LT(h->direction_spread_deg, kSteadyDirectionSpread_deg);
+  EXPECT_TRUE(axes_warning(*h, sensor("+z", "+y"), kNone));
+}
+
+TEST(GravityAxis, StillHandWithTremorPointsUp) {
   // A phone held in front of the body: white noise of 0.1 m/s^2 per axis (sensor noise and
   // tremor above 20 Hz), a 10 Hz physiological tremor of 0.15 m/s^2 amplitude per axis, and the
-  // hand swaying by 5 deg at 0.3 Hz. |a| then spreads by about +-0.35 m/s^2 at worst.
+  // hand swaying by 5 deg at 0.3 Hz.
   std::mt19937_64 rng(22);
   std::normal_distribution<double> noise(0.0, 0.1);
   const Eigen::Matrix3d sensor_from_body = body_from_sensor("+z", "+y").transpose();
@@ -172,98 +274,87 @@ TEST(GravityAxis, StillHandWithTremorIsStill) {
   const auto g = check.result();
   ASSERT_TRUE(g);
   EXPECT_EQ(g->nearest_axis, "+z");
-  // The mean direction lies within the sway's 5 deg; the noise averages out over 100 samples.
-  EXPECT_LT(g->off_nearest_deg, 5.0);
-  EXPECT_NEAR(g->since_first_s, 0.0, 1e-9);  // still from the first sample
-  EXPECT_FALSE(axes_warning(*g, sensor("+z", "+y")));
+  EXPECT_LT(g->off_nearest_deg, 5.0);  // within the sway; the noise averages out
+  EXPECT_LT(g->direction_spread_deg, 5.0);
+  EXPECT_FALSE(axes_warning(*g, sensor("+z", "+y"), kLevel));
 }
 
-TEST(GravityAxis, NonFiniteSamplesRestartTheStretchAndDoNotCrash) {
+TEST(GravityAxis, NonFiniteAndBackwardSamplesAreSkipped) {
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double inf = std::numeric_limits<double>::infinity();
-  // A NaN every 0.5 s: no NaN-free second, so no still stretch.
+  // A NaN every 0.5 s: the rest still point along +x.
   Recording r("+x", "+z");
   r.still(5.0);
   for (std::size_t i = 0; i < r.samples.size(); i += 50) r.samples[i].acc_mps2.y() = nan;
-  EXPECT_FALSE(r.check());
-  // All NaN, and NaN or Inf times.
+  const auto g = r.check();
+  ASSERT_TRUE(g);
+  EXPECT_EQ(g->nearest_axis, "+x");
+  EXPECT_TRUE(g->up_sensor.allFinite());
+  EXPECT_EQ(g->samples, 400u - 8u);  // four complete blocks, two NaN in each
+  // A sample back in time is dropped, not taken as the start of a new clock.
+  Recording back = r;
+  back.samples.insert(back.samples.begin() + 250, back.samples[10]);
+  ASSERT_TRUE(back.check());
+  EXPECT_EQ(back.check()->samples, g->samples);
+  // All NaN, and NaN or Inf times: nothing.
   Recording bad("+x", "+z");
   bad.still(3.0);
   for (auto& s : bad.samples) s.acc_mps2 = Eigen::Vector3d::Constant(nan);
   EXPECT_FALSE(bad.check());
   for (auto& s : r.samples) s.t_s = inf;
   EXPECT_FALSE(r.check());
-  // A clean second after the damage is found, starting after the last NaN.
-  Recording later("+x", "+z");
-  later.still(3.0);
-  for (std::size_t i = 0; i <= 100; i += 20) later.samples[i].acc_mps2.z() = nan;
-  const auto g = later.check();
-  ASSERT_TRUE(g);
-  EXPECT_EQ(g->nearest_axis, "+x");
-  EXPECT_GT(g->since_first_s, 1.0);
-  EXPECT_TRUE(g->up_sensor.allFinite());
 }
 
-TEST(GravityAxis, NotStillWhenNotGravityOrTurningOrGappy) {
-  // A file in g instead of m/s^2 reads |a| = 1: not a still stretch in SI units.
+TEST(GravityAxis, UnitsDoNotMatterButSparseOrShortRecordingsGiveNothing) {
+  // A file in g instead of m/s^2 points the same way.
   Recording in_g("+x", "+z");
   in_g.still(3.0);
   for (auto& s : in_g.samples) s.acc_mps2 /= kG_mps2;
-  EXPECT_FALSE(in_g.check());
-  // Turning the phone over by 90 deg a second keeps |a| = g but moves gravity.
-  Recording turning("+x", "+z");
-  for (int i = 0; i < 300; ++i) {
-    const double angle_rad = M_PI / 2.0 * static_cast<double>(i) / kRate_hz;
-    turning.add_body({kG_mps2 * std::sin(angle_rad), 0.0, kG_mps2 * std::cos(angle_rad)});
-  }
-  EXPECT_FALSE(turning.check());
-  // Samples 0.3 s apart: nothing is known about what happened in between.
+  ASSERT_TRUE(in_g.check());
+  EXPECT_EQ(in_g.check()->nearest_axis, "+x");
+  EXPECT_NEAR(in_g.check()->mean_norm_mps2, 1.0, 1e-9);
+  // Samples 0.3 s apart: no block holds enough of them to average a step out.
   Recording sparse("+x", "+z");
   sparse.still(5.0);
   std::vector<core::ImuSample> kept;
   for (std::size_t i = 0; i < sparse.samples.size(); i += 30) kept.push_back(sparse.samples[i]);
   sparse.samples = kept;
   EXPECT_FALSE(sparse.check());
+  // Under a second: no complete block; and no samples at all.
+  Recording short_one("+x", "+z");
+  short_one.still(0.9);
+  EXPECT_FALSE(short_one.check());
+  EXPECT_FALSE(Recording("+x", "+z").check());
 }
 
-TEST(GravityAxis, ResetForgetsTheStretchAndSamplesWithoutAccAreSkipped) {
+TEST(GravityAxis, OnlyTheSpanIsAveragedAndResetForgetsIt) {
+  // Right for the first 300 s, then the sensor falls over: the check is done by then.
   Recording r("+y", "+x");
-  r.still(1.5);
+  r.still(301.0);
+  Recording fallen("+x", "+y");
+  fallen.still(100.0);
   GravityAxisCheck c;
+  for (const auto& s : r.samples) c.update(s);
+  for (auto s : fallen.samples) {
+    s.t_s += 301.0;
+    c.update(s);
+  }
+  EXPECT_TRUE(c.done());
+  ASSERT_TRUE(c.result());
+  EXPECT_EQ(c.result()->nearest_axis, "+y");
+  EXPECT_NEAR(c.result()->off_nearest_deg, 0.0, 1e-9);
+  EXPECT_NEAR(c.result()->duration_s, 299.99, 0.011);  // 300 complete blocks
+  // Samples without an accelerometer are skipped; reset forgets everything.
   core::ImuSample mag_only;
   mag_only.t_s = kT0_s - 2.0;
-  c.update(mag_only);  // the clock starts here, but it holds no accelerometer
-  for (const auto& s : r.samples) c.update(s);
-  ASSERT_TRUE(c.result());
-  EXPECT_NEAR(c.result()->since_first_s, 2.0, 1e-6);
-  EXPECT_NEAR(c.result()->duration_s, 1.0, 0.011);  // the shortest run spanning window_s
-  c.reset();
-  EXPECT_FALSE(c.result());
-}
-
-TEST(GravityAxis, SensorTiltedBetweenAxesSaysNoAxisFits) {
-  GravityAxis g;
-  g.up_sensor = Eigen::Vector3d(1.0, 1.0, 0.0).normalized();
-  g.nearest_axis = nearest_signed_axis(g.up_sensor);
-  g.off_nearest_deg = angle_from_axis_deg(g, g.nearest_axis);
-  g.since_first_s = 4.0;
-  EXPECT_NEAR(g.off_nearest_deg, 45.0, 1e-9);
-  const auto w = axes_warning(g, sensor("+z", "+x"));
-  ASSERT_TRUE(w);
-  EXPECT_NE(w->find("no up_axis fits"), std::string::npos) << *w;
-  EXPECT_NE(w->find("(90 deg from up_axis = +z while still at 4.0 s)"), std::string::npos) << *w;
-}
-
-TEST(GravityAxis, WarningThresholdIsThirtyDegrees) {
-  GravityAxis g;
-  g.nearest_axis = "+x";
-  for (const double tilt_deg : {29.0, 31.0}) {
-    g.up_sensor =
-        Eigen::Vector3d(std::cos(tilt_deg * M_PI / 180), 0, std::sin(tilt_deg * M_PI / 180));
-    g.off_nearest_deg = tilt_deg;
-    // 31 deg from +x is still nearer +x than +z: the tilted-mount message.
-    EXPECT_EQ(axes_warning(g, sensor("+x", "+z")).has_value(), tilt_deg > 30.0) << tilt_deg;
-  }
+  GravityAxisCheck d;
+  d.update(mag_only);
+  for (const auto& s : fallen.samples) d.update(s);
+  ASSERT_TRUE(d.result());
+  EXPECT_NEAR(d.result()->t_s, kT0_s, 1e-9);
+  d.reset();
+  EXPECT_FALSE(d.result());
+  EXPECT_FALSE(d.done());
 }
 
 TEST(GravityAxis, NearestAxisAndAngles) {
@@ -275,9 +366,9 @@ TEST(GravityAxis, NearestAxisAndAngles) {
   EXPECT_NEAR(angle_between_deg({1, 1e-9, 0}, {1, 0, 0}), 1e-9 * 180.0 / M_PI, 1e-18);
   GravityAxis g;
   g.nearest_axis = "+y";
-  g.since_first_s = 12.34;
+  g.duration_s = 299.99;
   g.off_nearest_deg = 0.84;
-  EXPECT_EQ(describe_gravity_axis(g), "+y (at 12.3 s, 0.8 deg off)");
+  EXPECT_EQ(describe_gravity_axis(g), "+y (0.8 deg off, mean over 300.0 s)");
 }
 
 }  // namespace

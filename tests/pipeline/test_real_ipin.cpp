@@ -175,6 +175,22 @@ TEST_F(RealIpin, EveryMagnetometerMethodGivesATrackOnEveryTrial) {
     }
 }
 
+// The phones are held in front of the face, 33-62 deg from their screen normal (the shipped
+// up_axis = +z): tilted, not wrong. No run is told to change its axes; each is told that the
+// level methods it runs (spincal, magnetic) suffer from the tilt.
+TEST_F(RealIpin, AHandHeldPhoneIsToldItIsTiltedNotThatItsAxesAreWrong) {
+  for (const auto& r : runs_) {
+    std::string all;
+    for (const auto& w : r.metrics.warnings) all += w + "\n";
+    EXPECT_EQ(all.find("write up_axis"), std::string::npos) << r.name << ":\n" << all;
+    EXPECT_EQ(all.find("no up_axis fits"), std::string::npos) << r.name << ":\n" << all;
+    EXPECT_NE(all.find("deg from up_axis = +z (a phone held in the hand?): spincal and magnetic"),
+              std::string::npos)
+        << r.name << ":\n"
+        << all;
+  }
+}
+
 // A fit rejected for its residual (here by a limit no real fit meets) leaves the run the
 // sensor's own calibration or that fit, whichever keeps |h| steadier while walking; the trial
 // keeps its re-calibration jump handling (the fit window starts after it).

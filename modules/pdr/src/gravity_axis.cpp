@@ -1,6 +1,7 @@
 #include "spinpdr/pdr/gravity_axis.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <sstream>
@@ -29,6 +30,31 @@ std::string axes_perpendicular_to(char letter) {
   return out.replace(last_comma, 2, " or ");
 }
 
+std::string joined(const std::vector<std::string>& names) {
+  std::string out;
+  for (std::size_t i = 0; i < names.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
+  return out;
+}
+
+std::string wrong_axis_warning(const GravityAxis& gravity, const SensorParams& sensor,
+                               const std::string& measured) {
+  if (gravity.off_nearest_deg > kTiltedAngle_deg) {
+    // No up_axis can fix this: suggesting the nearest axis would trade one bad guess for another.
+    return "gravity lies " + fixed(gravity.off_nearest_deg, 0) +
+           " deg from the nearest sensor axis, " + gravity.nearest_axis + " (" + measured +
+           "): no up_axis fits a sensor mounted this tilted; mount it with one axis vertical";
+  }
+  std::string line = "gravity lies along " + gravity.nearest_axis + " (" + measured +
+                     "): write up_axis = " + gravity.nearest_axis + " in [sensor]";
+  const char up_letter = gravity.nearest_axis[1];
+  if (sensor.forward_axis.size() == 2 && sensor.forward_axis[1] == up_letter) {
+    line += ", and a forward_axis perpendicular to it (" + axes_perpendicular_to(up_letter) +
+            "; forward_axis = " + sensor.forward_axis + " is not)";
+  }
+  return line;
+}
+
 }  // namespace
 
 GravityAxisCheck::GravityAxisCheck(GravityAxisParams params) : params_(params) {}
@@ -37,71 +63,53 @@ void GravityAxisCheck::reset() {
   state_ = State{};
 }
 
-void GravityAxisCheck::restart() {
-  auto& st = state_;
-  st.window.clear();
-  st.norms.clear();
-  st.pushed = 0;
-  st.sum_acc_mps2.setZero();
-  st.sum_norm_mps2 = 0.0;
-}
-
-void GravityAxisCheck::drop_oldest() {
-  auto& st = state_;
-  st.sum_acc_mps2 -= st.window.front().acc_mps2;
-  st.sum_norm_mps2 -= st.window.front().acc_mps2.norm();
-  st.window.pop_front();
-  st.norms.drop_before(st.pushed - st.window.size());
-}
-
 void GravityAxisCheck::update(const core::ImuSample& s) {
   auto& st = state_;
-  if (st.found) return;
-  if (!st.first_t_s && std::isfinite(s.t_s)) st.first_t_s = s.t_s;
-  if (!s.has_acc) return;
-  if (!std::isfinite(s.t_s) || !s.acc_mps2.allFinite()) {
-    restart();
+  if (st.done || !s.has_acc || !std::isfinite(s.t_s) || !s.acc_mps2.allFinite()) return;
+  if (st.block_last_s && s.t_s < *st.block_last_s) return;
+  const double first_s = st.first_t_s.value_or(st.block_start_s.value_or(s.t_s));
+  if (s.t_s - first_s > params_.span_s) {
+    st.done = true;
     return;
   }
-  if (!st.window.empty()) {
-    const double dt_s = s.t_s - st.window.back().t_s;
-    if (dt_s < 0.0 || dt_s > params_.max_gap_s) restart();
+  if (st.block_start_s && s.t_s - *st.block_start_s >= params_.block_s) close_block();
+  if (!st.block_start_s) st.block_start_s = s.t_s;
+  st.block_last_s = s.t_s;
+  st.block.acc_mps2 += s.acc_mps2;
+  st.block.norm_mps2 += s.acc_mps2.norm();
+  ++st.block.samples;
+}
+
+void GravityAxisCheck::close_block() {
+  auto& st = state_;
+  const auto min_samples = static_cast<std::uint64_t>(std::max(params_.min_block_samples, 1));
+  if (st.block.samples >= min_samples && st.block.acc_mps2.norm() > 0.0) {
+    if (!st.first_t_s) st.first_t_s = st.block_start_s;
+    st.last_t_s = st.block_last_s;
+    st.sum_block_up += st.block.acc_mps2.normalized();
+    ++st.blocks;
+    st.total.acc_mps2 += st.block.acc_mps2;
+    st.total.norm_mps2 += st.block.norm_mps2;
+    st.total.samples += st.block.samples;
   }
-  st.window.push_back({s.t_s, s.acc_mps2});
-  st.norms.push(s.acc_mps2.norm());
-  ++st.pushed;
-  st.sum_acc_mps2 += s.acc_mps2;
-  st.sum_norm_mps2 += s.acc_mps2.norm();
-  // Keep the shortest run of newest samples that still spans window_s.
-  while (st.window.size() >= 2 && s.t_s - st.window[1].t_s >= params_.window_s) drop_oldest();
-  if (window_is_still()) st.found = describe_window();
+  st.block = Sums{};
+  st.block_start_s.reset();
 }
 
-bool GravityAxisCheck::window_is_still() const {
+std::optional<GravityAxis> GravityAxisCheck::result() const {
   const auto& st = state_;
-  const auto n = st.window.size();
-  if (n < static_cast<std::size_t>(std::max(params_.min_samples, 1))) return false;
-  if (st.window.back().t_s - st.window.front().t_s < params_.window_s) return false;
-  const double mean_norm = st.sum_norm_mps2 / static_cast<double>(n);
-  if (std::abs(mean_norm - core::kStandardGravity_mps2) > params_.gravity_tolerance_mps2)
-    return false;
-  if (st.norms.max() - mean_norm > params_.norm_spread_mps2) return false;
-  if (mean_norm - st.norms.min() > params_.norm_spread_mps2) return false;
-  const double coherence = st.sum_acc_mps2.norm() / st.sum_norm_mps2;
-  return coherence >= std::cos(params_.direction_spread_deg / core::kRadToDeg);
-}
-
-GravityAxis GravityAxisCheck::describe_window() const {
-  const auto& st = state_;
+  if (st.blocks == 0 || st.total.acc_mps2.norm() <= 0.0) return std::nullopt;
   GravityAxis g;
-  g.up_sensor = st.sum_acc_mps2.normalized();
-  g.samples = st.window.size();
-  g.mean_norm_mps2 = st.sum_norm_mps2 / static_cast<double>(g.samples);
+  g.up_sensor = st.total.acc_mps2.normalized();
+  g.samples = st.total.samples;
+  g.blocks = st.blocks;
+  g.mean_norm_mps2 = st.total.norm_mps2 / static_cast<double>(st.total.samples);
   g.nearest_axis = nearest_signed_axis(g.up_sensor);
   g.off_nearest_deg = angle_from_axis_deg(g, g.nearest_axis);
-  g.t_s = st.window.front().t_s;
-  g.since_first_s = g.t_s - st.first_t_s.value_or(g.t_s);
-  g.duration_s = st.window.back().t_s - g.t_s;
+  const double coherence = std::min(1.0, st.sum_block_up.norm() / static_cast<double>(st.blocks));
+  g.direction_spread_deg = std::acos(coherence) * core::kRadToDeg;
+  g.t_s = *st.first_t_s;
+  g.duration_s = *st.last_t_s - *st.first_t_s;
   return g;
 }
 
@@ -120,30 +128,26 @@ double angle_from_axis_deg(const GravityAxis& gravity, const std::string& axis) 
   return angle_between_deg(gravity.up_sensor, parse_axis(axis));
 }
 
-std::optional<std::string> axes_warning(const GravityAxis& gravity, const SensorParams& sensor) {
+std::optional<std::string> axes_warning(const GravityAxis& gravity, const SensorParams& sensor,
+                                        const std::vector<std::string>& level_algorithms) {
+  // A direction smeared over a turning sensor tells nothing about the axes.
+  if (gravity.direction_spread_deg > kSteadyDirectionSpread_deg) return std::nullopt;
   const double off_deg = angle_from_axis_deg(gravity, sensor.up_axis);
-  if (off_deg <= kAxesWarningAngle_deg) return std::nullopt;
   const std::string measured = fixed(off_deg, 0) + " deg from up_axis = " + sensor.up_axis +
-                               " while still at " + fixed(gravity.since_first_s, 1) + " s";
-  if (gravity.off_nearest_deg > kAxesWarningAngle_deg) {
-    // No up_axis can fix this: suggesting the nearest axis would trade one bad guess for another.
-    return "gravity lies " + fixed(gravity.off_nearest_deg, 0) +
-           " deg from the nearest sensor axis, " + gravity.nearest_axis + " (" + measured +
-           "): no up_axis fits a sensor mounted this tilted; mount it with one axis vertical";
-  }
-  std::string line = "gravity lies along " + gravity.nearest_axis + " (" + measured +
-                     "): write up_axis = " + gravity.nearest_axis + " in [sensor]";
-  const char up_letter = gravity.nearest_axis[1];
-  if (sensor.forward_axis.size() == 2 && sensor.forward_axis[1] == up_letter) {
-    line += ", and a forward_axis perpendicular to it (" + axes_perpendicular_to(up_letter) +
-            "; forward_axis = " + sensor.forward_axis + " is not)";
-  }
-  return line;
+                               " on average over the first " + fixed(gravity.duration_s, 0) + " s";
+  if (off_deg > kWrongAxisAngle_deg) return wrong_axis_warning(gravity, sensor, measured);
+  if (off_deg <= kTiltedAngle_deg || level_algorithms.empty()) return std::nullopt;
+  const bool one = level_algorithms.size() == 1;
+  return "the sensor leans " + fixed(off_deg, 0) + " deg from up_axis = " + sensor.up_axis +
+         " (a phone held in the hand?): " + joined(level_algorithms) + (one ? " takes" : " take") +
+         " its two horizontal axes as level and " +
+         (one ? "its heading is" : "their headings are") +
+         " biased by the tilt; spincal3d, fused, smoothed and gridded undo it";
 }
 
 std::string describe_gravity_axis(const GravityAxis& gravity) {
-  return gravity.nearest_axis + " (at " + fixed(gravity.since_first_s, 1) + " s, " +
-         fixed(gravity.off_nearest_deg, 1) + " deg off)";
+  return gravity.nearest_axis + " (" + fixed(gravity.off_nearest_deg, 1) + " deg off, mean over " +
+         fixed(gravity.duration_s, 1) + " s)";
 }
 
 }  // namespace spinpdr::pdr

@@ -26,7 +26,7 @@ struct FirstPass {
   double rate_hz = 0.0;
   std::uint64_t samples = 0;
   Calibrations calibrations;
-  std::optional<pdr::GravityAxis> gravity;  ///< where gravity lay while still, if it was
+  std::optional<pdr::GravityAxis> gravity;  ///< where gravity lay on average, if known
 };
 
 // The step detector over the first pass's accelerometer, for the walk start.
@@ -83,6 +83,14 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   return fp;
 }
 
+// The algorithms of the run that a tilted sensor biases, for the axes warning.
+std::vector<std::string> level_algorithms(const RunConfig& cfg) {
+  std::vector<std::string> names;
+  for (const auto a : cfg.heading.algorithms)
+    if (info(a).assumes_level) names.push_back(name(a));
+  return names;
+}
+
 // Converts [input] source into `<out_dir>/<name>.rawlog` unless that file is newer than the
 // source and the import configuration: one INI goes from the recording to the report, and a
 // second run does not convert again.
@@ -124,7 +132,7 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
 
   // Wrong axes give plausible-looking nonsense (no spin, a tilted field): said before anything.
   if (fp.gravity)
-    if (const auto w = pdr::axes_warning(*fp.gravity, cfg.sensor))
+    if (const auto w = pdr::axes_warning(*fp.gravity, cfg.sensor, level_algorithms(cfg)))
       outcome.warnings.push_back(cfg.name + ": " + *w);
   if (!fp.calibrations.spin.warning.empty())
     outcome.warnings.push_back(cfg.name + ": " + fp.calibrations.spin.warning);

@@ -28,6 +28,9 @@ struct AlgorithmInfo {
   /// (1 first), that has a heading at the start of walking; 0: never a frame for them.
   int frame_rank;
   bool batch;  ///< its heading is known only at the end of the walk: never the reference
+  /// Takes the sensor's two horizontal axes as level (no tilt compensation): a tilted sensor
+  /// biases it.
+  bool assumes_level;
 };
 
 /// Every algorithm, in the order of the enum.
