@@ -186,6 +186,8 @@ Json to_json(const RunMetrics& m) {
             {"rawlog", m.rawlog},
             {"samples", m.samples},
             {"t0_s", m.t0_s},
+            {"duration_s", m.duration_s},
+            {"heading_reference", or_null(m.heading_reference)},
             {"walk_start_s", m.walk_start_s},
             {"walk_start_source", m.walk_start_source},
             {"ground_truth", or_null(m.ground_truth)},
@@ -211,6 +213,8 @@ RunMetrics run_metrics_from_json(const Json& j, const std::string& file) {
   m.rawlog = required<std::string>(j, "rawlog", where);
   m.samples = required<std::uint64_t>(j, "samples", where);
   m.t0_s = required<double>(j, "t0_s", where);
+  m.duration_s = required<double>(j, "duration_s", where);
+  m.heading_reference = nullable<std::string>(j, "heading_reference", where);
   m.walk_start_s = required<double>(j, "walk_start_s", where);
   m.walk_start_source = required<std::string>(j, "walk_start_source", where);
   m.ground_truth = nullable<std::string>(j, "ground_truth", where);

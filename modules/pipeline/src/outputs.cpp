@@ -76,6 +76,7 @@ std::optional<mrpt::poses::CPose2D> RunWriter::truth_at(double t_s) {
 
 void RunWriter::add(const pdr::BodySample& s) {
   ++samples_;
+  last_t_s_ = s.t_s;
   std::optional<pdr::StepEvent> step;
   if (s.has_acc) {
     ++acc_samples_;
@@ -233,6 +234,8 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   m.rawlog = config_.input.rawlog;
   m.samples = samples_;
   m.t0_s = t0_s;
+  m.duration_s = samples_ > 0 ? last_t_s_ - t0_s : 0.0;
+  if (reference_) m.heading_reference = name(config_.heading.reference);
   m.walk_start_s = walk_start_s_;
   m.walk_start_source = calibrations_.walk.walk_start_source;
   m.ground_truth = path_or_null(config_.input.ground_truth);

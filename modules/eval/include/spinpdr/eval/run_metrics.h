@@ -68,6 +68,9 @@ struct RunMetrics {
   std::string rawlog;
   std::uint64_t samples = 0;
   double t0_s = 0.0;          ///< the first sample [s, UNIX]
+  double duration_s = 0.0;    ///< from the first sample to the last [s]
+  /// `[heading] reference`, the algorithm Table 2 is against; null when it did not run.
+  std::optional<std::string> heading_reference;
   double walk_start_s = 0.0;  ///< [s, UNIX]
   std::string walk_start_source;
   std::optional<std::string> ground_truth, waypoints;  ///< the files, when there are

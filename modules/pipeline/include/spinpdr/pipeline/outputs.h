@@ -73,6 +73,7 @@ class RunWriter {
   std::vector<double> step_lengths_m_;     ///< final (edge steps bounded), as released
   std::unique_ptr<StepDelay> step_delay_;  ///< walking steps until their lengths are final
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
+  double last_t_s_ = 0.0;  ///< the last sample's time [s]
   std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
   double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
   bool aligned_ = false;
