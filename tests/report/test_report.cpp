@@ -251,6 +251,90 @@ TEST(Report, EachRunShowsItsWarningsAndWhyAnAlgorithmGaveNoTrack) {
             std::string::npos);
 }
 
+// Table 1 first: a row per run, from its metrics.json; the failed run says so and no more.
+TEST(Report, Table1ListsTheRunsWithTheirRecordingTruthAndReference) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  write_report(out, small());
+  const std::string md = test::read_bytes(out + "/report.md");
+  const auto m = ReportBatch::get().metrics("loop_a");
+  const auto t1 = md.find("## Table 1: the runs");
+  ASSERT_NE(t1, std::string::npos) << md;
+  EXPECT_LT(t1, md.find("## Table 2")) << "the overview comes first";
+  EXPECT_NE(md.find("| run | status | recording | duration [s] | walked [m] | loop | truth | "
+                    "reference | warnings |"),
+            std::string::npos)
+      << md;
+  const std::string row = "| loop_a | ok | " +
+                          fs::path(m["rawlog"].get<std::string>()).filename().string() + " | " +
+                          fixed(m["duration_s"], 1) + " | " + fixed(m["walked_distance_m"], 1) +
+                          " (ground truth) | yes | ground truth | spincal | " +
+                          std::to_string(m["warnings"].size()) + " |";
+  EXPECT_NE(md.find(row), std::string::npos) << row << "\n" << md;
+  EXPECT_NE(md.find("| broken | error | - |"), std::string::npos) << md;
+}
+
+// Each run's own table: every algorithm with its status, steps, distance, closure and ATE,
+// and no column that no algorithm has a figure in.
+TEST(Report, EachRunHasATableOfEveryAlgorithm) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_b");
+  m["algorithms"]["magnetic"]["status"] = "error";
+  m["algorithms"]["magnetic"]["error"] = "no heading";
+  test::write_bytes(out + "/loop_b/metrics.json", m.dump(2));
+  auto o = small();
+  o.figures = {"map"};
+  write_report(out, o);
+  const std::string md = test::read_bytes(out + "/report.md");
+  const auto at = md.find("### loop_b");
+  ASSERT_NE(at, std::string::npos);
+  const std::string run = md.substr(at);
+  EXPECT_NE(run.find("| algorithm | status | steps | distance [m] | closure | ATE [m] | "
+                     "final error [m] | calibration |"),
+            std::string::npos)
+      << run;
+  EXPECT_EQ(run.find("waypoint p75"), std::string::npos) << "no waypoints in this run";
+  const auto& a = m["algorithms"]["spincal"];
+  const std::string spincal = "| spincal | ok | " + std::to_string(a["steps"].get<int>()) + " | " +
+                              fixed(a["distance_m"], 1) + " | " + fixed(a["closure_error_m"], 2) +
+                              " m (" + fixed(a["closure_pct"], 2) + " %) | " +
+                              fixed(a["ate_rmse_m"], 2) + " | ";
+  EXPECT_NE(run.find(spincal), std::string::npos) << spincal << "\n" << run;
+  EXPECT_NE(run.find("| magnetic | error | "), std::string::npos) << run;
+  const std::string html = test::read_bytes(out + "/report.html");
+  EXPECT_NE(html.find("<figcaption>loop_b: every algorithm</figcaption>\n<div class=\"wide\">"),
+            std::string::npos);
+}
+
+// Table 2 is empty for a run whose reference gave no track: the note under it says why.
+TEST(Report, Table2SaysWhyARunHasNoHeadingDifferences) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_b");
+  m["algorithms"]["spincal"]["status"] = "error";
+  m["algorithms"]["spincal"]["error"] = "no spin found";
+  for (auto& [name, a] : m["algorithms"].items()) a["heading_vs_reference_rad"] = nullptr;
+  test::write_bytes(out + "/loop_b/metrics.json", m.dump(2));
+  auto a_only = ReportBatch::get().metrics("loop_a");
+  a_only["heading_reference"] = nullptr;
+  test::write_bytes(out + "/loop_a/metrics.json", a_only.dump(2));
+  auto o = small();
+  o.figures = {"map"};
+  write_report(out, o);
+  const std::string md = test::read_bytes(out + "/report.md");
+  const auto t2 = md.find("## Table 2");
+  const auto t3 = md.find("## Table 3");
+  ASSERT_LT(t2, t3);
+  const std::string table2 = md.substr(t2, t3 - t2);
+  EXPECT_NE(table2.find("- loop_b: the reference, spincal, gave no track (no spin found)"),
+            std::string::npos)
+      << table2;
+  EXPECT_NE(table2.find("- loop_a: the reference algorithm ([heading] reference) was not run"),
+            std::string::npos)
+      << table2;
+}
+
 TEST(Report, WithoutSummaryEveryRunFolderIsReported) {
   test::TempDir dir;
   const std::string out = ReportBatch::get().copy_to(dir);

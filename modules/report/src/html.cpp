@@ -25,6 +25,7 @@ std::string md_cell(const std::string& s) {
 }
 
 void md_table(std::ostringstream& o, const Table& t) {
+  if (t.header.empty()) return;
   o << '|';
   for (const auto& h : t.header) o << ' ' << md_cell(h) << " |";
   o << "\n|";
@@ -36,10 +37,16 @@ void md_table(std::ostringstream& o, const Table& t) {
     o << '\n';
   }
   o << '\n';
+  for (const auto& n : t.notes) o << "- " << n << '\n';
+  if (!t.notes.empty()) o << '\n';
 }
 
-void html_table(std::ostringstream& o, const Table& t, const std::string& caption) {
-  o << "<table>\n<caption>" << html_escape(caption) << "</caption>\n<thead><tr>";
+// A wide table scrolls in its own box, so that the page itself never scrolls sideways.
+void html_table(std::ostringstream& o, const Table& t) {
+  if (t.header.empty()) return;
+  // The caption stays outside the scrolling box: a caption inside is as wide as the table.
+  o << "<figure class=\"table\">\n<figcaption>" << html_escape(t.caption)
+    << "</figcaption>\n<div class=\"wide\">\n<table>\n<thead><tr>";
   for (const auto& h : t.header) o << "<th scope=\"col\">" << html_escape(h) << "</th>";
   o << "</tr></thead>\n<tbody>\n";
   for (const auto& r : t.rows) {
@@ -49,7 +56,13 @@ void html_table(std::ostringstream& o, const Table& t, const std::string& captio
         << (i == 0 ? "</th>" : "</td>");
     o << "</tr>\n";
   }
-  o << "</tbody>\n</table>\n";
+  o << "</tbody>\n</table>\n</div>\n";
+  if (!t.notes.empty()) {
+    o << "<ul class=\"notes\">\n";
+    for (const auto& n : t.notes) o << "<li>" << html_escape(n) << "</li>\n";
+    o << "</ul>\n";
+  }
+  o << "</figure>\n";
 }
 
 std::string batch_line(const Batch& b) {
@@ -66,12 +79,6 @@ std::string batch_line(const Batch& b) {
   }
   return o.str();
 }
-
-const char* const kTable2 =
-    "Table 2: mean heading difference from the reference algorithm over the walk [deg]";
-const char* const kTable3 =
-    "Table 3: closure error (start-to-end distance) [m] and as a share "
-    "of the distance walked [%]";
 
 }  // namespace
 
@@ -112,17 +119,18 @@ std::vector<std::string> run_messages(const RunEntry& r) {
   return out;
 }
 
-std::string markdown_page(const Batch& b, const Table& t2, const Table& t3) {
+std::string markdown_page(const Batch& b, const Tables& tables) {
   std::ostringstream o;
   o << "# " << b.title << "\n\n" << batch_line(b) << ".\n\n";
-  o << "## " << kTable2 << "\n\n";
-  md_table(o, t2);
-  o << "## " << kTable3 << "\n\n";
-  md_table(o, t3);
+  for (const Table* t : {&tables.overview, &tables.heading, &tables.closure}) {
+    o << "## " << t->caption << "\n\n";
+    md_table(o, *t);
+  }
   o << "## Runs\n\n";
   for (const auto& r : b.runs) {
     o << "### " << r.name << "\n\n";
     if (r.status != "ok") o << "**error:** " << r.error << "\n\n";
+    md_table(o, run_table(r));
     const auto messages = run_messages(r);
     for (const auto& m : messages) o << "- " << m << "\n";
     for (const auto& n : r.notes) o << "- warning: " << n << "\n";
@@ -133,26 +141,28 @@ std::string markdown_page(const Batch& b, const Table& t2, const Table& t3) {
   return o.str();
 }
 
-std::string html_page(const Batch& b, const Table& t2, const Table& t3) {
+std::string html_page(const Batch& b, const Tables& tables) {
   std::ostringstream o;
   o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
        "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<title>"
     << html_escape(b.title)
     << "</title>\n<style>\n"
-       "body{font-family:sans-serif;max-width:1250px;margin:1em auto;padding:0 1em;color:#111}\n"
-       "table{border-collapse:collapse;margin:1em 0}caption{text-align:left;font-weight:bold;"
+       "body{font-family:sans-serif;max-width:1250px;margin:1em auto;padding:0 1em;color:#111;"
+       "overflow-wrap:anywhere}\n"
+       ".wide{max-width:100%;overflow-x:auto}\n"
+       "table{border-collapse:collapse}figure.table>figcaption{font-weight:bold;"
        "padding:.3em 0}\nth,td{border:1px solid #bbb;padding:.25em "
-       ".6em}td{text-align:right;white-space:nowrap}\n"
+       ".6em;overflow-wrap:normal}td{text-align:right;white-space:nowrap}\n"
        "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}\n"
        ".error{color:#a00}\n</style>\n</head>\n<body>\n<main>\n<h1>"
     << html_escape(b.title) << "</h1>\n<p>" << html_escape(batch_line(b)) << ".</p>\n";
-  html_table(o, t2, kTable2);
-  html_table(o, t3, kTable3);
+  for (const Table* t : {&tables.overview, &tables.heading, &tables.closure}) html_table(o, *t);
   o << "<h2>Runs</h2>\n";
   for (const auto& r : b.runs) {
     o << "<section id=\"run-" << html_escape(r.name) << "\">\n<h3>" << html_escape(r.name)
       << "</h3>\n";
     if (r.status != "ok") o << "<p class=\"error\">error: " << html_escape(r.error) << "</p>\n";
+    html_table(o, run_table(r));
     const auto messages = run_messages(r);
     if (!r.notes.empty() || !messages.empty()) {
       o << "<ul>\n";

@@ -374,11 +374,10 @@ ReportResult write_report(const std::string& out, const ReportOptions& options) 
     for (const auto& f : run.figures) result.figures.push_back((fs::path(out) / f.file).string());
   }
   collect_algorithms(b);
-  const auto t2 = detail::heading_table(b);
-  const auto t3 = detail::closure_table(b);
+  const auto tables = detail::report_tables(b);
   io::write_file_atomically((fs::path(out) / "report.md").string(),
-                            detail::markdown_page(b, t2, t3));
-  io::write_file_atomically((fs::path(out) / "report.html").string(), detail::html_page(b, t2, t3));
+                            detail::markdown_page(b, tables));
+  io::write_file_atomically((fs::path(out) / "report.html").string(), detail::html_page(b, tables));
   return result;
 }
 

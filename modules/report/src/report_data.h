@@ -36,18 +36,32 @@ struct Batch {
 };
 
 struct Table {
+  std::string caption;
   std::vector<std::string> header;
   std::vector<std::vector<std::string>> rows;
+  std::vector<std::string> notes;  ///< below the table: why cells are empty
 };
 
+/// The tables of the report, in page order.
+struct Tables {
+  Table overview, heading, closure;
+};
+
+/// Table 1: the runs, what they recorded and what they are judged against.
+Table overview_table(const Batch& batch);
+
 /// The paper's Table 2: mean heading difference from the reference [deg], a row per run and a
-/// mean row over the runs that have a value.
+/// mean row over the runs that have a value; a note per run whose reference gave none.
 Table heading_table(const Batch& batch);
 /// The paper's Table 3: closure error [m] and as a share of the distance [%].
 Table closure_table(const Batch& batch);
+/// One run: a row per algorithm with its status, steps, distance, closure (or final error),
+/// ATE and waypoint error; columns that no algorithm of the run has are left out.
+Table run_table(const RunEntry& run);
+Tables report_tables(const Batch& batch);
 
-std::string markdown_page(const Batch& batch, const Table& t2, const Table& t3);
-std::string html_page(const Batch& batch, const Table& t2, const Table& t3);
+std::string markdown_page(const Batch& batch, const Tables& tables);
+std::string html_page(const Batch& batch, const Tables& tables);
 /// Text with &, <, >, " and ' escaped.
 std::string html_escape(const std::string& s);
 
