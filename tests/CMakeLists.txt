@@ -32,7 +32,7 @@ target_link_libraries(test_core PRIVATE spinpdr::core spinpdr_test_support GTest
 spinpdr_warnings(test_core)
 gtest_discover_tests(test_core DISCOVERY_TIMEOUT 60)
 
-add_executable(test_config config/test_ini.cpp config/test_shown_text.cpp)
+add_executable(test_config config/test_ini.cpp config/test_key_recorder.cpp config/test_shown_text.cpp)
 target_link_libraries(test_config PRIVATE spinpdr::config spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_config)
 gtest_discover_tests(test_config DISCOVERY_TIMEOUT 60)

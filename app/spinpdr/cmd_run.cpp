@@ -139,7 +139,7 @@ int dry_run(const batch::BatchSpec& spec, const RunArgs& args,
               << "\n; rawlog: " << cfg.input.rawlog << (cfg.input.source.empty() ? "" : " (from ")
               << cfg.input.source << (cfg.input.source.empty() ? "" : ")") << "\n"
               << batch::describe_run(run)
-              << "; every other key: its default (config_ini/demo.ini)\n\n";
+              << "; every other key: its default (spinpdr keys --section SECTION lists them)\n\n";
   }
   return 0;
 }

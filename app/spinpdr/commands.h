@@ -15,6 +15,7 @@ Action add_info_command(CLI::App& app);
 Action add_map_command(CLI::App& app);
 Action add_fit_steps_command(CLI::App& app);
 Action add_import_command(CLI::App& app);
+Action add_keys_command(CLI::App& app);
 Action add_merge_command(CLI::App& app);
 Action add_report_command(CLI::App& app);
 Action add_run_command(CLI::App& app);

@@ -23,6 +23,7 @@ int main(int argc, char** argv) {
   actions["info"] = spinpdr::app::add_info_command(app);
   actions["fit-steps"] = spinpdr::app::add_fit_steps_command(app);
   actions["import"] = spinpdr::app::add_import_command(app);
+  actions["keys"] = spinpdr::app::add_keys_command(app);
   actions["map"] = spinpdr::app::add_map_command(app);
   actions["merge"] = spinpdr::app::add_merge_command(app);
   actions["report"] = spinpdr::app::add_report_command(app);

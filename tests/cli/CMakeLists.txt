@@ -39,6 +39,12 @@ spinpdr_cli_test(unknown_option_before_required 2
 spinpdr_cli_test(missing_argument 2
                  "^spinpdr info: files is required run 'spinpdr info --help' for the options $" info)
 unset(SPINPDR_CLI_REJECT)
+# spinpdr keys: the defaults are the options structs' own ([step_length] k = 0.052 in
+# modules/pdr/include/spinpdr/pdr/step_length.h), with ranges and units.
+spinpdr_cli_test(keys_section 0 "run  \\[step_length\\] k = 0\\.052    ; \\[0, 10\\]" keys --section step_length)
+spinpdr_cli_test(keys_units 0 "run  \\[render\\] step_window_s = 20    ; \\[0, 1e\\+06\\], s" keys)
+spinpdr_cli_test(keys_markdown 0 "### \\[fused\\]..\\| key \\| default \\| range \\| unit \\| meaning \\|" keys --markdown)
+spinpdr_cli_test(keys_no_section 1 "spinpdr keys: error: no section \\[fussed\\]" keys --section fussed)
 spinpdr_cli_test(info_help 0 "Usage: spinpdr info.*--json" info --help)
 spinpdr_cli_test(info_missing_file 1 "error: /no/such/walk.rawlog: no such file" info /no/such/walk.rawlog)
 spinpdr_cli_test(info_text_file 1 "CMakeLists.txt: not an MRPT rawlog" info ${PROJECT_SOURCE_DIR}/CMakeLists.txt)

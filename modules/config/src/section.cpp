@@ -5,7 +5,9 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <limits>
 #include <sstream>
+#include <type_traits>
 
 #include "spinpdr/config/shown_text.h"
 
@@ -24,7 +26,51 @@ std::string number_text(double v) {
   return o.str();
 }
 
+std::string joined(const std::vector<std::string>& items, const char* separator) {
+  std::string out;
+  for (const auto& i : items) out += (out.empty() ? "" : separator) + i;
+  return out;
+}
+
+// A range as the reference shows it: "[0, 50]", ">= 0" when only one end is bounded.
+template <typename T>
+std::string range_text(T min, T max) {
+  const bool low = min > std::numeric_limits<T>::lowest(),
+             high = max < std::numeric_limits<T>::max();
+  const auto text = [](T v) {
+    if constexpr (std::is_floating_point_v<T>)
+      return number_text(v);
+    else
+      return std::to_string(v);
+  };
+  if (low && high) return "[" + text(min) + ", " + text(max) + "]";
+  if (low) return ">= " + text(min);
+  if (high) return "<= " + text(max);
+  return {};
+}
+
+thread_local KeyRecorder* active_recorder = nullptr;
+
 }  // namespace
+
+KeyRecorder::KeyRecorder() : outer_(active_recorder) {
+  active_recorder = this;
+}
+
+KeyRecorder::~KeyRecorder() {
+  active_recorder = outer_;
+}
+
+void KeyRecorder::add(KeyInfo info) {
+  for (const auto& k : keys_)
+    if (k.section == info.section && k.key == info.key) return;
+  keys_.push_back(std::move(info));
+}
+
+void Section::record(const std::string& key, const std::string& kind,
+                     const std::string& default_text, const std::string& range) const {
+  if (active_recorder) active_recorder->add({name_, key, kind, default_text, range});
+}
 
 std::optional<double> parse_double(const std::string& text) {
   if (text.empty() || std::isspace(static_cast<unsigned char>(text[0]))) return std::nullopt;
@@ -57,6 +103,7 @@ void Section::fail(const IniValue& v, const std::string& key, const std::string&
 }
 
 bool Section::get(const std::string& key, double& value, double min, double max) {
+  record(key, "number", number_text(value), range_text(min, max));
   const auto* v = lookup(key);
   if (!v) return false;
   const auto x = parse_double(v->text);
@@ -69,6 +116,7 @@ bool Section::get(const std::string& key, double& value, double min, double max)
 }
 
 bool Section::get(const std::string& key, int& value, int min, int max) {
+  record(key, "whole number", std::to_string(value), range_text(min, max));
   const auto* v = lookup(key);
   if (!v) return false;
   const auto x = parse_integer(v->text);
@@ -82,6 +130,7 @@ bool Section::get(const std::string& key, int& value, int min, int max) {
 }
 
 bool Section::get(const std::string& key, bool& value) {
+  record(key, "boolean", value ? "true" : "false");
   const auto* v = lookup(key);
   if (!v) return false;
   std::string t = v->text;
@@ -98,6 +147,7 @@ bool Section::get(const std::string& key, bool& value) {
 }
 
 bool Section::get(const std::string& key, std::string& value) {
+  record(key, "text", value);
   const auto* v = lookup(key);
   if (!v) return false;
   value = v->text;
@@ -106,6 +156,7 @@ bool Section::get(const std::string& key, std::string& value) {
 
 bool Section::get_choice(const std::string& key, std::string& value,
                          const std::vector<std::string>& choices) {
+  record(key, "one of", value, joined(choices, " | "));
   const auto* v = lookup(key);
   if (!v) return false;
   if (std::find(choices.begin(), choices.end(), v->text) == choices.end()) {
@@ -121,6 +172,7 @@ bool Section::get_choice(const std::string& key, std::string& value,
 }
 
 bool Section::get_list(const std::string& key, std::vector<std::string>& value) {
+  record(key, "list", joined(value, ", "));
   const auto* v = lookup(key);
   if (!v) return false;
   std::vector<std::string> items;
@@ -140,6 +192,9 @@ bool Section::get_list(const std::string& key, std::vector<std::string>& value) 
 }
 
 bool Section::get_list(const std::string& key, std::vector<double>& value) {
+  std::vector<std::string> shown;
+  for (const double x : value) shown.push_back(number_text(x));
+  record(key, "list of numbers", joined(shown, ", "));
   std::vector<std::string> items;
   if (!get_list(key, items)) return false;
   std::vector<double> numbers;
@@ -153,6 +208,7 @@ bool Section::get_list(const std::string& key, std::vector<double>& value) {
 }
 
 bool Section::get_path(const std::string& key, std::string& value) {
+  record(key, "path", value);
   const auto* v = lookup(key);
   if (!v) return false;
   if (v->text.empty()) fail(*v, key, "empty path");

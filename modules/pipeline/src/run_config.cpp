@@ -81,7 +81,8 @@ std::vector<std::string> algorithm_names() {
 HeadingParams HeadingParams::load(const config::Ini& ini) {
   HeadingParams p;
   config::Section s(ini, "heading");
-  std::vector<std::string> names;
+  std::vector<std::string> names;  // the defaults, for the key reference
+  for (const auto a : p.algorithms) names.push_back(name(a));
   const bool listed = s.get_list("algorithms", names);
   s.get_choice("reference", p.reference, algorithm_choices());
   s.finish();

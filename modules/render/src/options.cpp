@@ -22,7 +22,7 @@ RenderOptions RenderOptions::load(const config::Ini& ini) {
   // Below 480 x 320 the legend and the axis labels no longer fit beside the plot.
   s.get("width_px", o.width_px, 480, 8000);
   s.get("height_px", o.height_px, 320, 8000);
-  std::vector<std::string> figures;
+  std::vector<std::string> figures = o.figures;  // the defaults, for the key reference
   if (s.get_list("figures", figures)) {
     const auto& known = known_figures();
     for (const auto& f : figures) {

@@ -23,6 +23,32 @@ const std::string& choice_name(const Choices<E>& choices, E value) {
   throw std::logic_error("choice_name: a value without a name");
 }
 
+/// One key as a Section asked for it: the INI key reference is written from these, so that
+/// its defaults and ranges are the code's own.
+struct KeyInfo {
+  std::string section, key;
+  std::string kind;          ///< "number", "whole number", "boolean", "text", "path", "list",
+                             ///< "list of numbers" or "one of"
+  std::string default_text;  ///< the value the options struct held when asked (its default)
+  std::string range;         ///< "[0, 50]", "auto | none | factory", or empty
+};
+
+/// While one lives, every Section::get on this thread is recorded, first ask of a key only.
+/// Load options from an INI without the keys to see every key with its default.
+class KeyRecorder {
+ public:
+  KeyRecorder();
+  ~KeyRecorder();
+  KeyRecorder(const KeyRecorder&) = delete;
+  KeyRecorder& operator=(const KeyRecorder&) = delete;
+  const std::vector<KeyInfo>& keys() const { return keys_; }
+  void add(KeyInfo info);
+
+ private:
+  KeyRecorder* outer_;
+  std::vector<KeyInfo> keys_;
+};
+
 /// Typed, validated reading of one INI section into an options struct. Each get() leaves the
 /// target untouched when the key is absent (so that defaults stay in the struct), converts
 /// the whole value or throws ConfigError with "file:line: [section] key: ...", and records the
@@ -53,7 +79,7 @@ class Section {
   bool get_choice(const std::string& key, E& value, const Choices<E>& choices) {
     std::vector<std::string> names;
     for (const auto& c : choices) names.push_back(c.first);
-    std::string name;
+    std::string name = choice_name(choices, value);  // the default, as the recorder shows it
     if (!get_choice(key, name, names)) return false;
     for (const auto& [n, v] : choices)
       if (n == name) value = v;
@@ -71,6 +97,8 @@ class Section {
 
  private:
   const IniValue* lookup(const std::string& key);
+  void record(const std::string& key, const std::string& kind, const std::string& default_text,
+              const std::string& range = {}) const;
   [[noreturn]] void fail(const IniValue& v, const std::string& key, const std::string& why) const;
 
   const Ini& ini_;
