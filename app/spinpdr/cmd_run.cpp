@@ -172,6 +172,11 @@ int run_command(const RunArgs& args) {
         std::cerr << "spinpdr run: error: run " << r.name << ": " << r.error << "\n";
       if (r.ok && !args.quiet) print_summary(r);
     };
+    std::vector<std::string> names;
+    for (const auto& r : spec.runs) names.push_back(r.name);
+    const auto earlier =
+        batch::earlier_runs_warning(args.out, batch::earlier_run_folders(args.out, names));
+    if (!earlier.empty()) std::cerr << "spinpdr run: warning: " << earlier << "\n";
     reporter.start(batch::shard_indices(spec.runs.size(), shard).size());
     const auto result = batch::run_batch(spec, args.out, options);
     reporter.clear();

@@ -129,6 +129,24 @@ TEST_F(Batch, ShardsMergedEqualTheWholeBatch) {
   EXPECT_TRUE(fs::exists(out("s0") + "/w1/metrics.json"));  // copied, not moved
 }
 
+// A second batch into the same --out: the first one's run folders stay (nothing is deleted),
+// and are named, since summary.csv and the report now list only the second batch's runs.
+TEST_F(Batch, RunFoldersOfAnEarlierBatchAreNamed) {
+  run(out("o"), 2);
+  fs::create_directories(out("o") + "/old_walk");
+  spinpdr::test::write_bytes(out("o") + "/old_walk/metrics.json", "{}");
+  fs::create_directories(out("o") + "/not_a_run");  // no metrics.json: not a run folder
+  const std::vector<std::string> names = {"w1", "bad", "w2", "w3"};
+  EXPECT_EQ(earlier_run_folders(out("o"), names), std::vector<std::string>{"old_walk"});
+  const auto w = earlier_runs_warning(out("o"), earlier_run_folders(out("o"), names));
+  EXPECT_EQ(w.rfind(out("o") + " holds 1 run folder of an earlier batch (old_walk): kept", 0), 0u)
+      << w;
+  // The runs of this batch, and a folder without runs, give no warning.
+  EXPECT_TRUE(earlier_run_folders(out("o"), {"w1", "bad", "w2", "w3", "old_walk"}).empty());
+  EXPECT_TRUE(earlier_run_folders(out("missing"), names).empty());
+  EXPECT_EQ(earlier_runs_warning(out("o"), {}), "");
+}
+
 TEST_F(Batch, AShardWithoutRunsWritesAnEmptySummary) {
   const auto r = run(out("none/deeper"), 1, Shard{5, 8});  // four runs: indices 0..3
   EXPECT_TRUE(r.results.empty());

@@ -1,5 +1,6 @@
 #include "spinpdr/batch/summary.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
@@ -165,6 +166,33 @@ void write_summary(const std::string& out_dir, const Summary& s) {
   if (ec) throw core::IoError(out_dir, "cannot create the output folder: " + ec.message());
   io::write_file_atomically(out_dir + "/summary.json", to_json(s).dump(2) + "\n");
   io::write_file_atomically(out_dir + "/summary.csv", csv);
+}
+
+std::vector<std::string> earlier_run_folders(const std::string& out_dir,
+                                             const std::vector<std::string>& run_names) {
+  namespace fs = std::filesystem;
+  std::vector<std::string> out;
+  std::error_code ec;
+  for (fs::directory_iterator it(out_dir, ec), end; !ec && it != end; it.increment(ec)) {
+    const std::string name = it->path().filename().string();
+    if (!it->is_directory(ec) || !fs::exists(it->path() / "metrics.json", ec)) continue;
+    if (std::find(run_names.begin(), run_names.end(), name) == run_names.end()) out.push_back(name);
+  }
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+std::string earlier_runs_warning(const std::string& out_dir,
+                                 const std::vector<std::string>& folders) {
+  if (folders.empty()) return {};
+  std::string names;
+  for (std::size_t i = 0; i < folders.size() && i < 5; ++i)
+    names += (i == 0 ? "" : ", ") + folders[i];
+  if (folders.size() > 5) names += ", ...";
+  return out_dir + " holds " + std::to_string(folders.size()) + " run folder" +
+         (folders.size() == 1 ? "" : "s") + " of an earlier batch (" + names +
+         "): kept, but summary.csv, summary.json and the report list only this batch's runs; "
+         "give each batch its own --out to keep them apart";
 }
 
 std::vector<std::string> finish_batch(const std::string& out_dir,

@@ -59,6 +59,15 @@ std::string summary_csv(const Summary& s, const std::string& out_dir);
 /// Writes OUT/summary.json and OUT/summary.csv, each atomically.
 void write_summary(const std::string& out_dir, const Summary& s);
 
+/// The run folders in `out_dir` (sub-folders with a metrics.json) that are none of
+/// `run_names`, sorted: what an earlier batch left there. They are kept (nothing is deleted),
+/// but summary.csv, summary.json and the report list only this batch's runs.
+std::vector<std::string> earlier_run_folders(const std::string& out_dir,
+                                             const std::vector<std::string>& run_names);
+/// The warning for them: "OUT holds 2 run folders of an earlier batch (a, b): ...", or empty.
+std::string earlier_runs_warning(const std::string& out_dir,
+                                 const std::vector<std::string>& folders);
+
 /// Everything a finished batch (or a merge) does once OUT/summary.json and summary.csv are
 /// written: `spinpdr run` and `spinpdr merge` both end here. Writes the figures and
 /// OUT/report.md and report.html (report::write_report), loading the floor plan of runs
