@@ -3,6 +3,7 @@
 spinpdr_add_module(render
   SOURCES
     src/canvas.cpp
+    src/figure_heading.cpp
     src/figure_map.cpp
     src/figure_plots.cpp
     src/image.cpp

@@ -60,6 +60,14 @@ Frame equal_aspect_frame(const cv::Rect& rect, double xlo, double xhi, double yl
   return {rect, cx - 0.5 * w, cx + 0.5 * w, cy - 0.5 * h, cy + 0.5 * h};
 }
 
+Frame ticked_frame(const cv::Rect& rect, Range x, Range y) {
+  if (x.empty()) x = {0.0, 1.0};
+  if (y.empty()) y = {0.0, 1.0};
+  widen_to_ticks(x.lo, x.hi, std::max(3, rect.width / 110));
+  widen_to_ticks(y.lo, y.hi, std::max(3, rect.height / 70));
+  return {rect, x.lo, x.hi, y.lo, y.hi};
+}
+
 std::string tick_label(double v, double spacing) {
   const int decimals = std::max(0, static_cast<int>(-std::floor(std::log10(spacing) + 1e-9)));
   std::ostringstream o;

@@ -3,6 +3,8 @@
 // with a title, one plot rectangle, axes with nice-number ticks, and a legend column.
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -29,6 +31,19 @@ struct Frame {
 /// The range [lo, hi] on both axes, widened so that one unit has the same length in x and y
 /// and the frame fills `rect`.
 Frame equal_aspect_frame(const cv::Rect& rect, double xlo, double xhi, double ylo, double yhi);
+
+/// A data range grown one value at a time; non-finite values are skipped.
+struct Range {
+  double lo = 1e300, hi = -1e300;
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return lo > hi; }
+};
+/// The ranges widened outwards to whole nice-number ticks ([0, 1] where empty).
+Frame ticked_frame(const cv::Rect& rect, Range x, Range y);
 
 struct LegendEntry {
   std::string label;
