@@ -8,6 +8,7 @@ spinpdr_add_module(render
     src/figure_plots.cpp
     src/image.cpp
     src/options.cpp
+    src/palette.cpp
     src/ticks.cpp
   PUBLIC_DEPS
     spinpdr::io

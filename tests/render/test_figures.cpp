@@ -27,7 +27,7 @@ TEST(MapFigure, TrackColourAtProjectedPointsBackgroundElsewhere) {
                              std::hypot(x - 10, y - 10) < 1.0 || std::hypot(x, y - 10) < 1.0;
     if (near_corner) continue;
     ++tried;
-    hits += colour_near(img, p.x_px(x), p.y_px(y), series_colour(0));
+    hits += colour_near(img, p.x_px(x), p.y_px(y), algorithm_style("spincal").colour);
   }
   EXPECT_EQ(hits, tried);
   EXPECT_GT(tried, 50);
@@ -42,19 +42,20 @@ TEST(MapFigure, TrackColourAtProjectedPointsBackgroundElsewhere) {
 TEST(MapFigure, GroundTruthBlackAndSecondTrackInItsOwnColour) {
   MapFigure f;
   f.ground_truth = square();
-  f.tracks.push_back({"a", square(30.0)});
-  f.tracks.push_back({"b", square(15.0)});
+  f.tracks.push_back({"spincal", square(30.0)});
+  f.tracks.push_back({"fused", square(15.0)});
+  const Rgb spincal = algorithm_style("spincal").colour, fused = algorithm_style("fused").colour;
   const auto o = small();
   const Image img = render_map(f, o);
   const auto p = map_projection(f, o);
   // Points on the top edges (y = 10), between the corners.
   for (double x : {3.0, 4.5, 6.0}) {
     EXPECT_TRUE(colour_near(img, p.x_px(x), p.y_px(10.0), Rgb{0, 0, 0})) << x;
-    EXPECT_TRUE(colour_near(img, p.x_px(x + 30.0), p.y_px(10.0), series_colour(0))) << x;
-    EXPECT_TRUE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), series_colour(1))) << x;
-    EXPECT_FALSE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), series_colour(0))) << x;
+    EXPECT_TRUE(colour_near(img, p.x_px(x + 30.0), p.y_px(10.0), spincal)) << x;
+    EXPECT_TRUE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), fused)) << x;
+    EXPECT_FALSE(colour_near(img, p.x_px(x + 15.0), p.y_px(10.0), spincal)) << x;
   }
-  EXPECT_NE(series_colour(0), series_colour(1));
+  EXPECT_NE(spincal, fused);
 }
 
 TEST(MapFigure, OccupancyGridUnderTheTrack) {
@@ -72,21 +73,22 @@ TEST(MapFigure, OccupancyGridUnderTheTrack) {
   EXPECT_EQ(img.at(static_cast<int>(p.x_px(5.0)), static_cast<int>(p.y_px(5.0))), (Rgb{0, 0, 0}));
   EXPECT_EQ(img.at(static_cast<int>(p.x_px(2.3)), static_cast<int>(p.y_px(6.7))),
             (Rgb{255, 255, 255}));
-  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(10.0), series_colour(0)));
+  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(10.0), algorithm_style("spincal").colour));
 }
 
 TEST(MapFigure, WaypointErrorVectorsInTheTrackColour) {
   MapFigure f;
-  f.tracks.push_back({"a", square()});
+  f.tracks.push_back({"spincal", square()});
+  const Rgb spincal = algorithm_style("spincal").colour;
   // Surveyed at (5, 4) at t = 5 s, where the track is at (5, 0): a 4 m error vector.
   f.waypoints.push_back({5.0, 5.0, 4.0, 0});
   const auto o = small();
   const Image img = render_map(f, o);
   const auto p = map_projection(f, o);
-  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(2.0), series_colour(0)));
+  EXPECT_TRUE(colour_near(img, p.x_px(5.0), p.y_px(2.0), spincal));
   MapFigure without = f;
   without.waypoints.clear();
-  EXPECT_FALSE(colour_near(render_map(without, o), p.x_px(5.0), p.y_px(2.0), series_colour(0)));
+  EXPECT_FALSE(colour_near(render_map(without, o), p.x_px(5.0), p.y_px(2.0), spincal));
 }
 
 TEST(Png, SameInputSameBytesOtherInputOtherBytes) {
@@ -111,18 +113,20 @@ TEST(Png, SameInputSameBytesOtherInputOtherBytes) {
 TEST(HeadingFigure, EverySeriesDrawnInItsColour) {
   HeadingFigure f;
   f.t0_s = 100.0;
-  for (int k = 0; k < 3; ++k) {
+  const std::vector<std::string> names = {"spincal", "magnetic", "fused"};
+  for (std::size_t k = 0; k < names.size(); ++k) {
     Series s;
-    s.name = "algo" + std::to_string(k);
+    s.name = names[k];
     for (int i = 0; i < 1000; ++i) {
       s.t_s.push_back(100.0 + 0.1 * i);
-      s.values.push_back(0.01 * i + k);  // ramps that wrap past 180 deg
+      s.values.push_back(0.01 * i + 0.5 * k);  // ramps that wrap past 180 deg
     }
     f.headings_rad.push_back(s);
   }
   const Image img = render_heading(f, small());
-  for (std::size_t k = 0; k < 3; ++k) EXPECT_GT(count(img, series_colour(k)), 300u) << k;
-  EXPECT_EQ(count(img, series_colour(3)), 0u);
+  for (const auto& n : names)
+    EXPECT_GT(count(img, algorithm_style(n).colour, kPlotEnd_px), 300u) << n;
+  EXPECT_EQ(count(img, algorithm_style("smoothed").colour), 0u);
   EXPECT_EQ(encode_png(img), encode_png(render_heading(f, small())));
 }
 

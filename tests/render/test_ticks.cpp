@@ -75,5 +75,37 @@ TEST(RenderOptions, RejectsUnknownKeysFiguresAndSizes) {
   EXPECT_NE(message("[render]\nwidth_px = 10\n").find("r.ini:2"), std::string::npos);
 }
 
+TEST(RenderOptions, AlgorithmsChooseTheTracksDerivedOnesFollow) {
+  const auto all = RenderOptions::load(config::Ini::parse("", "empty.ini", "."));
+  EXPECT_TRUE(all.draws("magnetic"));
+  EXPECT_TRUE(all.draws("someone_elses"));
+  const auto o = RenderOptions::load(
+      config::Ini::parse("[render]\nalgorithms = spincal, fused\n", "r.ini", "."));
+  EXPECT_TRUE(o.draws("spincal"));
+  EXPECT_TRUE(o.draws("spincal_pf_smooth"));
+  EXPECT_TRUE(o.draws("fused"));
+  EXPECT_FALSE(o.draws("magnetic"));
+  EXPECT_FALSE(o.draws("spincal3d"));  // a longer name, not one derived from spincal
+  EXPECT_FALSE(o.draws("someone_elses"));
+}
+
+TEST(RenderOptions, RejectsUnknownAlgorithmsNamingFileAndLine) {
+  const auto message = [](const std::string& text) {
+    try {
+      RenderOptions::load(config::Ini::parse(text, "r.ini", "."));
+    } catch (const config::ConfigError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  const auto typo = message("[render]\nwidth_px = 640\nalgorithms = spincal, madgwik\n");
+  EXPECT_NE(typo.find("r.ini:3: [render] algorithms: unknown algorithm 'madgwik'"),
+            std::string::npos)
+      << typo;
+  EXPECT_NE(typo.find("did you mean 'madgwick'"), std::string::npos) << typo;
+  EXPECT_NE(message("[render]\nalgorithms =\n").find("r.ini:2"), std::string::npos);
+  EXPECT_NE(message("[render]\nalgorithms = spincal,\n").find("r.ini:2"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace spinpdr::render

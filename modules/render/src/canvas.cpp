@@ -45,6 +45,56 @@ std::vector<cv::Point> thinned(const std::vector<cv::Point>& run) {
   return out;
 }
 
+// On and off lengths [px], alternating, starting with on.
+std::vector<double> dash_pattern(LineStyle style) {
+  switch (style) {
+    case LineStyle::dashed:
+      return {12.0, 8.0};
+    case LineStyle::dotted:
+      return {3.0, 5.0};
+    case LineStyle::dash_dot:
+      return {12.0, 5.0, 3.0, 5.0};
+    case LineStyle::long_dash:
+      return {24.0, 8.0};
+    case LineStyle::solid:
+      break;
+  }
+  return {};
+}
+
+// The "on" pieces of the pattern along the polyline, cut where the pattern says, not at the
+// points: a track with a point every 10 px still shows 3 px dots.
+std::vector<std::vector<cv::Point>> dashes(const std::vector<cv::Point>& run, LineStyle style) {
+  const std::vector<double> pattern = dash_pattern(style);
+  std::vector<std::vector<cv::Point>> out;
+  if (pattern.empty() || run.empty()) return {run};
+  std::size_t piece = 0;
+  double left_px = pattern[0];
+  std::vector<cv::Point> current = {run[0]};
+  for (std::size_t i = 1; i < run.size(); ++i) {
+    const cv::Point a = run[i - 1], b = run[i];
+    const double len_px = std::hypot(b.x - a.x, b.y - a.y) / kScale;
+    double done_px = 0.0;
+    while (len_px - done_px > left_px) {
+      done_px += left_px;
+      const double u = done_px / len_px;
+      const cv::Point q(a.x + static_cast<int>(std::lround(u * (b.x - a.x))),
+                        a.y + static_cast<int>(std::lround(u * (b.y - a.y))));
+      if (piece % 2 == 0) {
+        current.push_back(q);
+        out.push_back(std::move(current));
+      }
+      current = {q};
+      piece = (piece + 1) % pattern.size();
+      left_px = pattern[piece];
+    }
+    left_px -= len_px - done_px;
+    if (piece % 2 == 0) current.push_back(b);
+  }
+  if (piece % 2 == 0 && current.size() >= 2) out.push_back(std::move(current));
+  return out;
+}
+
 }  // namespace
 
 cv::Scalar scalar(Rgb c) {
@@ -151,14 +201,12 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
   if (legend_.width <= 0) return;
   int y = legend_.y + 12;
   for (const auto& e : entries) {
-    const cv::Point a(legend_.x, y), b(legend_.x + 30, y);
+    const cv::Point a(legend_.x, y), b(legend_.x + 40, y);
     switch (e.kind) {
       case LegendEntry::kLine:
-        cv::line(mat_, a, b, scalar(e.colour), 3, cv::LINE_AA);
-        break;
-      case LegendEntry::kDashed:
-        cv::line(mat_, a, {a.x + 10, y}, scalar(e.colour), 3, cv::LINE_AA);
-        cv::line(mat_, {a.x + 20, y}, b, scalar(e.colour), 3, cv::LINE_AA);
+        // The pattern as the plot draws it, 40 px: long enough for each pattern to show whole.
+        for (const auto& piece : dashes({a * (1 << kShift), b * (1 << kShift)}, e.line))
+          cv::polylines(mat_, piece, false, scalar(e.colour), 3, cv::LINE_AA, kShift);
         break;
       case LegendEntry::kDot:
         cv::circle(mat_, {a.x + 15, y}, 4, scalar(e.colour), cv::FILLED, cv::LINE_AA);
@@ -171,47 +219,36 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
         cv::rectangle(mat_, {a.x + 10, y - 5}, {a.x + 20, y + 5}, scalar(kBlack), 1);
         break;
     }
-    text(e.label, {legend_.x + 38, y + 5}, 0.5, kBlack);
+    text(e.label, {legend_.x + 48, y + 5}, 0.5, kBlack);
     y += 24;
   }
 }
 
 void Canvas::line(const Frame& f, const std::vector<double>& x, const std::vector<double>& y, Rgb c,
-                  int thickness, bool dashed, double max_gap, double max_jump) {
+                  int thickness, LineStyle style, double max_gap, double max_jump) {
   cv::Mat roi = mat_(f.rect);  // drawing into the plot's view clips to it
   const cv::Point origin = f.rect.tl();
   std::vector<std::vector<cv::Point>> runs(1);
   const std::size_t n = std::min(x.size(), y.size());
-  double drawn_px = 0.0;  // dashes: 12 px on, 8 px off, by the length so far
-  bool have_last = false, was_on = true;
-  cv::Point last;
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(x[i]) || !std::isfinite(y[i])) {
-      runs.emplace_back();
-      have_last = false;
+      if (!runs.back().empty()) runs.emplace_back();
       continue;
     }
-    const cv::Point p = fixed(f.px(x[i], y[i]), origin);
     const bool gap =
         i > 0 && (std::abs(x[i] - x[i - 1]) > max_gap || std::abs(y[i] - y[i - 1]) > max_jump);
-    if (gap) runs.emplace_back();
-    bool on = true;
-    if (dashed && have_last && !gap) {
-      drawn_px += std::hypot(p.x - last.x, p.y - last.y) / kScale;
-      on = std::fmod(drawn_px, 20.0) < 12.0;
-      if (on && !was_on) runs.emplace_back(1, last);  // the dash starts where the gap ended
-    }
-    if (on) runs.back().push_back(p);
-    if (!on && was_on) runs.emplace_back();
-    was_on = on;
-    last = p;
-    have_last = true;
+    if (gap && !runs.back().empty()) runs.emplace_back();
+    runs.back().push_back(fixed(f.px(x[i], y[i]), origin));
   }
+  const bool solid = style == LineStyle::solid;
   for (const auto& r : runs) {
-    if (r.size() == 1 && !dashed)
+    if (r.size() == 1 && solid)
       cv::circle(roi, r[0], thickness * 8, scalar(c), cv::FILLED, cv::LINE_AA, kShift);
-    if (r.size() >= 2)
-      cv::polylines(roi, thinned(r), false, scalar(c), thickness, cv::LINE_AA, kShift);
+    if (r.size() < 2) continue;
+    const std::vector<cv::Point> thin = thinned(r);
+    for (const auto& piece :
+         solid ? std::vector<std::vector<cv::Point>>{thin} : dashes(thin, style))
+      cv::polylines(roi, piece, false, scalar(c), thickness, cv::LINE_AA, kShift);
   }
 }
 

@@ -10,6 +10,7 @@
 
 #include "spinpdr/render/image.h"
 #include "spinpdr/render/options.h"
+#include "spinpdr/render/palette.h"
 
 namespace spinpdr::render::detail {
 
@@ -48,7 +49,8 @@ Frame ticked_frame(const cv::Rect& rect, Range x, Range y);
 struct LegendEntry {
   std::string label;
   Rgb colour;
-  enum Kind { kLine, kDashed, kDot, kMarker, kSquare } kind = kLine;
+  enum Kind { kLine, kDot, kMarker, kSquare } kind = kLine;
+  LineStyle line = LineStyle::solid;  ///< kLine's pattern
 };
 
 class Canvas {
@@ -65,9 +67,9 @@ class Canvas {
   void axes(const Frame& f, const std::string& x_label, const std::string& y_label, bool grid);
   void legend(const std::vector<LegendEntry>& entries);
   /// A line through the points, clipped to the plot; a gap where consecutive x differ by more
-  /// than max_gap or |dy| exceeds max_jump (in data units).
+  /// than max_gap or |dy| exceeds max_jump (in data units), and at non-finite points.
   void line(const Frame& f, const std::vector<double>& x, const std::vector<double>& y, Rgb c,
-            int thickness, bool dashed, double max_gap = 1e300, double max_jump = 1e300);
+            int thickness, LineStyle style, double max_gap = 1e300, double max_jump = 1e300);
   void dot(const Frame& f, double x, double y, int radius_px, Rgb c, bool filled = true);
   /// Text with its left end at a pixel; anchor_right puts its right end there instead.
   void text(const std::string& s, cv::Point at, double scale, Rgb c, bool anchor_right = false);

@@ -32,15 +32,18 @@ Image render_heading(const HeadingFigure& fig, const RenderOptions& options) {
   Frame f = ticked_frame(c.plot(), x, {-180.0, 180.0});
   c.axes(f, "time [s]", "heading from east, CCW [deg]", true);
   std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < fig.headings_rad.size(); ++i) {
+  std::vector<std::string> names;
+  for (const auto& s : fig.headings_rad) names.push_back(s.name);
+  for (const std::size_t i : drawing_order(names)) {
     const auto& s = fig.headings_rad[i];
+    if (!options.draws(s.name)) continue;
     std::vector<double> t(s.t_s.size()), deg(s.values.size());
     for (std::size_t k = 0; k < t.size(); ++k) t[k] = s.t_s[k] - fig.t0_s;
     for (std::size_t k = 0; k < deg.size(); ++k) deg[k] = wrapped_deg(s.values[k]);
     // Broken where it wraps (a jump of more than half a turn) and across gaps over a second.
-    c.line(f, t, deg, series_colour(i), 2, series_dashed(i), 1.0, 180.0);
-    legend.push_back(
-        {s.name, series_colour(i), series_dashed(i) ? LegendEntry::kDashed : LegendEntry::kLine});
+    const SeriesStyle style = algorithm_style(s.name);
+    c.line(f, t, deg, style.colour, 2, style.line, 1.0, 180.0);
+    legend.push_back({s.name, style.colour, LegendEntry::kLine, style.line});
   }
   c.legend(legend);
   c.title(fig.title);

@@ -48,9 +48,11 @@ Frame world_frame(const cv::Rect& rect, Bounds b, const mrpt::maps::COccupancyGr
                                     b.yhi + margin);
 }
 
-Bounds map_bounds(const MapFigure& f) {
+// Of the tracks drawn only: one left out by [render] algorithms does not shrink the others.
+Bounds map_bounds(const MapFigure& f, const RenderOptions& options) {
   Bounds b;
-  for (const auto& t : f.tracks) b.add(t.track);
+  for (const auto& t : f.tracks)
+    if (options.draws(t.name)) b.add(t.track);
   if (f.ground_truth) b.add(*f.ground_truth);
   for (const auto& w : f.waypoints) b.add(w.x_m, w.y_m);
   return b;
@@ -74,13 +76,23 @@ void draw_grid_map(Canvas& c, const Frame& f, const mrpt::maps::COccupancyGridMa
   }
 }
 
-void line_of(Canvas& c, const Frame& f, const core::Track& t, Rgb colour, int th, bool dashed) {
+void line_of(Canvas& c, const Frame& f, const core::Track& t, Rgb colour, int th, LineStyle style) {
   std::vector<double> x, y;
   for (const auto& p : t) {
     x.push_back(p.pose.x());
     y.push_back(p.pose.y());
   }
-  c.line(f, x, y, colour, th, dashed);
+  c.line(f, x, y, colour, th, style);
+}
+
+// The tracks the options draw, in drawing order.
+std::vector<const NamedTrack*> drawn(const MapFigure& fig, const RenderOptions& options) {
+  std::vector<std::string> names;
+  for (const auto& t : fig.tracks) names.push_back(t.name);
+  std::vector<const NamedTrack*> out;
+  for (const std::size_t i : drawing_order(names))
+    if (options.draws(fig.tracks[i].name)) out.push_back(&fig.tracks[i]);
+  return out;
 }
 
 std::string metres(double v) {
@@ -118,30 +130,33 @@ void draw_scale_and_north(Canvas& c, const Frame& f) {
   c.text("N", {tip.x - 7, tip.y - 8}, 0.6, detail::kBlack);
 }
 
-void draw_waypoints(Canvas& c, const Frame& f, const MapFigure& fig) {
+void draw_waypoints(Canvas& c, const Frame& f, const MapFigure& fig,
+                    const std::vector<const NamedTrack*>& tracks) {
   for (const auto& w : fig.waypoints) {
-    for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
-      const auto est = eval::interpolate(fig.tracks[i].track, w.t_s);
+    for (const NamedTrack* t : tracks) {
+      const auto est = eval::interpolate(t->track, w.t_s);
       if (!est) continue;
-      c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, series_colour(i), 2, false);
+      c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, algorithm_style(t->name).colour, 2,
+             LineStyle::solid);
     }
     c.dot(f, w.x_m, w.y_m, 5, detail::kBlack, false);
   }
 }
 
-void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig) {
-  for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
-    const auto& t = fig.tracks[i].track;
+void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig,
+               const std::vector<const NamedTrack*>& tracks) {
+  for (const NamedTrack* named : tracks) {
+    const auto& t = named->track;
     if (t.empty()) continue;
     const cv::Point2d p = f.px(t.back().pose.x(), t.back().pose.y());
     const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
-    cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5}, detail::scalar(series_colour(i)),
-                  cv::FILLED);
+    cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5},
+                  detail::scalar(algorithm_style(named->name).colour), cv::FILLED);
     cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5}, detail::scalar(detail::kBlack),
                   1);
   }
   const core::Track* first = fig.ground_truth ? &*fig.ground_truth : nullptr;
-  if (!first && !fig.tracks.empty()) first = &fig.tracks.front().track;
+  if (!first && !tracks.empty()) first = &tracks.front()->track;
   if (first && !first->empty())
     c.dot(f, first->front().pose.x(), first->front().pose.y(), 9, detail::kBlack, false);
 }
@@ -149,7 +164,8 @@ void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig) {
 }  // namespace
 
 MapProjection map_projection(const MapFigure& figure, const RenderOptions& options) {
-  const Frame f = world_frame(Canvas::plot_rect(options, true), map_bounds(figure), figure.map);
+  const Frame f =
+      world_frame(Canvas::plot_rect(options, true), map_bounds(figure, options), figure.map);
   MapProjection p;
   p.x0_m = f.x0;
   p.y0_m = f.y1;
@@ -161,21 +177,21 @@ MapProjection map_projection(const MapFigure& figure, const RenderOptions& optio
 
 Image render_map(const MapFigure& fig, const RenderOptions& options) {
   Canvas c(options, true);
-  const Frame f = world_frame(c.plot(), map_bounds(fig), fig.map);
+  const Frame f = world_frame(c.plot(), map_bounds(fig, options), fig.map);
   if (fig.map) draw_grid_map(c, f, *fig.map);
   c.axes(f, "x (east) [m]", "y (north) [m]", fig.map == nullptr);
   std::vector<LegendEntry> legend;
-  if (fig.ground_truth) {
-    line_of(c, f, *fig.ground_truth, detail::kBlack, 2, false);
-    legend.push_back({"ground truth", detail::kBlack, LegendEntry::kLine});
+  if (fig.ground_truth) legend.push_back({"ground truth", kTruthColour, LegendEntry::kLine});
+  const auto tracks = drawn(fig, options);
+  for (const NamedTrack* t : tracks) {
+    const SeriesStyle style = algorithm_style(t->name);
+    line_of(c, f, t->track, style.colour, 2, style.line);
+    legend.push_back({t->name, style.colour, LegendEntry::kLine, style.line});
   }
-  for (std::size_t i = 0; i < fig.tracks.size(); ++i) {
-    line_of(c, f, fig.tracks[i].track, series_colour(i), 2, series_dashed(i));
-    legend.push_back({fig.tracks[i].name, series_colour(i),
-                      series_dashed(i) ? LegendEntry::kDashed : LegendEntry::kLine});
-  }
-  draw_waypoints(c, f, fig);
-  draw_ends(c, f, fig);
+  // On top: where a track follows the truth, the truth shows.
+  if (fig.ground_truth) line_of(c, f, *fig.ground_truth, kTruthColour, 2, LineStyle::solid);
+  draw_waypoints(c, f, fig, tracks);
+  draw_ends(c, f, fig, tracks);
   if (!fig.waypoints.empty())
     legend.push_back({"waypoint, errors", detail::kBlack, LegendEntry::kMarker});
   legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
@@ -206,7 +222,7 @@ Image render_particles(const ParticleFigure& fig, const RenderOptions& options) 
   const Frame f = world_frame(c.plot(), b, fig.map);
   if (fig.map) draw_grid_map(c, f, *fig.map);
   c.axes(f, "x (east) [m]", "y (north) [m]", fig.map == nullptr);
-  line_of(c, f, fig.track, detail::kGrey, 1, false);
+  line_of(c, f, fig.track, detail::kGrey, 1, LineStyle::solid);
   std::vector<LegendEntry> legend = {{"filtered track", detail::kGrey, LegendEntry::kLine}};
   for (std::size_t i = 0; i < fig.snapshots.size(); ++i) {
     const auto& s = fig.snapshots[i];

@@ -40,11 +40,11 @@ Image render_step_signal(const StepSignalFigure& fig, const RenderOptions& optio
   const Frame f = ticked_frame(c.plot(), x, y);
   c.axes(f, "time [s]", "low-passed |a| [m/s^2]", true);
   const Rgb signal = okabe_ito()[1], peaks = okabe_ito()[0];
-  c.line(f, t, a, signal, 2, false, 1.0);
+  c.line(f, t, a, signal, 2, LineStyle::solid, 1.0);
   std::vector<LegendEntry> legend = {{"low-passed |a|", signal, LegendEntry::kLine}};
   if (have_threshold) {
-    c.line(f, t, th, detail::kBlack, 1, true, 1.0);
-    legend.push_back({"threshold", detail::kBlack, LegendEntry::kDashed});
+    c.line(f, t, th, detail::kBlack, 1, LineStyle::dashed, 1.0);
+    legend.push_back({"threshold", detail::kBlack, LegendEntry::kLine, LineStyle::dashed});
   }
   std::size_t shown = 0;
   for (std::size_t i = 0; i < std::min(fig.peak_t_s.size(), fig.peak_mps2.size()); ++i)
@@ -99,7 +99,7 @@ Image render_spin_field(const SpinFieldFigure& fig, const RenderOptions& options
     const auto draw = [&](const std::vector<Eigen::Vector2d>& pts, Rgb colour) {
       std::vector<double> x, y;
       for (const auto& p : pts) x.push_back(p.x()), y.push_back(p.y());
-      c.line(f, x, y, colour, 2, false);
+      c.line(f, x, y, colour, 2, LineStyle::solid);
     };
     draw(ellipse, fit);
     draw(circle, ring);

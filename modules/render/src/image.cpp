@@ -54,8 +54,4 @@ Rgb series_colour(std::size_t i) {
   return okabe_ito()[i % okabe_ito().size()];
 }
 
-bool series_dashed(std::size_t i) {
-  return i >= okabe_ito().size();
-}
-
 }  // namespace spinpdr::render

@@ -4,6 +4,7 @@
 
 #include "spinpdr/config/section.h"
 #include "spinpdr/config/shown_text.h"
+#include "spinpdr/render/palette.h"
 
 namespace spinpdr::render {
 
@@ -16,6 +17,32 @@ bool RenderOptions::enabled(const std::string& figure) const {
   return std::find(figures.begin(), figures.end(), figure) != figures.end();
 }
 
+bool RenderOptions::draws(const std::string& name) const {
+  const auto has = [&](const std::string& n) {
+    return std::find(algorithms.begin(), algorithms.end(), n) != algorithms.end();
+  };
+  const std::string base = base_algorithm(name);
+  return has("all") || has(name) || (!base.empty() && has(base));
+}
+
+namespace {
+
+// Throws, naming [render] key's line, when a name of `given` is not in `known`.
+void check_names(const config::Ini& ini, const char* key, const std::vector<std::string>& given,
+                 const std::vector<std::string>& known, const char* what) {
+  for (const auto& g : given) {
+    if (std::find(known.begin(), known.end(), g) != known.end()) continue;
+    std::string list;
+    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
+    const auto near = config::nearest_name(g, known);
+    throw config::ConfigError(ini.find("render", key)->origin + ": [render] " + key + ": unknown " +
+                              what + " '" + config::shown_text(g) + "' (one of " + list +
+                              (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
+  }
+}
+
+}  // namespace
+
 RenderOptions RenderOptions::load(const config::Ini& ini) {
   RenderOptions o;
   config::Section s(ini, "render");
@@ -24,16 +51,18 @@ RenderOptions RenderOptions::load(const config::Ini& ini) {
   s.get("height_px", o.height_px, 320, 8000);
   std::vector<std::string> figures;
   if (s.get_list("figures", figures)) {
-    const auto& known = known_figures();
-    for (const auto& f : figures) {
-      if (std::find(known.begin(), known.end(), f) != known.end()) continue;
-      const auto near = config::nearest_name(f, known);
-      throw config::ConfigError(ini.find("render", "figures")->origin +
-                                ": [render] figures: unknown figure '" + config::shown_text(f) +
-                                "' (one of map, heading, steps, spin, particles" +
-                                (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
-    }
+    check_names(ini, "figures", figures, known_figures(), "figure");
     o.figures = figures;
+  }
+  std::vector<std::string> algorithms;
+  if (s.get_list("algorithms", algorithms)) {
+    std::vector<std::string> known = {"all"};
+    for (const auto& a : styled_algorithms()) known.push_back(a);
+    check_names(ini, "algorithms", algorithms, known, "algorithm");
+    if (algorithms.empty())
+      throw config::ConfigError(ini.find("render", "algorithms")->origin +
+                                ": [render] algorithms: empty (\"all\", or names of algorithms)");
+    o.algorithms = algorithms;
   }
   s.get("step_window_s", o.step_window_s, 0.0, 1e6);
   s.get("particle_snapshots", o.particle_snapshots, 1, 12);

@@ -212,7 +212,7 @@ void RunFigures::map_figure(Made& made) const {
   f.title = run_.name + ": tracks";
   f.map = map_ ? &*map_ : nullptr;
   for (const auto& a : algorithms_)
-    if (a.ok && exists("track_" + a.name + ".txt")) {
+    if (a.ok && options_.render.draws(a.name) && exists("track_" + a.name + ".txt")) {
       auto track = detail::read_track_thinned(path("track_" + a.name + ".txt"), kFigureRows);
       if (f.map) track = detail::placed_for_map(*run_.metrics, a.name, std::move(track));
       f.tracks.push_back({a.name, std::move(track)});
@@ -243,7 +243,7 @@ void RunFigures::heading_figure(Made& made) const {
   f.title = run_.name + ": heading";
   f.t0_s = t0_s_;
   for (const auto& a : algorithms_) {
-    if (!a.ok || !exists("heading_" + a.name + ".txt")) continue;
+    if (!a.ok || !options_.render.draws(a.name) || !exists("heading_" + a.name + ".txt")) continue;
     auto c = detail::read_columns_thinned(path("heading_" + a.name + ".txt"), 2, kFigureRows);
     f.headings_rad.push_back({a.name, std::move(c[0]), std::move(c[1])});
   }

@@ -8,6 +8,7 @@
 #include "spinpdr/core/track.h"
 #include "spinpdr/render/image.h"
 #include "spinpdr/render/options.h"
+#include "spinpdr/render/palette.h"
 
 namespace mrpt::maps {
 class COccupancyGridMap2D;
@@ -15,14 +16,15 @@ class COccupancyGridMap2D;
 
 namespace spinpdr::render {
 
-/// One algorithm's track; series are coloured in the order given (series_colour).
+/// One algorithm's track, drawn in the algorithm's style (algorithm_style) whichever others
+/// are beside it, in drawing_order, and only when RenderOptions::draws it.
 struct NamedTrack {
   std::string name;
   core::Track track;
 };
 
-/// Figure 1: every track on the floor plan (or on a metric grid), ground truth in black,
-/// waypoints with the error vector of every track at the waypoint's time.
+/// Figure 1: every track on the floor plan (or on a metric grid), ground truth in black over
+/// them, waypoints with the error vector of every track at the waypoint's time.
 struct MapFigure {
   std::string title;
   std::vector<NamedTrack> tracks;
@@ -51,7 +53,8 @@ struct Series {
 };
 
 /// Figure 2 (the paper's Fig. 10): heading [rad, from east, CCW] against time of every
-/// algorithm; drawn in degrees in (-180, 180], the line broken where it wraps.
+/// algorithm, each in its style, in drawing order; drawn in degrees in (-180, 180], the line
+/// broken where it wraps.
 struct HeadingFigure {
   std::string title;
   std::vector<Series> headings_rad;

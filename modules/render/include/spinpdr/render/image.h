@@ -34,8 +34,8 @@ void write_png(const std::string& path, const Image& image);
 /// The colour-blind-safe palette of Okabe and Ito (2008) without black, which is reserved for
 /// ground truth: vermillion, blue, bluish green, orange, reddish purple, sky blue, yellow.
 const std::vector<Rgb>& okabe_ito();
-/// Series i's colour; from the eighth series on, colours repeat and lines are dashed.
+/// The i-th colour of okabe_ito(), repeating after seven: for things that are no algorithm
+/// (particle snapshots). Algorithms have their own fixed colours: algorithm_style (palette.h).
 Rgb series_colour(std::size_t i);
-bool series_dashed(std::size_t i);
 
 }  // namespace spinpdr::render

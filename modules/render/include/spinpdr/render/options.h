@@ -18,8 +18,14 @@ struct RenderOptions {
   /// told apart; 0 shows the whole run [s].
   double step_window_s = 20.0;
   int particle_snapshots = 4;  ///< clouds drawn, evenly spaced over the filter's snapshots
+  /// Which algorithms' tracks and headings the figures draw: "all", or names of
+  /// styled_algorithms(); a derived track (`<algo>_pf`, `<algo>_pf_smooth`) follows its
+  /// algorithm. The ground truth is drawn whenever the run has one.
+  std::vector<std::string> algorithms = {"all"};
 
   bool enabled(const std::string& figure) const;
+  /// Whether the figures draw the algorithm `name` ([render] algorithms).
+  bool draws(const std::string& name) const;
   /// Loads [render] (every key optional); throws config::ConfigError.
   static RenderOptions load(const config::Ini& ini);
 };
