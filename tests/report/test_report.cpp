@@ -47,10 +47,11 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   EXPECT_EQ(r.runs_ok, 2);
   EXPECT_EQ(r.runs_failed, 1);
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
-  // map, heading, steps, spin for each good run; no particle filter ran.
-  ASSERT_EQ(r.figures.size(), 8u);
+  // map, heading, heading error, steps, spin for each good run; no particle filter ran.
+  ASSERT_EQ(r.figures.size(), 10u);
   for (const char* run : {"loop_a", "loop_b"})
-    for (const char* fig : {"fig_map.png", "fig_heading.png", "fig_steps.png", "fig_spin.png"}) {
+    for (const char* fig : {"fig_map.png", "fig_heading.png", "fig_heading_error.png",
+                            "fig_steps.png", "fig_spin.png"}) {
       const std::string path = out + "/" + run + "/" + fig;
       ASSERT_TRUE(fs::exists(path)) << path;
       const auto img = render::decode_png(test::read_bytes(path));
@@ -64,9 +65,9 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0), 0u);
   EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
   EXPECT_NE(html.find("<title>spinpdr report: batch</title>"), std::string::npos);
-  EXPECT_EQ(occurrences(html, "<img "), 8u);
-  EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 8u);
-  EXPECT_EQ(occurrences(html, " alt=\"loop_"), 8u);
+  EXPECT_EQ(occurrences(html, "<img "), 10u);
+  EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 10u);
+  EXPECT_EQ(occurrences(html, " alt=\"loop_"), 10u);
   EXPECT_EQ(html.find("src=\"loop_"), std::string::npos);  // self-contained: nothing linked
   // The failed run is listed with its error, escaped, and without figures.
   EXPECT_NE(html.find("error: /data/broken.rawlog: not an MRPT rawlog &lt;truncated&gt;"),
@@ -99,6 +100,69 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   // spincal is the reference: its own difference is zero.
   EXPECT_NE(md.find("| loop_a | 0.00 |"), std::string::npos);
   EXPECT_NE(html.find("<th scope=\"col\">mahony</th>"), std::string::npos);
+}
+
+// The caption of the figure of `file` in report.md, or "" when there is none.
+std::string caption_of(const std::string& md, const std::string& file) {
+  const auto link = md.find("](" + file + ")\n\n");
+  if (link == std::string::npos) return "";
+  const auto start = link + file.size() + 5;
+  return md.substr(start, md.find('\n', start) - start);
+}
+
+TEST(Report, HeadingErrorFigureBesideTheHeadingOneSaysItIsAgainstTheTruth) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto o = small();
+  o.figures = {"heading", "spin"};
+  const auto r = write_report(out, o);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  // In report order: heading, then its error figure, then the spin figure.
+  ASSERT_EQ(r.figures.size(), 6u);
+  EXPECT_EQ(r.figures[0], out + "/loop_a/fig_heading.png");
+  EXPECT_EQ(r.figures[1], out + "/loop_a/fig_heading_error.png");
+  const std::string md = test::read_bytes(out + "/report.md");
+  const std::string caption = caption_of(md, "loop_a/fig_heading_error.png");
+  EXPECT_NE(caption.find("minus the ground truth's, wrapped to (-180, 180] deg"), std::string::npos)
+      << md;
+  EXPECT_NE(caption_of(md, "loop_a/fig_heading.png").find("ground truth in black"),
+            std::string::npos)
+      << md;
+  const std::string html = test::read_bytes(out + "/report.html");
+  EXPECT_NE(html.find("<figcaption>Heading error against time: each algorithm&#39;s heading minus "
+                      "the ground truth&#39;s"),
+            std::string::npos);
+}
+
+TEST(Report, WithoutGroundTruthTheHeadingErrorIsAgainstTheReferenceAlgorithm) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto m = ReportBatch::get().metrics("loop_a");
+  m["ground_truth"] = nullptr;
+  test::write_bytes(out + "/loop_a/metrics.json", m.dump(2));
+  auto o = small();
+  o.figures = {"heading"};
+  const auto r = write_report(out, o);
+  EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
+  const std::string md = test::read_bytes(out + "/report.md");
+  const std::string caption = caption_of(md, "loop_a/fig_heading_error.png");
+  // paper_chest.ini: [heading] reference = spincal.
+  EXPECT_NE(caption.find("minus spincal's, the run's reference algorithm"), std::string::npos)
+      << md;
+  EXPECT_EQ(caption_of(md, "loop_a/fig_heading.png").find("ground truth"), std::string::npos);
+  EXPECT_NE(caption_of(md, "loop_b/fig_heading_error.png").find("the ground truth's"),
+            std::string::npos);
+  // Without a reference heading either, a note instead of the figure.
+  m["algorithms"]["spincal"]["status"] = "error";
+  m["algorithms"]["spincal"]["error"] = "no fit";
+  for (auto& [name, a] : m["algorithms"].items()) a["heading_vs_reference_rad"] = nullptr;
+  test::write_bytes(out + "/loop_a/metrics.json", m.dump(2));
+  const auto r2 = write_report(out, o);
+  // (the first report's PNG stays on disk; the page no longer shows it)
+  EXPECT_EQ(caption_of(test::read_bytes(out + "/report.md"), "loop_a/fig_heading_error.png"), "");
+  ASSERT_EQ(r2.warnings.size(), 1u);
+  EXPECT_NE(r2.warnings[0].find("loop_a: heading error figure: no ground truth"), std::string::npos)
+      << r2.warnings[0];
 }
 
 TEST(Report, SameBatchSameBytes) {
@@ -188,7 +252,7 @@ TEST(Report, MissingRunFilesAreWarningsNotFailures) {
   fs::remove(out + "/loop_b/step_signal.txt");
   fs::remove_all(out + "/loop_a");
   const auto r = write_report(out, small());
-  EXPECT_EQ(r.figures.size(), 3u);  // loop_b without its step figure
+  EXPECT_EQ(r.figures.size(), 4u);  // loop_b without its step figure
   std::string all;
   for (const auto& w : r.warnings) all += w + "\n";
   EXPECT_NE(all.find("loop_a/metrics.json: cannot be opened"), std::string::npos) << all;

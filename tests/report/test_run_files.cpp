@@ -54,5 +54,17 @@ TEST(RunFiles, PdrTracksAreDrawnFromTheParticleFiltersStartAndItsOwnTracksAsThey
   EXPECT_EQ(placed_for_map(eval::RunMetrics{}, "spincal", t).back().pose.x(), 1.0);
 }
 
+TEST(RunFiles, TheReferenceIsTheAlgorithmWithNoDifferenceFromItself) {
+  eval::RunMetrics m;
+  for (const char* name : {"magnetic", "spincal", "fused"})
+    m.algorithms.emplace_back(name, eval::AlgorithmMetrics{});
+  m.algorithms[0].second.heading_vs_reference_rad = 0.02;
+  m.algorithms[1].second.heading_vs_reference_rad = 0.0;
+  m.algorithms[2].second.heading_vs_reference_rad = -0.01;
+  EXPECT_EQ(reference_algorithm(m), "spincal");
+  m.algorithms[1].second.ok = false;  // a failed reference gives no heading to compare with
+  EXPECT_EQ(reference_algorithm(m), "");
+}
+
 }  // namespace
 }  // namespace spinpdr::report::detail

@@ -112,6 +112,10 @@ class RunFigures {
   // figures are drawn at the same time.
   void map_figure(Made& made) const;
   void heading_figure(Made& made) const;
+  /// Drawn with the heading figure, from the headings it read.
+  void heading_error_figure(Made& made, const render::HeadingFigure& heading) const;
+  /// The ground truth's heading, or nothing when the run has no ground truth.
+  std::optional<render::Series> truth_heading() const;
   void steps_figure(Made& made) const;
   void spin_figure(Made& made) const;
   void particle_figures(Made& made) const;
@@ -238,17 +242,73 @@ void RunFigures::map_figure(Made& made) const {
       render::render_map(f, options_.render));
 }
 
+std::optional<render::Series> RunFigures::truth_heading() const {
+  const std::string truth = run_.metrics->ground_truth.value_or("");
+  if (truth.empty()) return std::nullopt;
+  // The `truth` algorithm's heading file is the ground truth's heading at the run's sample
+  // times, in the run's folder; without it, the heading column of the ground truth itself.
+  const auto* m = eval::find(run_.metrics->algorithms, "truth");
+  if (m && m->ok && exists("heading_truth.txt")) {
+    auto c = detail::read_columns_thinned(path("heading_truth.txt"), 2, kFigureRows);
+    return render::Series{"truth", std::move(c[0]), std::move(c[1])};
+  }
+  render::Series s{"truth", {}, {}};
+  for (const auto& p : detail::read_track_thinned(truth, kFigureRows)) {
+    s.t_s.push_back(p.t_s);
+    s.values.push_back(p.pose.phi());
+  }
+  return s;
+}
+
 void RunFigures::heading_figure(Made& made) const {
   render::HeadingFigure f;
   f.title = run_.name + ": heading";
   f.t0_s = t0_s_;
+  f.truth_rad = truth_heading();
+  // Without truth, the errors are against the reference algorithm: read even when not drawn.
+  const std::string reference = f.truth_rad ? "" : detail::reference_algorithm(*run_.metrics);
+  f.reference = reference;
   for (const auto& a : algorithms_) {
-    if (!a.ok || !options_.render.draws(a.name) || !exists("heading_" + a.name + ".txt")) continue;
+    if (!a.ok || !exists("heading_" + a.name + ".txt")) continue;
+    if (!options_.render.draws(a.name) && a.name != reference) continue;
+    if (f.truth_rad && a.name == "truth") continue;  // the ground truth's heading itself
     auto c = detail::read_columns_thinned(path("heading_" + a.name + ".txt"), 2, kFigureRows);
     f.headings_rad.push_back({a.name, std::move(c[0]), std::move(c[1])});
   }
-  add(made, "fig_heading.png", "Heading against time of every algorithm (the paper's Fig. 10)",
+  add(made, "fig_heading.png",
+      "Heading against time of every algorithm, unwrapped" +
+          std::string(f.truth_rad ? ", ground truth in black" : "") + " (the paper's Fig. 10)",
       render::render_heading(f, options_.render));
+  heading_error_figure(made, f);
+}
+
+void RunFigures::heading_error_figure(Made& made, const render::HeadingFigure& heading) const {
+  render::HeadingErrorFigure f;
+  f.t0_s = t0_s_;
+  f.headings_rad = heading.headings_rad;
+  std::string against;
+  if (heading.truth_rad) {
+    f.reference_rad = *heading.truth_rad;
+    f.reference_label = "ground truth";
+    against = "the ground truth's";
+  } else {
+    const auto it = std::find_if(f.headings_rad.begin(), f.headings_rad.end(),
+                                 [&](const auto& s) { return s.name == heading.reference; });
+    if (heading.reference.empty() || it == f.headings_rad.end()) {
+      made.notes.push_back(
+          "heading error figure: no ground truth and no heading of the reference algorithm");
+      return;
+    }
+    f.reference_rad = *it;
+    f.reference_label = heading.reference;
+    against = heading.reference + "'s, the run's reference algorithm ([heading] reference; " +
+              "the run has no ground truth)";
+  }
+  f.title = run_.name + ": heading error against " + f.reference_label;
+  add(made, "fig_heading_error.png",
+      "Heading error against time: each algorithm's heading minus " + against +
+          ", wrapped to (-180, 180] deg (the paper's Table 2 as a plot)",
+      render::render_heading_error(f, options_.render));
 }
 
 void RunFigures::steps_figure(Made& made) const {

@@ -125,6 +125,12 @@ std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics) {
   return out;
 }
 
+std::string reference_algorithm(const eval::RunMetrics& metrics) {
+  for (const auto& [name, a] : metrics.algorithms)
+    if (a.ok && a.heading_vs_reference_rad && *a.heading_vs_reference_rad == 0.0) return name;
+  return "";
+}
+
 core::Track placed_for_map(const eval::RunMetrics& metrics, const std::string& algorithm,
                            core::Track track) {
   const auto it = metrics.particle.find("map_start");

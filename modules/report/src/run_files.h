@@ -33,6 +33,11 @@ struct AlgorithmStatus {
 };
 std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics);
 
+/// The run's `[heading] reference`, which metrics.json does not name: the working algorithm
+/// whose heading_vs_reference_rad is exactly 0 (the reference's own difference, every sample
+/// wrap_pi(psi - psi)); "" when there is none, as when the reference failed.
+std::string reference_algorithm(const eval::RunMetrics& metrics);
+
 /// An algorithm's track as the map figure draws it: a PDR track begins at its own origin, so
 /// it is placed where the particle stage placed it for its wall count (metrics.json
 /// "map_start": x_m, y_m, heading_offset_deg); the filter's own tracks (`*_pf`,

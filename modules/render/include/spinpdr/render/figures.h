@@ -53,14 +53,36 @@ struct Series {
 };
 
 /// Figure 2 (the paper's Fig. 10): heading [rad, from east, CCW] against time of every
-/// algorithm, each in its style, in drawing order; drawn in degrees in (-180, 180], the line
-/// broken where it wraps.
+/// algorithm, drawn unwrapped (continuous through +-180 deg) in degrees on a y range from the
+/// data. Each series starts within half a turn of the reference's heading at its first time
+/// (the ground truth, else the series named `reference`, else the first drawn), so that two
+/// headings 10 deg apart are drawn 10 deg apart.
 struct HeadingFigure {
   std::string title;
   std::vector<Series> headings_rad;
-  double t0_s = 0.0;  ///< the time axis counts from here
+  std::optional<Series> truth_rad;  ///< the ground truth's heading: black, drawn on top
+  std::string reference;            ///< without truth: the series the others start near
+  double t0_s = 0.0;                ///< the time axis counts from here
 };
 Image render_heading(const HeadingFigure& figure, const RenderOptions& options);
+
+/// `heading` minus `reference` at heading's times, wrapped to (-pi, pi] [rad]; the reference
+/// is interpolated the short way round, NaN outside its time span and across its gaps of more
+/// than max_gap_s.
+Series heading_error(const Series& heading_rad, const Series& reference_rad,
+                     double max_gap_s = 1.0);
+
+/// Figure 2b (the paper's Table 2 as a plot): each algorithm's heading minus the reference's
+/// (the ground truth, or the run's reference algorithm), wrapped to (-180, 180] deg, against
+/// time; the reference's own series, when among them, is left out.
+struct HeadingErrorFigure {
+  std::string title;
+  std::vector<Series> headings_rad;
+  Series reference_rad;
+  std::string reference_label;  ///< what the errors are against, e.g. "ground truth"
+  double t0_s = 0.0;            ///< the time axis counts from here
+};
+Image render_heading_error(const HeadingErrorFigure& figure, const RenderOptions& options);
 
 /// Figure 3 (the paper's Fig. 8): low-passed |a| as the step detector sees it, the threshold
 /// a peak must pass, and the detected peaks, between from_s and to_s (absolute).
