@@ -3,10 +3,12 @@
 spinpdr_add_module(render
   SOURCES
     src/canvas.cpp
+    src/figure_heading.cpp
     src/figure_map.cpp
     src/figure_plots.cpp
     src/image.cpp
     src/options.cpp
+    src/palette.cpp
     src/ticks.cpp
   PUBLIC_DEPS
     spinpdr::io

@@ -54,5 +54,19 @@ TEST(RunFiles, PdrTracksAreDrawnFromTheParticleFiltersStartAndItsOwnTracksAsThey
   EXPECT_EQ(placed_for_map(eval::RunMetrics{}, "spincal", t).back().pose.x(), 1.0);
 }
 
+TEST(RunFiles, TheReferenceIsTheOneMetricsJsonNamesWhenItGaveATrack) {
+  eval::RunMetrics m;
+  for (const char* name : {"magnetic", "spincal", "fused"})
+    m.algorithms.emplace_back(name, eval::AlgorithmMetrics{});
+  m.algorithms[0].second.heading_vs_reference_rad = 0.0;  // not what decides
+  EXPECT_EQ(reference_algorithm(m), "");                   // no reference named
+  m.heading_reference = "spincal";
+  EXPECT_EQ(reference_algorithm(m), "spincal");
+  m.algorithms[1].second.ok = false;  // a failed reference gives no heading to compare with
+  EXPECT_EQ(reference_algorithm(m), "");
+  m.heading_reference = "gridded";  // named but not in the run
+  EXPECT_EQ(reference_algorithm(m), "");
+}
+
 }  // namespace
 }  // namespace spinpdr::report::detail

@@ -3,11 +3,14 @@
 // with a title, one plot rectangle, axes with nice-number ticks, and a legend column.
 #include <opencv2/core.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
 #include "spinpdr/render/image.h"
 #include "spinpdr/render/options.h"
+#include "spinpdr/render/palette.h"
 
 namespace spinpdr::render::detail {
 
@@ -30,10 +33,24 @@ struct Frame {
 /// and the frame fills `rect`.
 Frame equal_aspect_frame(const cv::Rect& rect, double xlo, double xhi, double ylo, double yhi);
 
+/// A data range grown one value at a time; non-finite values are skipped.
+struct Range {
+  double lo = 1e300, hi = -1e300;
+  void add(double v) {
+    if (!std::isfinite(v)) return;
+    lo = std::min(lo, v);
+    hi = std::max(hi, v);
+  }
+  bool empty() const { return lo > hi; }
+};
+/// The ranges widened outwards to whole nice-number ticks ([0, 1] where empty).
+Frame ticked_frame(const cv::Rect& rect, Range x, Range y);
+
 struct LegendEntry {
   std::string label;
   Rgb colour;
-  enum Kind { kLine, kDashed, kDot, kMarker, kSquare } kind = kLine;
+  enum Kind { kLine, kDot, kMarker, kSquare } kind = kLine;
+  LineStyle line = LineStyle::solid;  ///< kLine's pattern
 };
 
 class Canvas {
@@ -50,9 +67,9 @@ class Canvas {
   void axes(const Frame& f, const std::string& x_label, const std::string& y_label, bool grid);
   void legend(const std::vector<LegendEntry>& entries);
   /// A line through the points, clipped to the plot; a gap where consecutive x differ by more
-  /// than max_gap or |dy| exceeds max_jump (in data units).
+  /// than max_gap or |dy| exceeds max_jump (in data units), and at non-finite points.
   void line(const Frame& f, const std::vector<double>& x, const std::vector<double>& y, Rgb c,
-            int thickness, bool dashed, double max_gap = 1e300, double max_jump = 1e300);
+            int thickness, LineStyle style, double max_gap = 1e300, double max_jump = 1e300);
   void dot(const Frame& f, double x, double y, int radius_px, Rgb c, bool filled = true);
   /// Text with its left end at a pixel; anchor_right puts its right end there instead.
   void text(const std::string& s, cv::Point at, double scale, Rgb c, bool anchor_right = false);

@@ -16,57 +16,10 @@ namespace {
 using detail::Canvas;
 using detail::Frame;
 using detail::LegendEntry;
-
-// Wrapped to (-180, 180].
-double wrapped_deg(double rad) {
-  double d = std::fmod(rad * core::kRadToDeg, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
-}
-
-struct Range {
-  double lo = 1e300, hi = -1e300;
-  void add(double v) {
-    if (!std::isfinite(v)) return;
-    lo = std::min(lo, v);
-    hi = std::max(hi, v);
-  }
-  bool empty() const { return lo > hi; }
-};
-
-Frame ticked_frame(const cv::Rect& rect, Range x, Range y) {
-  if (x.empty()) x = {0.0, 1.0};
-  if (y.empty()) y = {0.0, 1.0};
-  widen_to_ticks(x.lo, x.hi, std::max(3, rect.width / 110));
-  widen_to_ticks(y.lo, y.hi, std::max(3, rect.height / 70));
-  return {rect, x.lo, x.hi, y.lo, y.hi};
-}
+using detail::Range;
+using detail::ticked_frame;
 
 }  // namespace
-
-Image render_heading(const HeadingFigure& fig, const RenderOptions& options) {
-  Canvas c(options, true);
-  Range x;
-  for (const auto& s : fig.headings_rad)
-    for (double t : s.t_s) x.add(t - fig.t0_s);
-  Frame f = ticked_frame(c.plot(), x, {-180.0, 180.0});
-  c.axes(f, "time [s]", "heading from east, CCW [deg]", true);
-  std::vector<LegendEntry> legend;
-  for (std::size_t i = 0; i < fig.headings_rad.size(); ++i) {
-    const auto& s = fig.headings_rad[i];
-    std::vector<double> t(s.t_s.size()), deg(s.values.size());
-    for (std::size_t k = 0; k < t.size(); ++k) t[k] = s.t_s[k] - fig.t0_s;
-    for (std::size_t k = 0; k < deg.size(); ++k) deg[k] = wrapped_deg(s.values[k]);
-    // Broken where it wraps (a jump of more than half a turn) and across gaps over a second.
-    c.line(f, t, deg, series_colour(i), 2, series_dashed(i), 1.0, 180.0);
-    legend.push_back(
-        {s.name, series_colour(i), series_dashed(i) ? LegendEntry::kDashed : LegendEntry::kLine});
-  }
-  c.legend(legend);
-  c.title(fig.title);
-  return c.image();
-}
 
 Image render_step_signal(const StepSignalFigure& fig, const RenderOptions& options) {
   Canvas c(options, true);
@@ -87,11 +40,11 @@ Image render_step_signal(const StepSignalFigure& fig, const RenderOptions& optio
   const Frame f = ticked_frame(c.plot(), x, y);
   c.axes(f, "time [s]", "low-passed |a| [m/s^2]", true);
   const Rgb signal = okabe_ito()[1], peaks = okabe_ito()[0];
-  c.line(f, t, a, signal, 2, false, 1.0);
+  c.line(f, t, a, signal, 2, LineStyle::solid, 1.0);
   std::vector<LegendEntry> legend = {{"low-passed |a|", signal, LegendEntry::kLine}};
   if (have_threshold) {
-    c.line(f, t, th, detail::kBlack, 1, true, 1.0);
-    legend.push_back({"threshold", detail::kBlack, LegendEntry::kDashed});
+    c.line(f, t, th, detail::kBlack, 1, LineStyle::dashed, 1.0);
+    legend.push_back({"threshold", detail::kBlack, LegendEntry::kLine, LineStyle::dashed});
   }
   std::size_t shown = 0;
   for (std::size_t i = 0; i < std::min(fig.peak_t_s.size(), fig.peak_mps2.size()); ++i)
@@ -146,7 +99,7 @@ Image render_spin_field(const SpinFieldFigure& fig, const RenderOptions& options
     const auto draw = [&](const std::vector<Eigen::Vector2d>& pts, Rgb colour) {
       std::vector<double> x, y;
       for (const auto& p : pts) x.push_back(p.x()), y.push_back(p.y());
-      c.line(f, x, y, colour, 2, false);
+      c.line(f, x, y, colour, 2, LineStyle::solid);
     };
     draw(ellipse, fit);
     draw(circle, ring);

@@ -125,6 +125,12 @@ std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics) {
   return out;
 }
 
+std::string reference_algorithm(const eval::RunMetrics& metrics) {
+  if (!metrics.heading_reference) return "";
+  const auto* a = eval::find(metrics.algorithms, *metrics.heading_reference);
+  return a && a->ok ? *metrics.heading_reference : "";
+}
+
 core::Track placed_for_map(const eval::RunMetrics& metrics, const std::string& algorithm,
                            core::Track track) {
   const auto it = metrics.particle.find("map_start");
