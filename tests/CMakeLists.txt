@@ -95,6 +95,7 @@ add_executable(test_import
   import/test_import_xsens.cpp
   import/test_import_oxford.cpp
   import/test_import_ipin.cpp
+  import/test_import_ipin_pressure.cpp
   import/test_import_run.cpp
   import/test_import_shared.cpp)
 target_link_libraries(test_import PRIVATE spinpdr::io spinpdr::config spinpdr_test_support

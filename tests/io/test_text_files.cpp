@@ -163,6 +163,28 @@ TEST(TextFiles, StepsWithAndWithoutLengthAndWaypointsRoundTrip) {
   }
 }
 
+TEST(TextFiles, PressureRoundTripsAndBadRowsNameTheirLine) {
+  test::TempDir dir;
+  write_pressure(dir.file("p.txt"), {{10.0, 980.0779}, {10.1, 980.0791}}, "from a test");
+  const auto p = read_pressure(dir.file("p.txt"));
+  ASSERT_EQ(p.size(), 2u);
+  EXPECT_EQ(p[1].t_s, 10.1);
+  EXPECT_EQ(p[1].pressure_hpa, 980.0791);
+  const auto fails_at = [&](const std::string& text, const std::string& what) {
+    test::write_bytes(dir.file("p.txt"), text);
+    try {
+      read_pressure(dir.file("p.txt"));
+      ADD_FAILURE() << "accepted: " << text;
+    } catch (const core::IoError& e) {
+      EXPECT_NE(std::string(e.what()).find(what), std::string::npos) << e.what();
+    }
+  };
+  fails_at("# t_s pressure_hpa\n1 980\n1 980\n", "p.txt:3: time does not increase");
+  fails_at("1 980\n2 -3\n", "p.txt:2: pressure must be positive");
+  fails_at("1 980 3\n", "p.txt:1: expected 2 numbers, found 3");
+  fails_at("1 98O\n", "p.txt:1: '98O' is not a finite number");
+}
+
 TEST(TextFiles, AtomicWriteLeavesNoTemporaryFile) {
   test::TempDir dir;
   write_file_atomically(dir.file("a.json"), "{}");

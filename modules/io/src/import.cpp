@@ -2,6 +2,8 @@
 
 #include <unistd.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
 #include <functional>
 
@@ -38,24 +40,29 @@ struct SideFile {
   std::function<void(const std::string&)> write;  // writes the content to the given path
 };
 
-void commit_both(RawlogWriter& writer, const SideFile* side) {
-  if (side) side->write(side->tmp);
+// Writes every side file under its temporary name, commits the rawlog, then moves them into
+// place: a rawlog never appears without its side files, nor they without it.
+void commit_all(RawlogWriter& writer, const std::vector<SideFile>& sides) {
+  const auto remove_tmps = [&] {
+    std::error_code ec;
+    for (const auto& side : sides) fs::remove(side.tmp, ec);
+  };
   try {
+    for (const auto& side : sides) side.write(side.tmp);
     writer.commit();
   } catch (...) {
-    std::error_code ec;
-    if (side) fs::remove(side->tmp, ec);
+    remove_tmps();
     throw;
   }
-  if (!side) return;
-  std::error_code ec;
-  fs::rename(side->tmp, side->path, ec);
-  if (ec) {
+  for (const auto& side : sides) {
+    std::error_code ec;
+    fs::rename(side.tmp, side.path, ec);
+    if (!ec) continue;
     std::error_code ignored;
-    fs::remove(side->tmp, ignored);
+    remove_tmps();
     fs::remove(writer.path(), ignored);
-    throw core::IoError(side->path, "cannot be moved into place (" + ec.message() + "); removed " +
-                                        writer.path() + " rather than leave it without it");
+    throw core::IoError(side.path, "cannot be moved into place (" + ec.message() + "); removed " +
+                                       writer.path() + " rather than leave it without it");
   }
 }
 
@@ -65,11 +72,16 @@ std::string frame_note(const ImportReport& r) {
   return {};
 }
 
-void warn_stale(const std::string& output, const SideFile* side, ImportReport& r) {
-  for (const char* suffix : {"_waypoints.txt", "_steps.txt"}) {
+constexpr std::array<const char*, 3> kSideSuffixes = {"_waypoints.txt", "_steps.txt",
+                                                      "_pressure.txt"};
+
+void warn_stale(const std::string& output, const std::vector<SideFile>& sides, ImportReport& r) {
+  for (const char* suffix : kSideSuffixes) {
     const auto p = side_file_path(output, suffix);
     std::error_code ec;
-    if ((!side || side->path != p) && fs::exists(p, ec))
+    const bool written = std::any_of(sides.begin(), sides.end(),
+                                     [&](const SideFile& side) { return side.path == p; });
+    if (!written && fs::exists(p, ec))
       r.warnings.push_back(p +
                            ": exists beside the output but this import did not write it "
                            "(left as it is; delete it if it belongs to an older rawlog)");
@@ -80,8 +92,10 @@ void check_paths(const std::string& input, const std::string& output) {
   std::error_code ec;
   if (!fs::exists(input, ec)) throw core::IoError(input, "no such file");
   if (fs::is_directory(input, ec)) throw core::IoError(input, "is a directory");
-  for (const char* suffix : {"", "_waypoints.txt", "_steps.txt"}) {
-    const auto p = *suffix ? side_file_path(output, suffix) : output;
+  if (same_file(input, output))
+    throw core::IoError(output, "is the input file: refusing to overwrite it");
+  for (const char* suffix : kSideSuffixes) {
+    const auto p = side_file_path(output, suffix);
     if (same_file(input, p)) throw core::IoError(p, "is the input file: refusing to overwrite it");
   }
 }
@@ -89,35 +103,50 @@ void check_paths(const std::string& input, const std::string& output) {
 struct GroundTruth {
   std::vector<core::Waypoint> waypoints;
   std::vector<core::TrueStep> steps;
+  core::PressureSeries pressure;
 };
 
-// The side file of an import, if its format has one; the ground truth is copied into the
-// writer so that the SideFile stands on its own.
-std::optional<SideFile> side_file(ImportFormat format, const GroundTruth& truth, ImportReport& r) {
+// The side files of an import, those its format has; the data is copied into the writers so
+// that each SideFile stands on its own.
+std::vector<SideFile> side_files(ImportFormat format, const GroundTruth& truth, ImportReport& r) {
   const std::string tmp_suffix = ".tmp-" + std::to_string(::getpid());
   const std::string input = r.input;
+  std::vector<SideFile> out;
   if (format == ImportFormat::kIpin && truth.waypoints.empty())
     r.warnings.push_back(input + ": no POSI records: no waypoints file written");
   if (format == ImportFormat::kIpin && !truth.waypoints.empty()) {
     const auto p = side_file_path(r.output, "_waypoints.txt");
     r.waypoints = truth.waypoints.size();
+    r.side_file = p;
     const std::string comment = "IPIN POSI waypoints of " + input + "\n" + frame_note(r) +
                                 "; t on the clock of the rawlog's samples";
-    return SideFile{p, p + tmp_suffix, [w = truth.waypoints, comment](const std::string& path) {
-                      write_waypoints(path, w, comment);
-                    }};
+    out.push_back({p, p + tmp_suffix, [w = truth.waypoints, comment](const std::string& path) {
+                     write_waypoints(path, w, comment);
+                   }});
+  }
+  if (format == ImportFormat::kIpin && !truth.pressure.empty()) {
+    const auto p = side_file_path(r.output, "_pressure.txt");
+    r.pressure_samples = truth.pressure.size();
+    r.pressure_file = p;
+    const std::string comment = "IPIN PRES barometer of " + input +
+                                " in hPa; t at the SensorTimestamp, on the clock of the "
+                                "rawlog's samples";
+    out.push_back({p, p + tmp_suffix, [ps = truth.pressure, comment](const std::string& path) {
+                     write_pressure(path, ps, comment);
+                   }});
   }
   if (format == ImportFormat::kOxford) {
     const auto p = side_file_path(r.output, "_steps.txt");
     r.true_steps = truth.steps.size();
+    r.side_file = p;
     const std::string comment = "true steps of " + input +
                                 " (where steps_ground_truth increments); t in seconds since "
                                 "boot, the clock of the rawlog's samples";
-    return SideFile{p, p + tmp_suffix, [st = truth.steps, comment](const std::string& path) {
-                      write_steps(path, st, comment);
-                    }};
+    out.push_back({p, p + tmp_suffix, [st = truth.steps, comment](const std::string& path) {
+                     write_steps(path, st, comment);
+                   }});
   }
-  return std::nullopt;
+  return out;
 }
 
 }  // namespace
@@ -185,9 +214,12 @@ ImportReport run_import(ImportFormat format, const std::string& input, const std
     case ImportFormat::kCsv:
       import_csv(input, *o.csv, sink, r);
       break;
-    case ImportFormat::kIpin:
-      truth.waypoints = import_ipin(input, o.ipin, sink, r);
+    case ImportFormat::kIpin: {
+      auto side = import_ipin(input, o.ipin, sink, r);
+      truth.waypoints = std::move(side.waypoints);
+      truth.pressure = std::move(side.pressure);
       break;
+    }
     case ImportFormat::kXsens:
       import_xsens(input, o.xsens, sink, r);
       break;
@@ -196,10 +228,15 @@ ImportReport run_import(ImportFormat format, const std::string& input, const std
       break;
   }
   if (r.samples == 0) throw core::IoError(input, no_samples_message(r));
-  const auto side = side_file(format, truth, r);
-  commit_both(writer, side ? &*side : nullptr);
-  if (side) r.side_file = side->path;
-  warn_stale(output, side ? &*side : nullptr, r);
+  const auto sides = side_files(format, truth, r);
+  try {
+    commit_all(writer, sides);
+  } catch (...) {
+    r.side_file.clear();
+    r.pressure_file.clear();
+    throw;
+  }
+  warn_stale(output, sides, r);
   return r;
 }
 

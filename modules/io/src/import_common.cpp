@@ -77,6 +77,9 @@ std::string format_import_report(const ImportReport& r) {
     if (r.format == "oxford") o << "  " << plural(r.true_steps, "true step", "true steps");
     o << " -> " << r.side_file << "\n";
   }
+  if (!r.pressure_file.empty())
+    o << "  " << plural(r.pressure_samples, "pressure sample", "pressure samples") << " -> "
+      << r.pressure_file << "\n";
   if (!r.skipped_records.empty()) {
     o << "  skipped records:";
     for (const auto& [type, n] : r.skipped_records) o << " " << type << " " << n;

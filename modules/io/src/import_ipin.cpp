@@ -27,6 +27,7 @@ struct Posi {
 
 struct IpinLog {
   std::array<IpinStream, 3> streams;
+  IpinStream pressure;  // PRES records, the pressure in value.x() [hPa]
   std::vector<Posi> posi;
   std::optional<double> origin_unix_s;
 };
@@ -75,6 +76,42 @@ void read_inertial(std::vector<std::string_view>& f, int k, IpinLog& log, const 
     return;
   }
   stream.push_back(rec);
+}
+
+// A barometer reads 300-1100 hPa from the top of Everest to the Dead Sea; 0 or 2000 is a broken
+// record, not a place.
+constexpr double kMinPressure_hpa = 250.0, kMaxPressure_hpa = 1200.0;
+
+void read_pressure(std::vector<std::string_view>& f, IpinLog& log, const LineReader& in,
+                   ImportReport& r) {
+  if (f.size() == 6 && trim_cell(f[5]).empty()) f.pop_back();  // a trailing ';'
+  if (f.size() != 5) {
+    r.malformed.add(in.line_number(),
+                    line_problem(in,
+                                 "expected 5 fields PRES;AppTs;SensorTs;pressure;accuracy, "
+                                 "found " +
+                                     std::to_string(f.size())));
+    return;
+  }
+  IpinRecord rec;
+  long long accuracy = 0;
+  CellStatus status = parse_number(f[1], rec.app_t_s);
+  if (status == CellStatus::kOk) status = parse_number(f[2], rec.sensor_t_s);
+  if (status == CellStatus::kOk) status = parse_number(f[3], rec.value.x());
+  if (status == CellStatus::kOk) status = parse_integer(f[4], accuracy);
+  if (!check(status, "PRES fields", in, r)) return;
+  if (rec.value.x() < kMinPressure_hpa || rec.value.x() > kMaxPressure_hpa) {
+    r.malformed.add(in.line_number(), "PRES pressure out of range 250-1200 hPa");
+    return;
+  }
+  if (!log.pressure.empty() && !(rec.sensor_t_s > log.pressure.back().sensor_t_s)) {
+    std::ostringstream why;
+    why << std::setprecision(15) << "PRES SensorTimestamp " << rec.sensor_t_s << " s after "
+        << log.pressure.back().sensor_t_s << " s";
+    r.non_increasing.add(in.line_number(), why.str());
+    return;
+  }
+  log.pressure.push_back(rec);
 }
 
 void read_posi(std::vector<std::string_view>& f, IpinLog& log, const LineReader& in,
@@ -130,6 +167,8 @@ IpinLog read_log(LineReader& in, ImportReport& r) {
       read_inertial(f, static_cast<int>(it - kStreamNames.begin()), log, in, r);
     } else if (type == "POSI") {
       read_posi(f, log, in, r);
+    } else if (type == "PRES") {
+      read_pressure(f, log, in, r);
     } else if (is_record_type(type)) {
       ++r.skipped_records[std::string(type)];
     } else {
@@ -227,6 +266,26 @@ std::vector<core::Waypoint> to_waypoints(const std::vector<Posi>& posi, double o
   return out;
 }
 
+// The barometer on the clock of the inertial samples: its own sensor timestamps (even spacing),
+// shifted to the app clock as the inertial streams are.
+core::PressureSeries to_pressure(const IpinStream& pres, double origin_s) {
+  core::PressureSeries out;
+  if (pres.empty()) return out;
+  const double offset_s = sensor_to_app_offset_s(pres);
+  for (const auto& r : pres) out.push_back({origin_s + r.sensor_t_s + offset_s, r.value.x()});
+  return out;
+}
+
+std::string pressure_note(const IpinStream& pres) {
+  std::ostringstream o;
+  o << std::fixed << "PRES: " << pres.size() << " samples";
+  if (pres.size() >= 2)
+    o << ", " << std::setprecision(2)
+      << static_cast<double>(pres.size() - 1) / (pres.back().sensor_t_s - pres.front().sensor_t_s)
+      << " Hz, " << std::setprecision(2) << pres.front().value.x() << " hPa at the start";
+  return o.str();
+}
+
 }  // namespace
 
 IpinImportOptions load_ipin_options(const config::Ini& ini) {
@@ -306,8 +365,8 @@ std::optional<double> parse_java_date(const std::string& text) {
   return static_cast<double>(timegm(&tm)) - 60.0 * offset_min;
 }
 
-std::vector<core::Waypoint> import_ipin(const std::string& path, const IpinImportOptions& o,
-                                        SampleSink& sink, ImportReport& report) {
+IpinSideData import_ipin(const std::string& path, const IpinImportOptions& o, SampleSink& sink,
+                         ImportReport& report) {
   LineReader in(path);
   const IpinLog log = read_log(in, report);
   const auto& s = log.streams;
@@ -329,7 +388,8 @@ std::vector<core::Waypoint> import_ipin(const std::string& path, const IpinImpor
          << log.posi.front().lat_deg << ", lon " << log.posi.front().lon_deg << ")";
     report.notes.push_back(note.str());
   }
-  return to_waypoints(log.posi, origin_s);
+  if (!log.pressure.empty()) report.notes.push_back(pressure_note(log.pressure));
+  return {to_waypoints(log.posi, origin_s), to_pressure(log.pressure, origin_s)};
 }
 
 }  // namespace spinpdr::io

@@ -237,4 +237,24 @@ std::vector<core::Waypoint> read_waypoints(const std::string& path) {
   return out;
 }
 
+void write_pressure(const std::string& path, const core::PressureSeries& samples,
+                    const std::string& comment) {
+  std::ostringstream o;
+  o << comment_block(comment) << "# t_s pressure_hpa\n" << std::setprecision(17);
+  for (const auto& p : samples) o << p.t_s << ' ' << p.pressure_hpa << '\n';
+  write_file_atomically(path, o.str());
+}
+
+core::PressureSeries read_pressure(const std::string& path) {
+  core::PressureSeries out;
+  read_rows(path, 2, false, [&](const std::vector<double>& v, const std::string& where) {
+    // The floor detector smooths over time windows and looks back for crossings.
+    if (!out.empty() && !(v[0] > out.back().t_s))
+      throw core::IoError(where, "time does not increase from the sample before");
+    if (!(v[1] > 0.0)) throw core::IoError(where, "pressure must be positive (hPa)");
+    out.push_back({v[0], v[1]});
+  });
+  return out;
+}
+
 }  // namespace spinpdr::io

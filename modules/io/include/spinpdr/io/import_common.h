@@ -39,8 +39,10 @@ struct ImportReport {
   std::map<std::string, std::uint64_t> skipped_records;  ///< other record types, by type
   std::uint64_t waypoints = 0;                           ///< written to side_file (ipin)
   std::uint64_t true_steps = 0;                          ///< written to side_file (oxford)
-  std::vector<std::string> notes;     ///< facts of the conversion (rates, offsets, choices)
-  std::vector<std::string> warnings;  ///< things the user should look at
+  std::string pressure_file;  ///< the barometer's `_pressure.txt` beside it (ipin), or empty
+  std::uint64_t pressure_samples = 0;  ///< written to pressure_file
+  std::vector<std::string> notes;      ///< facts of the conversion (rates, offsets, choices)
+  std::vector<std::string> warnings;   ///< things the user should look at
 
   std::optional<double> mean_rate_hz() const;
 };

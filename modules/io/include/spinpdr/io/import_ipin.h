@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "spinpdr/config/ini.h"
+#include "spinpdr/core/pressure.h"
 #include "spinpdr/core/track.h"
 #include "spinpdr/io/import_common.h"
 
@@ -50,14 +51,23 @@ bool interpolate_stream(const IpinStream& stream, double t_s, double max_gap_s, 
 /// offset are understood (a zone name such as CEST is ambiguous): nullopt otherwise.
 std::optional<double> parse_java_date(const std::string& text);
 
+/// What a logfile holds besides the IMU samples.
+struct IpinSideData {
+  std::vector<core::Waypoint> waypoints;  ///< from POSI
+  core::PressureSeries pressure;          ///< from PRES; empty for a phone without a barometer
+};
+
 /// Reads a logfile: ACCE, GYRO and MAGN (m/s^2, rad/s, uT) merged onto the timeline stream's
 /// sensor timestamps, shifted to the app clock and to UNIX time by the header's creation date
 /// (AppTimestamp 0 = that moment; without one, t is seconds since the log started and a warning
 /// says so). Output samples cover only the time all present streams span. POSI records become
 /// waypoints in metres east/north of the first POSI (GeographicLib::LocalCartesian at height
-/// 0) at their AppTimestamp on the same clock. Other records are counted in
-/// report.skipped_records. A stream with a non-increasing SensorTimestamp loses that sample.
-std::vector<core::Waypoint> import_ipin(const std::string& path, const IpinImportOptions& options,
-                                        SampleSink& sink, ImportReport& report);
+/// 0) at their AppTimestamp on the same clock. PRES records become pressure samples [hPa] at
+/// their SensorTimestamp shifted to that clock as the inertial streams are (their own even
+/// spacing, not the app's delivery jitter); a pressure outside 250-1200 hPa is a malformed
+/// line. Other records are counted in report.skipped_records. A stream (PRES too) with a
+/// non-increasing SensorTimestamp loses that sample.
+IpinSideData import_ipin(const std::string& path, const IpinImportOptions& options,
+                         SampleSink& sink, ImportReport& report);
 
 }  // namespace spinpdr::io

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "spinpdr/core/pressure.h"
 #include "spinpdr/core/track.h"
 
 namespace spinpdr::io {
@@ -87,5 +88,11 @@ void write_waypoints(const std::string& path, const std::vector<core::Waypoint>&
                      const std::string& comment = "");
 /// Times must not decrease (IoError at the first line that goes back).
 std::vector<core::Waypoint> read_waypoints(const std::string& path);
+
+/// Pressure file: one barometer sample a line, `t_s pressure_hpa`, '#' comments.
+void write_pressure(const std::string& path, const core::PressureSeries& samples,
+                    const std::string& comment = "");
+/// Times must increase and pressures be positive (IoError "file:line: ..." otherwise).
+core::PressureSeries read_pressure(const std::string& path);
 
 }  // namespace spinpdr::io
