@@ -51,7 +51,8 @@ add_executable(test_pdr
   pdr/test_smoothed.cpp
   pdr/test_turn_check.cpp
   pdr/test_gravity_axis.cpp
-  pdr/test_edge_steps.cpp)
+  pdr/test_edge_steps.cpp
+  pdr/test_floor_detector.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_pdr)
 gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)

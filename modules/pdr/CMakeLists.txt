@@ -17,6 +17,7 @@ spinpdr_add_module(pdr
     src/grid.cpp
     src/turn_check.cpp
     src/walk_start.cpp
+    src/floor_detector.cpp
     src/gravity_axis.cpp
   PUBLIC_DEPS
     spinpdr::core
