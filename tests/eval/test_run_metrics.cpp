@@ -105,6 +105,54 @@ TEST(RunMetrics, AFileWithoutTheSchemaNamesTheKey) {
   EXPECT_THROW(algorithm_metrics_from_json(j, "x", "a"), core::IoError);
 }
 
+FloorMetrics two_floors() {
+  FloorMetrics f;
+  f.pressure = "walk_pressure.txt";
+  f.samples = 2471;
+  f.storey_height_m = 3.5;
+  f.changes = {{1700000075.5, 0, -2, -5.8}, {1700000131.0, -2, 0, 5.7}};
+  f.waypoints_agree = true;
+  return f;
+}
+
+TEST(RunMetrics, FloorsWriteEverySchemaKeyAndReadBack) {
+  std::vector<std::string> written, schema;
+  const auto j = to_json(two_floors());
+  for (const auto& [key, value] : j.items()) written.push_back(key);
+  for (const auto& row : floors_schema()) schema.push_back(row.key);
+  EXPECT_EQ(written, schema);
+  EXPECT_EQ(j["change_count"], 2);
+  EXPECT_EQ(j["changes"][1]["to"], 0);
+  EXPECT_EQ(to_json(floor_metrics_from_json(j, "m.json")), j);
+  // In a whole run: there, or null, or absent (a run before the barometer was read).
+  RunMetrics m;
+  m.floors = two_floors();
+  auto r = to_json(m);
+  EXPECT_EQ(to_json(run_metrics_from_json(r, "m.json")), r);
+  m.floors.reset();
+  r = to_json(m);
+  EXPECT_TRUE(r["floors"].is_null());
+  r.erase("floors");
+  EXPECT_FALSE(run_metrics_from_json(r, "m.json").floors);
+}
+
+TEST(RunMetrics, FloorsWithoutTheSchemaNameTheKey) {
+  auto j = to_json(two_floors());
+  j["changes"][0].erase("to");
+  try {
+    floor_metrics_from_json(j, "out/metrics.json");
+    FAIL() << "no error";
+  } catch (const core::IoError& e) {
+    EXPECT_STREQ(e.what(), "out/metrics.json: floors: changes: \"to\" is missing");
+  }
+  j = to_json(two_floors());
+  j["change_count"] = 3;
+  EXPECT_THROW(floor_metrics_from_json(j, "x"), core::IoError);
+  j = to_json(two_floors());
+  j["changes"] = "two";
+  EXPECT_THROW(floor_metrics_from_json(j, "x"), core::IoError);
+}
+
 // The README's table of the keys is the one the code writes.
 TEST(RunMetrics, TheReadmeSchemaTableIsTheCodes) {
   std::ifstream in(std::string(SPINPDR_SOURCE_DIR) + "/README.md");

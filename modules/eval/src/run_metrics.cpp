@@ -78,12 +78,73 @@ const std::vector<SchemaRow>& algorithm_schema() {
   return rows;
 }
 
+const std::vector<SchemaRow>& floors_schema() {
+  static const std::vector<SchemaRow> rows = {
+      {"pressure", "-", "the pressure file read (`[input] pressure`, or `<rawlog>_pressure.txt`)"},
+      {"samples", "-", "pressure samples in it"},
+      {"storey_height_m", "m", "`[floors] storey_height_m`: a change of one floor"},
+      {"change_count", "-", "floor changes the barometer sees"},
+      {"changes", "-",
+       "each change: `t_s` (halfway through it, UNIX s), `from`, `to` (floors relative to the "
+       "start floor), `altitude_change_m`"},
+      {"waypoints_agree", "-",
+       "whether its floors match the waypoints' at every waypoint (relative to the first); "
+       "null without waypoints"},
+  };
+  return rows;
+}
+
+namespace {
+
+void table(std::ostringstream& o, const std::vector<SchemaRow>& rows) {
+  o << "| key | unit | meaning |\n|---|---|---|\n";
+  for (const auto& r : rows)
+    o << "| `" << r.key << "` | " << r.unit << " | " << r.meaning << " |\n";
+}
+
+}  // namespace
+
 std::string schema_markdown() {
   std::ostringstream o;
-  o << "| key | unit | meaning |\n|---|---|---|\n";
-  for (const auto& r : algorithm_schema())
-    o << "| `" << r.key << "` | " << r.unit << " | " << r.meaning << " |\n";
+  table(o, algorithm_schema());
+  o << "\nmetrics.json's `floors` (null without a pressure file) holds:\n\n";
+  table(o, floors_schema());
   return o.str();
+}
+
+Json to_json(const FloorMetrics& f) {
+  Json changes = Json::array();
+  for (const auto& c : f.changes)
+    changes.push_back({{"t_s", c.t_s},
+                       {"from", c.from},
+                       {"to", c.to},
+                       {"altitude_change_m", c.altitude_change_m}});
+  return {{"pressure", f.pressure},
+          {"samples", f.samples},
+          {"storey_height_m", f.storey_height_m},
+          {"change_count", f.changes.size()},
+          {"changes", changes},
+          {"waypoints_agree", or_null(f.waypoints_agree)}};
+}
+
+FloorMetrics floor_metrics_from_json(const nlohmann::json& j, const std::string& file) {
+  const Where where{file, "floors: "};
+  FloorMetrics f;
+  f.pressure = required<std::string>(j, "pressure", where);
+  f.samples = required<std::size_t>(j, "samples", where);
+  f.storey_height_m = required<double>(j, "storey_height_m", where);
+  const auto count = required<std::size_t>(j, "change_count", where);
+  const auto changes = required<nlohmann::json>(j, "changes", where);
+  if (!changes.is_array()) fail(where, "changes", "is not a list");
+  for (const auto& c : changes) {
+    const Where in_change{file, "floors: changes: "};
+    f.changes.push_back({required<double>(c, "t_s", in_change), required<int>(c, "from", in_change),
+                         required<int>(c, "to", in_change),
+                         required<double>(c, "altitude_change_m", in_change)});
+  }
+  if (count != f.changes.size()) fail(where, "change_count", "is not the number of changes");
+  f.waypoints_agree = nullable<bool>(j, "waypoints_agree", where);
+  return f;
 }
 
 Json to_json(const AlgorithmMetrics& m) {
@@ -197,6 +258,7 @@ Json to_json(const RunMetrics& m) {
             {"calibration", m.calibration},
             {"calibration_3d", m.calibration_3d},
             {"steps", steps},
+            {"floors", m.floors ? to_json(*m.floors) : Json(nullptr)},
             {"algorithms", algorithms},
             {"warnings", m.warnings},
             {"diagnostics", m.diagnostics}};
@@ -226,6 +288,9 @@ RunMetrics run_metrics_from_json(const Json& j, const std::string& file) {
   m.steps.during_spin_ignored = required<std::size_t>(steps, "during_spin_ignored", in_steps);
   m.steps.true_steps = nullable<std::size_t>(steps, "true", in_steps);
   m.steps.error = nullable<long long>(steps, "error", in_steps);
+  // Absent in the metrics of runs before the barometer was read: null.
+  if (j.contains("floors") && !j.at("floors").is_null())
+    m.floors = floor_metrics_from_json(j.at("floors"), file);
   const auto& algorithms = j.contains("algorithms") ? j.at("algorithms") : Json();
   if (!algorithms.is_object()) fail(where, "algorithms", "is not an object");
   for (const auto& [name, a] : algorithms.items())

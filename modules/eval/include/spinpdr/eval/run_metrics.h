@@ -62,6 +62,24 @@ struct StepMetrics {
   std::optional<long long> error;         ///< detected minus true
 };
 
+/// One floor change the barometer saw (metrics.json "floors" "changes").
+struct FloorChangeMetrics {
+  double t_s = 0.0;                ///< halfway through the change [s, UNIX]
+  int from = 0, to = 0;            ///< floors relative to the start floor
+  double altitude_change_m = 0.0;  ///< [m]
+};
+
+/// metrics.json "floors": what the barometer says of the walk (null without a pressure file).
+struct FloorMetrics {
+  std::string pressure;  ///< the pressure file read
+  std::size_t samples = 0;
+  double storey_height_m = 0.0;  ///< [floors] storey_height_m [m]
+  std::vector<FloorChangeMetrics> changes;
+  /// Whether the barometer's floors (relative to the first waypoint's) are the waypoints'
+  /// floors at every waypoint; null without waypoints.
+  std::optional<bool> waypoints_agree;
+};
+
 /// Everything metrics.json holds: one run.
 struct RunMetrics {
   std::string run;
@@ -78,6 +96,7 @@ struct RunMetrics {
   /// The fits' own reports (their keys depend on how the fit went; see the README).
   nlohmann::ordered_json calibration, calibration_3d;
   StepMetrics steps;
+  std::optional<FloorMetrics> floors;  ///< with a pressure file
   AlgorithmList algorithms;
   std::vector<std::string> warnings;
   nlohmann::ordered_json diagnostics;  ///< the report's side files
@@ -87,6 +106,9 @@ struct RunMetrics {
 
 nlohmann::ordered_json to_json(const AlgorithmMetrics& m);
 nlohmann::ordered_json to_json(const RunMetrics& m);
+nlohmann::ordered_json to_json(const FloorMetrics& m);
+/// Throws core::IoError "FILE: floors: \"key\" ..." when `j` does not have the schema.
+FloorMetrics floor_metrics_from_json(const nlohmann::json& j, const std::string& file);
 /// Throws core::IoError "FILE: ALGORITHM: \"key\" is missing" (or "has the wrong type") when
 /// `j`, read from `file`, does not have the schema.
 AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std::string& file,
@@ -100,7 +122,9 @@ struct SchemaRow {
 };
 /// The keys of an "algorithms" entry, in the order metrics.json writes them.
 const std::vector<SchemaRow>& algorithm_schema();
-/// algorithm_schema() as a Markdown table.
+/// The keys of "floors", in the order metrics.json writes them.
+const std::vector<SchemaRow>& floors_schema();
+/// algorithm_schema() and floors_schema() as Markdown tables.
 std::string schema_markdown();
 
 }  // namespace spinpdr::eval
