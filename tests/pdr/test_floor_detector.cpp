@@ -28,6 +28,7 @@ struct Walk {
   double drift_hpa_per_h = 0.0;
   double noise_hpa = 0.0;
   unsigned seed = 1;
+  double tail_s = 60.0;  // recorded after the last leg
 };
 
 // The times at which each leg's climb is half done.
@@ -50,7 +51,7 @@ core::PressureSeries pressure_of(const Walk& w) {
   // The hypsometric formula the other way round, at the detector's default 20 deg C.
   const double scale_height_m = 8.314462618 * 293.15 / (9.80665 * 0.0289644);
   core::PressureSeries out;
-  for (int i = 0; i / kRate_hz <= end_s + 60.0; ++i) {
+  for (int i = 0; i / kRate_hz <= end_s + w.tail_s; ++i) {
     const double t = i / kRate_hz;
     double h = 0.0, leg_t = w.start_s;
     for (const auto& l : w.legs) {
@@ -171,6 +172,21 @@ TEST(FloorDetector, TooMuchNoiseForTheSmoothingIsNotReadAsFloors) {
   w.noise_hpa = 0.5;
   const auto d = detect_floors(pressure_of(w), FloorParams{});
   EXPECT_LE(d.changes.size(), 0u);
+}
+
+TEST(FloorDetector, TheRecordingsEndClosesItsLastFlight) {
+  // It stops 2 s after the top of the stairs, before the altitude has been still for 5 s.
+  Walk w;
+  w.legs = {{-3.0, 60.0}, {3.0, 2.0}};
+  w.tail_s = 0.0;
+  w.noise_hpa = 0.05;
+  const auto d = detect_floors(pressure_of(w), FloorParams{});
+  ASSERT_EQ(targets(d), (std::vector<int>{-1, 0}));
+  EXPECT_NEAR(d.changes[1].t_s - 1.7e9, half_times(w)[1], 1.5);
+  EXPECT_EQ(d.floor.back(), 0);
+  // Stopped a third of the way up (1 m): no change.
+  w.legs = {{-3.0, 60.0}, {1.0, 0.5}};
+  EXPECT_EQ(targets(detect_floors(pressure_of(w), FloorParams{})), std::vector<int>{-1});
 }
 
 TEST(FloorDetector, EmptyAndShortInputs) {

@@ -33,6 +33,31 @@ double crossing_time_s(const FloorDetection& d, std::size_t from, std::size_t un
 // a climb, still within the settle band, pull it up by a few centimetres instead of 0.3 m.
 constexpr double kLevelFollow_s = 30.0;
 
+// A change of round(move / storey) floors, at least one; `floor` becomes its target.
+void add_change(FloorDetection& d, const FloorParams& o, double t_s, double move_m, int& floor) {
+  long storeys = std::lround(move_m / o.storey_height_m);
+  if (storeys == 0) storeys = move_m > 0 ? 1 : -1;
+  d.changes.push_back({t_s, floor, floor + static_cast<int>(storeys), move_m});
+  floor += static_cast<int>(storeys);
+}
+
+// A recording ends soon after the walker stops, often before the altitude has been still for
+// settle_s (the shared two-floor walk ends 4 s after its last flight): the mean of its last
+// settle_s is where the walk ended, settled or not, and a move to it of change_fraction
+// storeys is a change. A recording cut halfway up a flight counts it from 0.6 of a storey.
+void close_last_move(FloorDetection& d, const FloorParams& o, double level_m, std::size_t on_level,
+                     int floor) {
+  const std::size_t n = d.t_s.size();
+  std::size_t first = n;
+  double sum = 0.0;
+  while (first > 0 && d.t_s[n - 1] - d.t_s[first - 1] <= o.settle_s) sum += d.altitude_m[--first];
+  if (first == n || first <= on_level) return;
+  const double end_m = sum / static_cast<double>(n - first);
+  const double move_m = end_m - level_m;
+  if (std::abs(move_m) < o.change_fraction * o.storey_height_m) return;
+  add_change(d, o, crossing_time_s(d, on_level, first, level_m + 0.5 * move_m), move_m, floor);
+}
+
 // The levels the smoothed altitude settles on, and the changes between them.
 void find_changes(FloorDetection& d, const FloorParams& o) {
   double level_m = d.altitude_m.front();
@@ -53,11 +78,8 @@ void find_changes(FloorDetection& d, const FloorParams& o) {
     const double settled_m = 0.5 * (window.max() + window.min());
     const double move_m = settled_m - level_m;
     if (std::abs(move_m) >= o.change_fraction * o.storey_height_m) {
-      long storeys = std::lround(move_m / o.storey_height_m);
-      if (storeys == 0) storeys = move_m > 0 ? 1 : -1;
-      const double t = crossing_time_s(d, std::min(on_level, first), first, level_m + 0.5 * move_m);
-      d.changes.push_back({t, floor, floor + static_cast<int>(storeys), move_m});
-      floor += static_cast<int>(storeys);
+      const double mid_m = level_m + 0.5 * move_m;
+      add_change(d, o, crossing_time_s(d, std::min(on_level, first), first, mid_m), move_m, floor);
       fast_until_s = d.t_s[i] + 2.0 * o.settle_s;
       level_m = settled_m;
     } else if (std::abs(move_m) > o.level_fraction * o.storey_height_m) {
@@ -71,6 +93,7 @@ void find_changes(FloorDetection& d, const FloorParams& o) {
     }
     on_level = i;
   }
+  close_last_move(d, o, level_m, on_level, floor);
 }
 
 }  // namespace

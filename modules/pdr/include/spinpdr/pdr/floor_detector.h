@@ -66,7 +66,8 @@ struct FloorDetection {
 /// whenever it settles; a change whenever it settles at least change_fraction storeys from the
 /// current level. The current level follows every settled altitude within level_fraction
 /// storeys of it (drift); between the two fractions (a landing, a mezzanine) it stays put.
-/// A climb slower than settle_band_m per settle_s (a long ramp) is taken as drift.
+/// A climb slower than settle_band_m per settle_s (a long ramp) is taken as drift. The
+/// recording's end is a level whether or not it settled: the mean of its last settle_s.
 FloorDetection detect_floors(const core::PressureSeries& pressure, const FloorParams& params);
 
 /// The floor at t_s (relative to the start floor; 0 before the first change).
