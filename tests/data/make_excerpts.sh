@@ -26,3 +26,10 @@ ipin_windows "$D/ipin2023-t3/IPIN2023_T3_TrainingTrial01_repetition01.txt" \
   61.30 61.60 67.90 68.20 73.80 74.10 > "$HERE/ipin_a5_trial01_excerpt.txt"
 ipin_windows "$D/ipin2023-t3/IPIN2023_T3_TrainingTrial21_repetition01.txt" \
   60.95 61.25 65.85 66.10 > "$HERE/ipin_s7_trial21_excerpt.txt"
+
+# IPIN walk over two floors by stairs: the header comments, every PRES and POSI record (the
+# barometer and the floors of the whole walk) and the other records of its first 0.3 s, so
+# that it imports.
+awk -F';' '/^%/ || NF < 2 { print; next } $1 == "PRES" || $1 == "POSI" || $2 <= 0.30 { print }' \
+  "$D/ipin2023-t3-floors/IPIN2023_T3_TrainingTrial52_repetition01.txt" \
+  > "$HERE/ipin_s7_trial52_floors_excerpt.txt"

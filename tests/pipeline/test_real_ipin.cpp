@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
@@ -51,6 +52,17 @@ class RealIpin : public ::testing::Test {
 std::vector<std::string> RealIpin::files_;
 std::unique_ptr<test::TempDir> RealIpin::dir_;
 std::vector<RecordingRun> RealIpin::runs_;
+
+// Each one-floor trial has a barometer; none of them changes floor by it.
+TEST_F(RealIpin, TheBarometerSeesNoFloorChangeOnTheOneFloorTrials) {
+  for (const auto& r : runs_) {
+    ASSERT_TRUE(r.metrics.floors) << r.name << ": no pressure file read";
+    EXPECT_GT(r.metrics.floors->samples, 900u) << r.name;
+    EXPECT_TRUE(r.metrics.floors->changes.empty())
+        << r.name << ": " << eval::to_json(*r.metrics.floors).dump();
+    EXPECT_EQ(r.metrics.floors->waypoints_agree, true) << r.name;
+  }
+}
 
 TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
   // Among the eight algorithms of the issue (smoothed and gridded came later and are left
@@ -238,9 +250,14 @@ TEST(RealIpinFloors, AWalkOverTwoFloorsIsWarnedAbout) {
                                 shared_run_sections(kIpinIni), work.path().string());
   std::string all;
   for (const auto& w : r.metrics.warnings) all += w + "\n";
-  EXPECT_NE(all.find("the waypoints lie on floors -2, 0 and the walk changes floor 4 times"),
+  EXPECT_NE(all.find("the waypoints lie on floors -2, 0 and the walk changes floor 4 times; the "
+                     "barometer agrees: it sees 4 floor changes at "),
             std::string::npos)
       << all;
+  ASSERT_TRUE(r.metrics.floors);
+  EXPECT_EQ(r.metrics.floors->changes.size(), 4u);
+  EXPECT_EQ(r.metrics.floors->waypoints_agree, true);
+  EXPECT_TRUE(std::filesystem::exists(work.path() / "out" / r.name / "floors.txt"));
   // The one-floor trials get no such warning.
   const auto flat =
       import_and_run(io::ImportFormat::kIpin, files_in(data + "/ipin2023-t3", ".txt").front(),

@@ -12,6 +12,7 @@
 #include "spinpdr/pdr/step_length.h"
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/closed_walk.h"
+#include "spinpdr/pipeline/floors.h"
 #include "spinpdr/pipeline/walk_warnings.h"
 #include "step_delay.h"
 
@@ -252,8 +253,11 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   if (ref.length_m > 0.0) facts.walked_distance_m = ref.length_m;
   facts.walked_distance_source = ref.length_source;
   for (const auto& w : step_warnings(facts)) warnings.push_back(config_.name + ": " + w);
-  if (waypoints_)
-    if (const auto w = floor_warning(*waypoints_)) warnings.push_back(config_.name + ": " + *w);
+  const auto floors = detect_run_floors(config_, out_dir_, waypoints_ ? &*waypoints_ : nullptr);
+  if (floors) m.floors = floors->metrics;
+  if (const auto w = floor_warning(waypoints_.value_or(std::vector<core::Waypoint>{}),
+                                   floors ? &floors->detection : nullptr, t0_s))
+    warnings.push_back(config_.name + ": " + *w);
   m.warnings = warnings;
   m.diagnostics = diagnostics_.finish();
   io::write_file_atomically(out_dir_ + "/metrics.json", eval::to_json(m).dump(2) + "\n");

@@ -49,6 +49,7 @@ InputParams InputParams::load(const config::Ini& ini) {
   s.get_path("ground_truth", p.ground_truth);
   s.get_path("true_steps", p.true_steps);
   s.get_path("waypoints", p.waypoints);
+  s.get_path("pressure", p.pressure);
   s.get("sensor_label", p.sensor_label);
   s.get("true_distance_m", p.true_distance_m, 0.0, 1e7);
   s.finish();
@@ -60,6 +61,7 @@ void InputParams::find_side_files() {
   if (ground_truth.empty()) ground_truth = beside(rawlog, "_gt.txt");
   if (true_steps.empty()) true_steps = beside(rawlog, "_steps.txt");
   if (waypoints.empty()) waypoints = beside(rawlog, "_waypoints.txt");
+  if (pressure.empty()) pressure = beside(rawlog, "_pressure.txt");
 }
 
 namespace {
@@ -132,10 +134,10 @@ EvaluationParams EvaluationParams::load(const config::Ini& ini) {
 
 const std::vector<std::string>& known_sections() {
   static const std::vector<std::string> names = {
-      "input",     "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
-      "madgwick",  "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
-      "smoothed",  "gridded", "render",         "particle_filter", "perturb", "output",
-      "evaluation"};
+      "input",      "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
+      "madgwick",   "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
+      "smoothed",   "gridded", "render",         "particle_filter", "perturb", "output",
+      "evaluation", "floors"};
   return names;
 }
 
@@ -158,6 +160,7 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.gridded = pdr::GridParams::load(ini);
   c.output = OutputParams::load(ini);
   c.evaluation = EvaluationParams::load(ini);
+  c.floors = pdr::FloorParams::load(ini);
   c.particle_filter = mapmatch::FilterParams::load(ini);
   c.perturb = mapmatch::PerturbParams::load(ini);
   check_particle_filter(c, ini);

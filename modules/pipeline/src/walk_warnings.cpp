@@ -5,12 +5,27 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/pipeline/floors.h"
+
 namespace spinpdr::pipeline {
 namespace {
 
 std::string signed_pct(double pct) {
   std::ostringstream o;
   o << std::showpos << std::fixed << std::setprecision(0) << pct << " %";
+  return o.str();
+}
+
+// "2 floor changes at 75.3, 131.0 s into the recording (to floors -2, 0 from the start)".
+std::string changes_text(const std::vector<pdr::FloorChange>& changes, double t0_s) {
+  std::ostringstream o;
+  o << changes.size() << (changes.size() == 1 ? " floor change at " : " floor changes at ")
+    << std::fixed << std::setprecision(1);
+  for (std::size_t i = 0; i < changes.size(); ++i) o << (i ? ", " : "") << changes[i].t_s - t0_s;
+  o << " s into the recording (to floors ";
+  for (std::size_t i = 0; i < changes.size(); ++i)
+    o << (i ? ", " : "") << (changes[i].to > 0 ? "+" : "") << changes[i].to;
+  o << " from the start)";
   return o.str();
 }
 
@@ -46,7 +61,8 @@ std::vector<std::string> step_warnings(const StepFacts& f) {
   return out;
 }
 
-std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints) {
+std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints,
+                                         const pdr::FloorDetection* barometer, double t0_s) {
   std::vector<int> floors;
   std::size_t changes = 0;
   for (std::size_t i = 0; i < waypoints.size(); ++i) {
@@ -54,14 +70,30 @@ std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& wayp
     if (i > 0 && f != waypoints[i - 1].floor) ++changes;
     if (std::find(floors.begin(), floors.end(), f) == floors.end()) floors.push_back(f);
   }
-  if (changes == 0) return std::nullopt;
-  std::sort(floors.begin(), floors.end());
-  std::string list;
-  for (const int f : floors) list += (list.empty() ? "" : ", ") + std::to_string(f);
-  return "the waypoints lie on floors " + list + " and the walk changes floor " +
-         std::to_string(changes) +
-         " times: every track, the closure, the waypoint errors and the map figure treat it as "
-         "one flat floor (steps on stairs are shorter on the plan than walked)";
+  const bool seen = barometer && !barometer->changes.empty();
+  if (changes == 0 && !seen) return std::nullopt;
+  std::string w;
+  if (changes > 0) {
+    std::sort(floors.begin(), floors.end());
+    std::string list;
+    for (const int f : floors) list += (list.empty() ? "" : ", ") + std::to_string(f);
+    w = "the waypoints lie on floors " + list + " and the walk changes floor " +
+        std::to_string(changes) + " times";
+    if (barometer)
+      w += floors_agree(barometer->changes, waypoints).value_or(false)
+               ? "; the barometer agrees: it sees " + changes_text(barometer->changes, t0_s)
+               : "; the barometer does not agree: it sees " +
+                     (seen ? changes_text(barometer->changes, t0_s) : "no floor change");
+  } else {
+    w = "the barometer sees " + changes_text(barometer->changes, t0_s) +
+        (waypoints.empty() ? "" : ", though the waypoints lie on one floor");
+  }
+  // The step length model gives a walking step's length; on stairs a step covers one tread.
+  return w +
+         ": every track, the closure, the waypoint errors and the map figure treat it as one "
+         "flat floor (steps on stairs are shorter on the plan than walked: a step on stairs "
+         "covers a tread, about 0.3 m, but counts as a walking step, so tracks and distances run "
+         "long on every flight; distances and errors are measured on the plan)";
 }
 
 }  // namespace spinpdr::pipeline

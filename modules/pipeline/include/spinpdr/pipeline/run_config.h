@@ -7,6 +7,7 @@
 #include "spinpdr/io/import.h"
 #include "spinpdr/magcal/spin_detection.h"
 #include "spinpdr/mapmatch/params.h"
+#include "spinpdr/pdr/floor_detector.h"
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/grid.h"
 #include "spinpdr/pdr/heuristic.h"
@@ -21,9 +22,9 @@
 
 namespace spinpdr::pipeline {
 
-/// [input]: what to read. Paths are relative to the INI file. Ground truth, true steps and
-/// waypoints default to `<rawlog stem>_gt.txt`, `_steps.txt`, `_waypoints.txt` beside the
-/// rawlog when those files exist.
+/// [input]: what to read. Paths are relative to the INI file. Ground truth, true steps,
+/// waypoints and pressure default to `<rawlog stem>_gt.txt`, `_steps.txt`, `_waypoints.txt`,
+/// `_pressure.txt` beside the rawlog when those files exist.
 struct InputParams {
   std::string rawlog;  ///< the rawlog; or empty when `source` is given
   std::string source;  ///< a recording in another format, converted by `importer`
@@ -33,14 +34,15 @@ struct InputParams {
   std::string ground_truth;          ///< `t x y phi` track; empty: none
   std::string true_steps;            ///< `t_s [length_m]`; empty: none
   std::string waypoints;             ///< `t x y floor`; empty: none
+  std::string pressure;              ///< `t_s pressure_hpa` (a barometer); empty: none
   std::string sensor_label;          ///< IMU label to read; empty: the first one in the file
   /// The distance walked, when the user knows it (a measured route) and there is no truth:
   /// the distance and its error are then judged against it. 0: not known.
   double true_distance_m = 0.0;  ///< [m]
 
   static InputParams load(const config::Ini& ini);
-  /// Fills ground_truth, true_steps and waypoints that were not given from the files beside
-  /// the rawlog.
+  /// Fills ground_truth, true_steps, waypoints and pressure that were not given from the
+  /// files beside the rawlog.
   void find_side_files();
 };
 
@@ -104,6 +106,7 @@ struct RunConfig {
   pdr::GridParams gridded;                       ///< [gridded]
   OutputParams output;                           ///< [output]
   EvaluationParams evaluation;                   ///< [evaluation]
+  pdr::FloorParams floors;                       ///< [floors]
   mapmatch::FilterParams particle_filter;        ///< [particle_filter]
   mapmatch::PerturbParams perturb;               ///< [perturb]
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "spinpdr/core/track.h"
+#include "spinpdr/pdr/floor_detector.h"
 
 namespace spinpdr::pipeline {
 
@@ -28,8 +29,12 @@ constexpr double kStepWarning_pct = 20.0;
 /// its truth, with what to change. Without accelerometer samples, nothing (the run says so).
 std::vector<std::string> step_warnings(const StepFacts& facts);
 
-/// When the waypoints lie on more than one floor: which floors, how often the walk changes
-/// floor, and what that does to the 2-D figures and metrics. nullopt for a walk on one floor.
-std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints);
+/// When the waypoints lie on more than one floor, or the barometer sees the walk change floor:
+/// which floors, how often, whether the barometer agrees with the waypoints (floors_agree),
+/// and what that does to the 2-D figures and metrics. Times of changes are said in seconds
+/// after t0_s (the run's first sample). nullopt for a walk on one floor.
+std::optional<std::string> floor_warning(const std::vector<core::Waypoint>& waypoints,
+                                         const pdr::FloorDetection* barometer = nullptr,
+                                         double t0_s = 0.0);
 
 }  // namespace spinpdr::pipeline
