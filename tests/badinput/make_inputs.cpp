@@ -154,6 +154,11 @@ void make_all(const fs::path& dir) {
   write_text(f("bad_number.ini"), "[input]\nrawlog = good.rawlog\n[step_length]\nk = 0.05x\n");
   write_text(f("missing_rawlog.ini"), "[input]\nrawlog = nowhere.rawlog\n");
   write_text(f("no_rawlog_key.ini"), "[input]\n");
+  write_text(f("floors_typo.ini"),
+             "[input]\nrawlog = good.rawlog\n[floors]\nstorey_heigth_m = 3\n");
+  // A barometer file with a bad number: an error naming its line, before the run writes.
+  write_text(f("bad_pressure.txt"), "# t_s pressure_hpa\n1700000000 980.1\n1700000001 98O\n");
+  write_text(f("bad_pressure.ini"), "[input]\nrawlog = good.rawlog\npressure = bad_pressure.txt\n");
   // A single run (no [batch]) whose [render] is wrong: an error before the run, not after it.
   write_text(f("bad_figure.ini"),
              "[input]\nrawlog = good.rawlog\n[render]\nfigures = map, heding\n");

@@ -67,12 +67,11 @@ TEST(RealFloors, ARunWritesFloorsTxtAndTheMetrics) {
   cfg.input.rawlog = walk.rawlog;
   cfg.input.find_side_files();
   ASSERT_EQ(cfg.input.pressure, dir.file("walk_pressure.txt"));
-  const auto r = detect_run_floors(cfg, dir.path().string(), &walk.waypoints);
-  ASSERT_TRUE(r);
-  EXPECT_EQ(r->metrics.changes.size(), 4u);
-  EXPECT_EQ(r->metrics.samples, 2471u);
-  EXPECT_EQ(r->metrics.waypoints_agree, true);
-  const auto j = eval::to_json(r->metrics);
+  const auto r = detect_run_floors(cfg, walk.pressure, dir.path().string(), &walk.waypoints);
+  EXPECT_EQ(r.metrics.changes.size(), 4u);
+  EXPECT_EQ(r.metrics.samples, 2471u);
+  EXPECT_EQ(r.metrics.waypoints_agree, true);
+  const auto j = eval::to_json(r.metrics);
   EXPECT_EQ(j["change_count"], 4);
   // floors.txt: a row per pressure sample, the floor as the detection has it.
   std::ifstream in(dir.file("floors.txt"));
@@ -85,15 +84,15 @@ TEST(RealFloors, ARunWritesFloorsTxtAndTheMetrics) {
     double t = 0, alt = 0;
     int floor = 1;
     ASSERT_TRUE(row >> t >> floor >> alt) << line;
-    EXPECT_EQ(floor, pdr::floor_at(r->detection.changes, t)) << line;
+    EXPECT_EQ(floor, pdr::floor_at(r.detection.changes, t)) << line;
     below += floor == -2;
     ++rows;
   }
   EXPECT_EQ(rows, 2471u);
   EXPECT_GT(below, 1000u);  // about half the walk on floor -2
-  // Without a pressure file: nothing.
-  cfg.input.pressure.clear();
-  EXPECT_FALSE(detect_run_floors(cfg, dir.path().string(), &walk.waypoints));
+  // Without waypoints: no verdict.
+  EXPECT_FALSE(
+      detect_run_floors(cfg, walk.pressure, dir.path().string(), nullptr).metrics.waypoints_agree);
 }
 
 pdr::FloorDetection changes_at(std::vector<std::pair<double, int>> at) {

@@ -37,11 +37,10 @@ std::optional<bool> floors_agree(const std::vector<pdr::FloorChange>& changes,
   return waypoint_changes == barometer_changes;
 }
 
-std::optional<RunFloors> detect_run_floors(const RunConfig& config, const std::string& out_dir,
-                                           const std::vector<core::Waypoint>* waypoints) {
+RunFloors detect_run_floors(const RunConfig& config, const core::PressureSeries& pressure,
+                            const std::string& out_dir,
+                            const std::vector<core::Waypoint>* waypoints) {
   const std::string& file = config.input.pressure;
-  if (file.empty()) return std::nullopt;
-  const auto pressure = io::read_pressure(file);
   RunFloors r;
   r.detection = pdr::detect_floors(pressure, config.floors);
   auto& m = r.metrics;

@@ -40,6 +40,8 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
   step_delay_ = std::make_unique<StepDelay>(config.step_length.bound_edge_steps);
   if (!config.input.ground_truth.empty()) truth_.emplace(config.input.ground_truth, walk_start_s_);
   if (!config.input.waypoints.empty()) waypoints_ = io::read_waypoints(config.input.waypoints);
+  // Read before the second pass, so that a bad file stops the run before it writes anything.
+  if (!config.input.pressure.empty()) pressure_ = io::read_pressure(config.input.pressure);
   const double row_hz = config.output.sample_rate_hz;
   if (row_hz > 0.0 && rate_hz > row_hz)
     row_stride_ = static_cast<std::uint64_t>(std::llround(rate_hz / row_hz));
@@ -253,7 +255,9 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   if (ref.length_m > 0.0) facts.walked_distance_m = ref.length_m;
   facts.walked_distance_source = ref.length_source;
   for (const auto& w : step_warnings(facts)) warnings.push_back(config_.name + ": " + w);
-  const auto floors = detect_run_floors(config_, out_dir_, waypoints_ ? &*waypoints_ : nullptr);
+  std::optional<RunFloors> floors;
+  if (pressure_)
+    floors = detect_run_floors(config_, *pressure_, out_dir_, waypoints_ ? &*waypoints_ : nullptr);
   if (floors) m.floors = floors->metrics;
   if (const auto w = floor_warning(waypoints_.value_or(std::vector<core::Waypoint>{}),
                                    floors ? &floors->detection : nullptr, t0_s))

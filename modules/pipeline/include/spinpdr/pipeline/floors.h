@@ -25,10 +25,10 @@ struct RunFloors {
 std::optional<bool> floors_agree(const std::vector<pdr::FloorChange>& changes,
                                  const std::vector<core::Waypoint>& waypoints);
 
-/// Reads `[input] pressure`, detects the floors with `[floors]`, writes `out_dir/floors.txt`
-/// (`t_s floor altitude_m` per pressure sample) and fills the metrics. nullopt without a
-/// pressure file; IoError for a bad one.
-std::optional<RunFloors> detect_run_floors(const RunConfig& config, const std::string& out_dir,
-                                           const std::vector<core::Waypoint>* waypoints);
+/// Detects the floors of `pressure` (read from `[input] pressure`) with `[floors]`, writes
+/// `out_dir/floors.txt` (`t_s floor altitude_m` per pressure sample) and fills the metrics.
+RunFloors detect_run_floors(const RunConfig& config, const core::PressureSeries& pressure,
+                            const std::string& out_dir,
+                            const std::vector<core::Waypoint>* waypoints);
 
 }  // namespace spinpdr::pipeline

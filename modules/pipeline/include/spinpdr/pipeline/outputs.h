@@ -79,6 +79,7 @@ class RunWriter {
   std::optional<TruthStream> truth_;          ///< the ground truth, when there is one
   std::optional<core::Track> walking_truth_;  ///< its part from the start of walking, whole
   std::optional<std::vector<core::Waypoint>> waypoints_;
+  std::optional<core::PressureSeries> pressure_;  ///< [input] pressure, for the floors
   std::string aligned_to_;  ///< the algorithm the gyro-only ones were aligned to
 };
 
