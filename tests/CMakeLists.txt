@@ -51,7 +51,8 @@ add_executable(test_pdr
   pdr/test_smoothed.cpp
   pdr/test_turn_check.cpp
   pdr/test_gravity_axis.cpp
-  pdr/test_edge_steps.cpp)
+  pdr/test_edge_steps.cpp
+  pdr/test_floor_detector.cpp)
 target_link_libraries(test_pdr PRIVATE spinpdr::pdr spinpdr_test_support GTest::gtest_main)
 spinpdr_warnings(test_pdr)
 gtest_discover_tests(test_pdr DISCOVERY_TIMEOUT 60)
@@ -71,7 +72,7 @@ add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp
                              pipeline/test_sim_study.cpp pipeline/test_step_fit.cpp
   pipeline/test_real_ipin.cpp pipeline/test_sample_checks.cpp pipeline/test_truth_heading.cpp
   pipeline/test_streaming.cpp pipeline/test_prefetch.cpp pipeline/test_closed_walk.cpp
-  pipeline/test_walk_warnings.cpp pipeline/test_start_stop.cpp)
+  pipeline/test_walk_warnings.cpp pipeline/test_start_stop.cpp pipeline/test_floors.cpp)
 target_link_libraries(test_pipeline PRIVATE spinpdr::pipeline spinpdr::study spinpdr_test_support
                                             GTest::gtest_main)
 target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -95,6 +96,7 @@ add_executable(test_import
   import/test_import_xsens.cpp
   import/test_import_oxford.cpp
   import/test_import_ipin.cpp
+  import/test_import_ipin_pressure.cpp
   import/test_import_run.cpp
   import/test_import_shared.cpp)
 target_link_libraries(test_import PRIVATE spinpdr::io spinpdr::config spinpdr_test_support
