@@ -2,6 +2,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -18,14 +19,20 @@ namespace {
 
 // Runs `load` with a recorder and keeps what it asked for. A loader may throw once it has
 // asked for its keys (a minimal INI lacks what a real one needs, such as [csv] columns): the
-// keys asked for until then are all there is to record.
+// keys asked for until then are all there is to record. Two runs of one kind's loader (import
+// without and with [csv]) ask for the shared keys twice: each key is kept once.
 void record(IniKind kind, const std::function<void()>& load, std::vector<KeyDoc>& out) {
   config::KeyRecorder recorder;
   try {
     load();
   } catch (const std::exception&) {
   }
-  for (const auto& k : recorder.keys()) out.push_back({kind, k, unit_of(k.key), ""});
+  for (const auto& k : recorder.keys()) {
+    const bool seen = std::any_of(out.begin(), out.end(), [&](const KeyDoc& d) {
+      return d.kind == kind && d.key.section == k.section && d.key.key == k.key;
+    });
+    if (!seen) out.push_back({kind, k, unit_of(k.key), ""});
+  }
 }
 
 // A folder of its own for the files a loader must read from disk, removed afterwards.
@@ -103,11 +110,29 @@ std::vector<KeyDoc> ini_keys() {
 }
 
 std::string unit_of(const std::string& key) {
+  // The longest suffix wins: the compound units at the end also end in "_s" or "_per_m".
   static const std::vector<std::pair<std::string, std::string>> kSuffixes = {
-      {"_hz", "Hz"},       {"_s", "s"},         {"_m", "m"},       {"_deg", "deg"},
-      {"_pct", "%"},       {"_mps2", "m/s^2"},  {"_mps", "m/s"},   {"_uT", "uT"},
-      {"_degps", "deg/s"}, {"_radps", "rad/s"}, {"_rad", "rad"},   {"_px", "px"},
-      {"_hpa", "hPa"},     {"_m2", "m^2"},      {"_per_m", "1/m"}, {"_per_s", "1/s"}};
+      {"_hz", "Hz"},
+      {"_s", "s"},
+      {"_m", "m"},
+      {"_deg", "deg"},
+      {"_pct", "%"},
+      {"_mps2", "m/s^2"},
+      {"_mps", "m/s"},
+      {"_uT", "uT"},
+      {"_degps", "deg/s"},
+      {"_dps", "deg/s"},
+      {"_radps", "rad/s"},
+      {"_rad", "rad"},
+      {"_px", "px"},
+      {"_hpa", "hPa"},
+      {"_m2", "m^2"},
+      {"_Am2", "A m^2"},
+      {"_per_m", "1/m"},
+      {"_per_s", "1/s"},
+      {"_deg_per_sqrt_s", "deg/sqrt(s)"},
+      {"_degps_per_sqrt_s", "deg/s/sqrt(s)"},
+      {"_mps2_per_m", "m/s^2 per m"}};
   std::string best, unit;
   for (const auto& [suffix, u] : kSuffixes)
     if (key.size() > suffix.size() && suffix.size() > best.size() &&
