@@ -4,6 +4,8 @@ spinpdr_add_module(reference
   SOURCES
     src/ini_reference.cpp
     src/meanings.cpp
+    src/meanings_run.cpp
+    src/meanings_other.cpp
   PUBLIC_DEPS
     spinpdr::config
   PRIVATE_DEPS

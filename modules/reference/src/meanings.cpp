@@ -1,14 +1,26 @@
-#include <map>
+#include <stdexcept>
 
+#include "meanings_table.h"
 #include "spinpdr/reference/ini_reference.h"
 
 namespace spinpdr::reference {
+namespace detail {
+
+void add_meaning(Meanings& all, IniKind kind, const std::string& key, const std::string& meaning) {
+  if (!all.emplace(std::make_pair(kind, key), meaning).second)
+    throw std::logic_error("meanings: " + kind_name(kind) + " " + key + " is listed twice");
+}
+
+}  // namespace detail
 namespace {
 
-using Meanings = std::map<std::pair<IniKind, std::string>, std::string>;
-
-const Meanings& meanings() {
-  static const Meanings all = {};
+const detail::Meanings& meanings() {
+  static const detail::Meanings all = [] {
+    detail::Meanings m;
+    detail::add_run_meanings(m);
+    detail::add_other_meanings(m);
+    return m;
+  }();
   return all;
 }
 
