@@ -119,6 +119,14 @@ target_compile_definitions(test_sim PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE
 spinpdr_warnings(test_sim)
 gtest_discover_tests(test_sim DISCOVERY_TIMEOUT 60)
 
+# The INI key reference: docs/ini-reference.md against every loader, with its meanings.
+add_executable(test_reference reference/test_ini_reference.cpp)
+target_link_libraries(test_reference PRIVATE spinpdr::reference spinpdr::pipeline spinpdr::render
+                                             spinpdr::sim GTest::gtest_main)
+target_compile_definitions(test_reference PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(test_reference)
+gtest_discover_tests(test_reference DISCOVERY_TIMEOUT 60)
+
 add_subdirectory(batch)
 add_subdirectory(cli)
 add_subdirectory(render)
