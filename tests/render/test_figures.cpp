@@ -91,6 +91,55 @@ TEST(MapFigure, WaypointErrorVectorsInTheTrackColour) {
   EXPECT_FALSE(colour_near(render_map(without, o), p.x_px(5.0), p.y_px(2.0), spincal));
 }
 
+// A walk's map figure fitted to the truth and the tracks in focus: a track 200 m off does not
+// shrink them; it is cut at the edge, with a diamond of its colour where it leaves.
+TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
+  MapFigure f;
+  f.ground_truth = square();
+  f.tracks.push_back({"gridded", square(0.5)});
+  core::Track away;  // east along y = 5 from the square's middle, 200 m
+  for (int i = 0; i <= 400; ++i) away.push_back({0.5 * i, {5.0 + 0.5 * i, 5.0, 0.0}});
+  f.tracks.push_back({"magnetic", away});
+  const auto o = small();
+  const auto wide = map_projection(f, o);
+  f.focus = {"gridded"};
+  const auto fitted = map_projection(f, o);
+  EXPECT_GT(fitted.px_per_m, 10.0 * wide.px_per_m);  // the square fills the view again
+  const Image img = render_map(f, o);
+  const Rgb magnetic = algorithm_style("magnetic").colour;
+  // Its diamond sits on the right edge of the plot, at y = 5: search the last 12 px inside.
+  const double y = fitted.y_px(5.0);
+  int found = 0;
+  const double right_m = (img.width_px - 1 - fitted.px0) / fitted.px_per_m + fitted.x0_m;
+  for (double x_m = 10.0; x_m < right_m; x_m += 0.05)
+    found += colour_near(img, fitted.x_px(x_m), y - 5.0, magnetic) &&
+             colour_near(img, fitted.x_px(x_m), y + 5.0, magnetic);
+  EXPECT_GT(found, 0) << "no diamond (a patch of the track's colour above and below the line)";
+  // Without focus the same figure shows the whole 200 m and draws no diamond.
+  MapFigure plain = f;
+  plain.focus.clear();
+  const Image all = render_map(plain, o);
+  const auto p = map_projection(plain, o);
+  EXPECT_TRUE(colour_near(all, p.x_px(205.0), p.y_px(5.0), magnetic));
+}
+
+TEST(MapFigure, WaypointErrorsOfOneTrackOnly) {
+  MapFigure f;
+  f.tracks.push_back({"spincal", square()});
+  f.tracks.push_back({"fused", square(0.2)});
+  f.waypoints.push_back({5.0, 5.0, 4.0, 0});  // 4 m north of both tracks at t = 5 s
+  f.waypoint_errors_for = "fused";
+  const auto o = small();
+  const auto p = map_projection(f, o);
+  const Image img = render_map(f, o);
+  // fused is at (5.2, 0) then: its error line passes (5.1, 2); spincal's would pass (5, 2).
+  EXPECT_TRUE(colour_near(img, p.x_px(5.1), p.y_px(2.0), algorithm_style("fused").colour));
+  EXPECT_FALSE(colour_near(img, p.x_px(5.0), p.y_px(2.0), algorithm_style("spincal").colour));
+  f.waypoint_errors_for = "";  // none
+  const Image none = render_map(f, o);
+  EXPECT_FALSE(colour_near(none, p.x_px(5.1), p.y_px(2.0), algorithm_style("fused").colour));
+}
+
 TEST(Png, SameInputSameBytesOtherInputOtherBytes) {
   MapFigure f;
   f.title = "determinism";

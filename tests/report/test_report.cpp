@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 #include <mrpt/system/string_utils.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -12,6 +13,7 @@
 
 #include "report_fixture.h"
 #include "spinpdr/core/errors.h"
+#include "spinpdr/eval/run_metrics.h"
 #include "spinpdr/render/image.h"
 #include "test_support.h"
 
@@ -47,8 +49,9 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   EXPECT_EQ(r.runs_ok, 2);
   EXPECT_EQ(r.runs_failed, 1);
   EXPECT_TRUE(r.warnings.empty()) << r.warnings.front();
-  // map, heading, heading error, steps, spin for each good run; no particle filter ran.
-  ASSERT_EQ(r.figures.size(), 10u);
+  // map, its overview, heading, heading error, steps, spin for each good run; no particle
+  // filter ran.
+  ASSERT_EQ(r.figures.size(), 12u);
   for (const char* run : {"loop_a", "loop_b"})
     for (const char* fig : {"fig_map.png", "fig_heading.png", "fig_heading_error.png",
                             "fig_steps.png", "fig_spin.png"}) {
@@ -58,6 +61,10 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
       EXPECT_EQ(img.width_px, 640);
       EXPECT_EQ(img.height_px, 480);
     }
+  // The overview of every track is half the size, but no smaller than a figure can be.
+  const auto overview = render::decode_png(test::read_bytes(out + "/loop_a/fig_map_all.png"));
+  EXPECT_EQ(overview.width_px, 480);
+  EXPECT_EQ(overview.height_px, 320);
   EXPECT_FALSE(fs::exists(out + "/broken"));
 
   const std::string html = test::read_bytes(out + "/report.html");
@@ -65,9 +72,9 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   EXPECT_EQ(html.rfind("<!DOCTYPE html>\n<html lang=\"en\">", 0), 0u);
   EXPECT_NE(html.find("<meta charset=\"utf-8\">"), std::string::npos);
   EXPECT_NE(html.find("<title>spinpdr report: batch</title>"), std::string::npos);
-  EXPECT_EQ(occurrences(html, "<img "), 10u);
-  EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 10u);
-  EXPECT_EQ(occurrences(html, " alt=\"loop_"), 10u);
+  EXPECT_EQ(occurrences(html, "<img "), 12u);
+  EXPECT_EQ(occurrences(html, "src=\"data:image/png;base64,"), 12u);
+  EXPECT_EQ(occurrences(html, " alt=\"loop_"), 12u);
   EXPECT_EQ(html.find("src=\"loop_"), std::string::npos);  // self-contained: nothing linked
   // The failed run is listed with its error, escaped, and without figures.
   EXPECT_NE(html.find("error: /data/broken.rawlog: not an MRPT rawlog &lt;truncated&gt;"),
@@ -75,7 +82,7 @@ TEST(Report, RealBatchFiguresTablesAndFailedRun) {
   EXPECT_NE(md.find("**error:** /data/broken.rawlog: not an MRPT rawlog <truncated>"),
             std::string::npos);
   EXPECT_EQ(html.find("alt=\"broken"), std::string::npos);
-  EXPECT_NE(md.find("![loop_a: Tracks of every algorithm"), std::string::npos);
+  EXPECT_NE(md.find("![loop_a: Tracks of spincal, "), std::string::npos);
   EXPECT_NE(md.find("](loop_b/fig_spin.png)"), std::string::npos);
 
   // The first embedded image is loop_a's map, byte for byte.
@@ -218,7 +225,7 @@ TEST(Report, MapLoaderGetsTheMetricsPath) {
 
   // Without a loader the map is not loaded at all, and the run is still drawn.
   o.map_loader = nullptr;
-  EXPECT_EQ(write_report(out, o).figures.size(), 2u);
+  EXPECT_EQ(write_report(out, o).figures.size(), 4u);  // map and overview per run
 }
 
 TEST(Report, ParticleSnapshotsBecomeAFigure) {
@@ -252,7 +259,7 @@ TEST(Report, MissingRunFilesAreWarningsNotFailures) {
   fs::remove(out + "/loop_b/step_signal.txt");
   fs::remove_all(out + "/loop_a");
   const auto r = write_report(out, small());
-  EXPECT_EQ(r.figures.size(), 4u);  // loop_b without its step figure
+  EXPECT_EQ(r.figures.size(), 5u);  // loop_b without its step figure
   std::string all;
   for (const auto& w : r.warnings) all += w + "\n";
   EXPECT_NE(all.find("loop_a/metrics.json: cannot be opened"), std::string::npos) << all;
@@ -312,6 +319,36 @@ TEST(Report, EachRunShowsItsWarningsAndWhyAnAlgorithmGaveNoTrack) {
   EXPECT_NE(md.find("- magnetic gave no track: no heading <estimate>"), std::string::npos) << md;
   const std::string html = test::read_bytes(out + "/report.html");
   EXPECT_NE(html.find("<li>magnetic gave no track: no heading &lt;estimate&gt;</li>"),
+            std::string::npos);
+}
+
+// A walk with a ground truth: the map figure is fitted to the reference and the two best by
+// ATE, says so, and an overview holds every track.
+TEST(Report, TheMapFigureShowsTheReferenceAndTheBestTracks) {
+  test::TempDir dir;
+  const std::string out = ReportBatch::get().copy_to(dir);
+  auto o = small();
+  o.figures = {"map"};
+  write_report(out, o);
+  const auto m = eval::run_metrics_from_json(ReportBatch::get().metrics("loop_a"), "m");
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [name, a] : m.algorithms)
+    if (a.ok && name != "truth" && a.ate_rmse_m) ranked.emplace_back(*a.ate_rmse_m, name);
+  std::sort(ranked.begin(), ranked.end());
+  std::vector<std::string> best;
+  for (const auto& [v, n] : ranked)
+    if (n != "spincal" && best.size() < 2) best.push_back(n);
+  const std::string md = test::read_bytes(out + "/report.md");
+  const std::string caption = "Tracks of spincal, " + best[0] + " and " + best[1] +
+                              " (the reference and the best by ATE), ground truth in black";
+  EXPECT_NE(md.find(caption), std::string::npos) << caption << "\n" << md;
+  EXPECT_NE(md.find("](loop_a/fig_map_all.png)\n\nOverview: every algorithm's track"),
+            std::string::npos);
+  // Chosen by [render] map_algorithms instead.
+  o.map_algorithms = {"fused", "madgwick"};
+  write_report(out, o);
+  EXPECT_NE(test::read_bytes(out + "/report.md")
+                .find("Tracks of fused and madgwick ([render] map_algorithms)"),
             std::string::npos);
 }
 

@@ -78,14 +78,14 @@ TEST(ReportInBrowser, EveryImageLoads) {
   o.height_px = 480;
   write_report(out, o);
   const std::string html = test::read_bytes(out + "/report.html");
-  EXPECT_EQ(browser_check(dir, html), "images=10 broken=0 ");
+  EXPECT_EQ(browser_check(dir, html), "images=12 broken=0 ");
   // The check can fail: a damaged image is reported by its alt text.
   std::string damaged = html;
   const auto p = damaged.find("base64,iVBOR");
   ASSERT_NE(p, std::string::npos);
   damaged.replace(p + 7, 5, "AAAAA");
   const std::string r = browser_check(dir, damaged);
-  EXPECT_EQ(r.rfind("images=10 broken=1 loop_a: Tracks of every algorithm", 0), 0u) << r;
+  EXPECT_EQ(r.rfind("images=12 broken=1 loop_a: Tracks of ", 0), 0u) << r;
 }
 
 // Wide tables (ten algorithms, long calibration names) scroll in their own box, long warnings

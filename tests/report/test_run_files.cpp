@@ -54,12 +54,48 @@ TEST(RunFiles, PdrTracksAreDrawnFromTheParticleFiltersStartAndItsOwnTracksAsThey
   EXPECT_EQ(placed_for_map(eval::RunMetrics{}, "spincal", t).back().pose.x(), 1.0);
 }
 
+// The map figure's focus: the reference and the two best by waypoint p75 (waypoints), else by
+// ATE (ground truth); the configured list when given; every track without either.
+TEST(RunFiles, TheMapIsFittedToTheReferenceAndTheTwoBest) {
+  eval::RunMetrics m;
+  const auto add = [&](const char* name, double p75, double ate) {
+    eval::AlgorithmMetrics a;
+    a.waypoint_p75_m = p75;
+    a.ate_rmse_m = ate;
+    m.algorithms.emplace_back(name, a);
+  };
+  add("spincal", 60.0, 9.0);
+  add("magnetic", 61.0, 1.0);
+  add("fused", 11.0, 5.0);
+  add("smoothed", 8.2, 6.0);
+  add("gridded", 9.9, 7.0);
+  add("truth", 0.0, 0.0);  // a yardstick, never ranked
+  m.heading_reference = "spincal";
+  const auto all = [](const std::string&) { return true; };
+  EXPECT_TRUE(map_focus(m, {}, all).algorithms.empty());  // neither waypoints nor truth
+  m.waypoints = "w.txt";
+  auto f = map_focus(m, {}, all);
+  EXPECT_EQ(f.algorithms, (std::vector<std::string>{"spincal", "smoothed", "gridded"}));
+  EXPECT_EQ(f.best, "smoothed");
+  EXPECT_EQ(f.metric, "waypoint p75");
+  m.waypoints.reset();
+  m.ground_truth = "gt.txt";
+  f = map_focus(m, {}, all);
+  EXPECT_EQ(f.algorithms, (std::vector<std::string>{"spincal", "magnetic", "fused"}));
+  EXPECT_EQ(f.metric, "ATE");
+  // [render] algorithms leaves magnetic out: it is not ranked either.
+  f = map_focus(m, {}, [](const std::string& n) { return n != "magnetic"; });
+  EXPECT_EQ(f.algorithms, (std::vector<std::string>{"spincal", "fused", "smoothed"}));
+  EXPECT_EQ(map_focus(m, {"gridded"}, all).algorithms, std::vector<std::string>{"gridded"});
+  EXPECT_EQ(map_focus(m, {"gridded"}, all).best, "magnetic");  // its errors still the best's
+}
+
 TEST(RunFiles, TheReferenceIsTheOneMetricsJsonNamesWhenItGaveATrack) {
   eval::RunMetrics m;
   for (const char* name : {"magnetic", "spincal", "fused"})
     m.algorithms.emplace_back(name, eval::AlgorithmMetrics{});
   m.algorithms[0].second.heading_vs_reference_rad = 0.0;  // not what decides
-  EXPECT_EQ(reference_algorithm(m), "");                   // no reference named
+  EXPECT_EQ(reference_algorithm(m), "");                  // no reference named
   m.heading_reference = "spincal";
   EXPECT_EQ(reference_algorithm(m), "spincal");
   m.algorithms[1].second.ok = false;  // a failed reference gives no heading to compare with

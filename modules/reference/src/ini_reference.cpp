@@ -113,6 +113,7 @@ std::string unit_of(const std::string& key) {
   // The longest suffix wins: the compound units at the end also end in "_s" or "_per_m".
   static const std::vector<std::pair<std::string, std::string>> kSuffixes = {
       {"_hz", "Hz"},
+      {"_c", "deg C"},
       {"_s", "s"},
       {"_m", "m"},
       {"_deg", "deg"},

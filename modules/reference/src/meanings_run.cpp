@@ -40,6 +40,9 @@ const Entry kInput[] = {
      "`t x y floor` waypoints for waypoint errors; empty: `<rawlog stem>_waypoints.txt` beside "
      "the rawlog when it exists"},
     {"input.sensor_label", "the IMU label to read; empty: the first IMU label in the rawlog"},
+    {"input.pressure",
+     "barometer file (t_s pressure_hpa) for the floor detector; empty: <rawlog stem>_pressure.txt "
+     "beside the rawlog when it exists"},
     {"input.true_distance_m",
      "the distance walked, when measured and there is no truth: distances are judged against "
      "it; 0: unknown. Does not make the walk a loop"},
@@ -287,6 +290,26 @@ const Entry kFilter[] = {
     {"render.particle_snapshots",
      "particle clouds drawn, evenly spaced over those the filter wrote ([particle_filter] "
      "snapshots)"},
+    {"render.algorithms",
+     "which algorithms' tracks and headings the figures draw: all, or a list of names"},
+    {"render.map_algorithms",
+     "the tracks the map figure is fitted to; empty: the reference and the two best by waypoint "
+     "p75, else ATE"},
+    {"floors.storey_height_m",
+     "floor-to-floor height for the barometer's floor changes; set it to the building's when "
+     "known"},
+    {"floors.change_fraction",
+     "a settled altitude move of at least this many storeys is a floor change (0.6 ignores "
+     "landings)"},
+    {"floors.level_fraction",
+     "a settled altitude within this many storeys of the current level is that level, which "
+     "follows it (weather drift)"},
+    {"floors.smooth_s", "the altitude is the mean over this centred window"},
+    {"floors.settle_s",
+     "settled: the smoothed altitude spans at most settle_band_m over this long"},
+    {"floors.settle_band_m", "the altitude band that counts as settled over settle_s"},
+    {"floors.air_temperature_c",
+     "indoor air temperature in the hypsometric formula (10 K off: altitudes 3.4 % off)"},
 };
 
 }  // namespace

@@ -218,6 +218,13 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
         cv::rectangle(mat_, {a.x + 10, y - 5}, {a.x + 20, y + 5}, scalar(e.colour), cv::FILLED);
         cv::rectangle(mat_, {a.x + 10, y - 5}, {a.x + 20, y + 5}, scalar(kBlack), 1);
         break;
+      case LegendEntry::kDiamond: {
+        const std::vector<cv::Point> d = {
+            {a.x + 15, y - 7}, {a.x + 22, y}, {a.x + 15, y + 7}, {a.x + 8, y}};
+        cv::fillConvexPoly(mat_, d, scalar(e.colour));
+        cv::polylines(mat_, d, true, scalar(kBlack), 1);
+        break;
+      }
     }
     text(e.label, {legend_.x + 48, y + 5}, 0.5, kBlack);
     y += 24;

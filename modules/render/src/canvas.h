@@ -49,7 +49,7 @@ Frame ticked_frame(const cv::Rect& rect, Range x, Range y);
 struct LegendEntry {
   std::string label;
   Rgb colour;
-  enum Kind { kLine, kDot, kMarker, kSquare } kind = kLine;
+  enum Kind { kLine, kDot, kMarker, kSquare, kDiamond } kind = kLine;
   LineStyle line = LineStyle::solid;  ///< kLine's pattern
 };
 

@@ -48,11 +48,16 @@ Frame world_frame(const cv::Rect& rect, Bounds b, const mrpt::maps::COccupancyGr
                                     b.yhi + margin);
 }
 
-// Of the tracks drawn only: one left out by [render] algorithms does not shrink the others.
+bool in_focus(const MapFigure& f, const std::string& name) {
+  return f.focus.empty() || std::find(f.focus.begin(), f.focus.end(), name) != f.focus.end();
+}
+
+// Of the tracks drawn and in focus only: one left out by [render] algorithms does not shrink
+// the others, and one that ends 80 m away does not make a blob of the good ones.
 Bounds map_bounds(const MapFigure& f, const RenderOptions& options) {
   Bounds b;
   for (const auto& t : f.tracks)
-    if (options.draws(t.name)) b.add(t.track);
+    if (options.draws(t.name) && in_focus(f, t.name)) b.add(t.track);
   if (f.ground_truth) b.add(*f.ground_truth);
   for (const auto& w : f.waypoints) b.add(w.x_m, w.y_m);
   return b;
@@ -134,12 +139,47 @@ void draw_waypoints(Canvas& c, const Frame& f, const MapFigure& fig,
                     const std::vector<const NamedTrack*>& tracks) {
   for (const auto& w : fig.waypoints) {
     for (const NamedTrack* t : tracks) {
+      if (fig.waypoint_errors_for && *fig.waypoint_errors_for != t->name) continue;
       const auto est = eval::interpolate(t->track, w.t_s);
       if (!est) continue;
       c.line(f, {w.x_m, est->x()}, {w.y_m, est->y()}, algorithm_style(t->name).colour, 2,
              LineStyle::solid);
     }
     c.dot(f, w.x_m, w.y_m, 5, detail::kBlack, false);
+  }
+}
+
+bool inside(const Frame& f, double x, double y) {
+  return x >= f.x0 && x <= f.x1 && y >= f.y0 && y <= f.y1;
+}
+
+// Where the segment from inside (a) to outside (b) crosses the frame's edge.
+cv::Point2d edge_point(const Frame& f, cv::Point2d a, cv::Point2d b) {
+  double s = 1.0;  // the largest part of a -> b that stays inside
+  if (b.x > f.x1) s = std::min(s, (f.x1 - a.x) / (b.x - a.x));
+  if (b.x < f.x0) s = std::min(s, (f.x0 - a.x) / (b.x - a.x));
+  if (b.y > f.y1) s = std::min(s, (f.y1 - a.y) / (b.y - a.y));
+  if (b.y < f.y0) s = std::min(s, (f.y0 - a.y) / (b.y - a.y));
+  return a + s * (b - a);
+}
+
+// A diamond in the track's colour where a track leaves the view: a track cut at the edge is
+// not mistaken for one that ends there.
+void draw_exits(Canvas& c, const Frame& f, const std::vector<const NamedTrack*>& tracks) {
+  cv::Mat roi = c.mat()(f.rect);
+  for (const NamedTrack* named : tracks) {
+    const auto& t = named->track;
+    for (std::size_t i = 1; i < t.size(); ++i) {
+      const cv::Point2d a(t[i - 1].pose.x(), t[i - 1].pose.y()), b(t[i].pose.x(), t[i].pose.y());
+      if (!inside(f, a.x, a.y) || inside(f, b.x, b.y)) continue;
+      const cv::Point2d e = edge_point(f, a, b);
+      const cv::Point2d p = f.px(e.x, e.y) - cv::Point2d(f.rect.tl());
+      const int r = 7, x = static_cast<int>(std::lround(p.x)),
+                y = static_cast<int>(std::lround(p.y));
+      const std::vector<cv::Point> diamond = {{x, y - r}, {x + r, y}, {x, y + r}, {x - r, y}};
+      cv::fillConvexPoly(roi, diamond, detail::scalar(algorithm_style(named->name).colour));
+      cv::polylines(roi, diamond, true, detail::scalar(detail::kBlack), 1);
+    }
   }
 }
 
@@ -192,10 +232,19 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   if (fig.ground_truth) line_of(c, f, *fig.ground_truth, kTruthColour, 2, LineStyle::solid);
   draw_waypoints(c, f, fig, tracks);
   draw_ends(c, f, fig, tracks);
-  if (!fig.waypoints.empty())
-    legend.push_back({"waypoint, errors", detail::kBlack, LegendEntry::kMarker});
+  if (!fig.focus.empty()) draw_exits(c, f, tracks);
+  if (!fig.waypoints.empty()) {
+    const bool one = fig.waypoint_errors_for && !fig.waypoint_errors_for->empty();
+    const bool none = fig.waypoint_errors_for && fig.waypoint_errors_for->empty();
+    legend.push_back({none  ? std::string("waypoint")
+                      : one ? "waypoint, " + *fig.waypoint_errors_for + "'s error"
+                            : std::string("waypoint, errors"),
+                      detail::kBlack, LegendEntry::kMarker});
+  }
   legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
   legend.push_back({"ends (track colour)", detail::kGrey, LegendEntry::kSquare});
+  if (!fig.focus.empty())
+    legend.push_back({"leaves the view", detail::kGrey, LegendEntry::kDiamond});
   c.legend(legend);
   draw_scale_and_north(c, f);
   c.title(fig.title);

@@ -54,7 +54,7 @@ RenderOptions RenderOptions::load(const config::Ini& ini) {
     check_names(ini, "figures", figures, known_figures(), "figure");
     o.figures = figures;
   }
-  std::vector<std::string> algorithms;
+  std::vector<std::string> algorithms = o.algorithms;  // the defaults, for the key reference
   if (s.get_list("algorithms", algorithms)) {
     std::vector<std::string> known = {"all"};
     for (const auto& a : styled_algorithms()) known.push_back(a);
@@ -64,6 +64,8 @@ RenderOptions RenderOptions::load(const config::Ini& ini) {
                                 ": [render] algorithms: empty (\"all\", or names of algorithms)");
     o.algorithms = algorithms;
   }
+  if (s.get_list("map_algorithms", o.map_algorithms))
+    check_names(ini, "map_algorithms", o.map_algorithms, styled_algorithms(), "algorithm");
   s.get("step_window_s", o.step_window_s, 0.0, 1e6);
   s.get("particle_snapshots", o.particle_snapshots, 1, 12);
   s.finish();

@@ -111,6 +111,8 @@ class RunFigures {
   // Each reads the run's files and the members below, and changes nothing but `made`: the
   // figures are drawn at the same time.
   void map_figure(Made& made) const;
+  void map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
+                      const std::string& grid) const;
   void heading_figure(Made& made) const;
   /// Drawn with the heading figure, from the headings it read.
   void heading_error_figure(Made& made, const render::HeadingFigure& heading) const;
@@ -235,11 +237,54 @@ void RunFigures::map_figure(Made& made) const {
   }
   const std::string waypoints = run_.metrics->waypoints.value_or("");
   if (!waypoints.empty()) f.waypoints = io::read_waypoints(waypoints);
+  const auto focus =
+      detail::map_focus(*run_.metrics, options_.render.map_algorithms,
+                        [this](const std::string& n) { return options_.render.draws(n); });
+  const std::string grid = f.map ? "on the map" : "metric grid";
+  if (focus.algorithms.empty()) {
+    add(made, "fig_map.png",
+        "Tracks of every algorithm" + std::string(truth.empty() ? "" : ", ground truth in black") +
+            (f.waypoints.empty() ? "" : ", waypoints with each track's error") + " (" + grid + ")",
+        render::render_map(f, options_.render));
+    return;
+  }
+  map_with_focus(made, f, focus, grid);
+}
+
+// The figure a reader looks at to see where they walked: fitted to the truth and the tracks
+// worth looking at, with one track's waypoint errors; every track in a small overview.
+void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
+                                const std::string& grid) const {
+  std::string names;
+  for (std::size_t i = 0; i < focus.algorithms.size(); ++i)
+    names += (i == 0                             ? ""
+              : i + 1 == focus.algorithms.size() ? " and "
+                                                 : ", ") +
+             focus.algorithms[i];
+  const bool configured = !options_.render.map_algorithms.empty();
+  const bool all_in = f.tracks.size() <= focus.algorithms.size();
+  f.focus = focus.algorithms;
+  f.waypoint_errors_for = f.waypoints.empty() ? "" : focus.best;
   add(made, "fig_map.png",
-      "Tracks of every algorithm" + std::string(truth.empty() ? "" : ", ground truth in black") +
-          (f.waypoints.empty() ? "" : ", waypoints with each track's error") + " (" +
-          (f.map ? "on the map" : "metric grid") + ")",
+      "Tracks of " + names +
+          (configured ? " ([render] map_algorithms)"
+                      : " (the reference and the best by " + focus.metric + ")") +
+          (f.ground_truth ? ", ground truth in black" : "") +
+          (f.waypoints.empty() || focus.best.empty()
+               ? ""
+               : ", waypoints with " + focus.best + "'s error") +
+          "; a track that leaves the view ends in a diamond at its edge (" + grid + ")",
       render::render_map(f, options_.render));
+  if (all_in) return;
+  render::MapFigure all = f;
+  all.focus.clear();
+  all.waypoint_errors_for = "";
+  all.title = run_.name + ": every track";
+  render::RenderOptions small = options_.render;
+  small.width_px = std::max(480, options_.render.width_px / 2);
+  small.height_px = std::max(320, options_.render.height_px / 2);
+  add(made, "fig_map_all.png", "Overview: every algorithm's track (" + grid + ")",
+      render::render_map(all, small));
 }
 
 std::optional<render::Series> RunFigures::truth_heading() const {

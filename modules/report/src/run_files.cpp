@@ -125,6 +125,34 @@ std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics) {
   return out;
 }
 
+MapFocus map_focus(const eval::RunMetrics& metrics, const std::vector<std::string>& configured,
+                   const std::function<bool(const std::string&)>& drawn) {
+  MapFocus focus;
+  const bool waypoints = metrics.waypoints.has_value();
+  const eval::Figure figure =
+      waypoints ? &eval::AlgorithmMetrics::waypoint_p75_m : &eval::AlgorithmMetrics::ate_rmse_m;
+  std::vector<std::pair<double, std::string>> ranked;
+  for (const auto& [name, a] : metrics.algorithms)
+    if (a.ok && name != "truth" && drawn(name) && a.*figure)
+      ranked.emplace_back(*(a.*figure), name);
+  std::sort(ranked.begin(), ranked.end());
+  if (!ranked.empty() && (waypoints || metrics.ground_truth)) {
+    focus.metric = waypoints ? "waypoint p75" : "ATE";
+    focus.best = ranked.front().second;
+  }
+  if (!configured.empty()) {
+    focus.algorithms = configured;
+    return focus;
+  }
+  if (focus.metric.empty()) return focus;
+  const std::string reference = reference_algorithm(metrics);
+  if (!reference.empty() && drawn(reference)) focus.algorithms.push_back(reference);
+  for (const auto& [value, name] : ranked)
+    if (focus.algorithms.size() < (reference.empty() ? 2u : 3u) && name != reference)
+      focus.algorithms.push_back(name);
+  return focus;
+}
+
 std::string reference_algorithm(const eval::RunMetrics& metrics) {
   if (!metrics.heading_reference) return "";
   const auto* a = eval::find(metrics.algorithms, *metrics.heading_reference);

@@ -2,6 +2,7 @@
 // Reading one run's output folder into the render module's figure data.
 #include <nlohmann/json.hpp>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,18 @@ struct AlgorithmStatus {
   bool ok = false;
 };
 std::vector<AlgorithmStatus> algorithms_of(const eval::RunMetrics& metrics);
+
+/// What the map figure of a walk is fitted to (render::MapFigure::focus).
+struct MapFocus {
+  std::vector<std::string> algorithms;  ///< empty: every track
+  std::string best;                     ///< by `metric`: the one whose waypoint errors show
+  std::string metric;                   ///< "waypoint p75" or "ATE"; empty when none ranks
+};
+/// `configured` ([render] map_algorithms) when given, else the reference and the two best
+/// of the algorithms that gave a track and `drawn` accepts, by waypoint p75 when the run has
+/// waypoints, else by ATE when it has a ground truth; every track for a walk with neither.
+MapFocus map_focus(const eval::RunMetrics& metrics, const std::vector<std::string>& configured,
+                   const std::function<bool(const std::string&)>& drawn);
 
 /// The run's `[heading] reference` (metrics.json `heading_reference`) when it gave a track;
 /// "" when it did not run or failed.

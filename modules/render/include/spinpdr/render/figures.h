@@ -31,6 +31,11 @@ struct MapFigure {
   std::optional<core::Track> ground_truth;
   std::vector<core::Waypoint> waypoints;
   const mrpt::maps::COccupancyGridMap2D* map = nullptr;  ///< nullptr: a metric grid
+  /// The tracks the view is fitted to, beside the truth and the waypoints; empty: every track
+  /// drawn. A track that leaves the view is cut at its edge, with a marker where it leaves.
+  std::vector<std::string> focus;
+  /// The one track whose error at each waypoint is drawn ("": none); nullopt: every track's.
+  std::optional<std::string> waypoint_errors_for;
 };
 
 /// World (x east, y north) [m] to pixel, as drawn: equal scale on both axes.

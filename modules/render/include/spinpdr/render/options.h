@@ -22,6 +22,10 @@ struct RenderOptions {
   /// styled_algorithms(); a derived track (`<algo>_pf`, `<algo>_pf_smooth`) follows its
   /// algorithm. The ground truth is drawn whenever the run has one.
   std::vector<std::string> algorithms = {"all"};
+  /// The tracks the map figure of a walk with ground truth or waypoints is fitted to; empty:
+  /// the reference and the two best by the run's own metric (waypoint p75, else ATE). The
+  /// others are cut at the figure's edge, and every track is in a small overview figure.
+  std::vector<std::string> map_algorithms;
 
   bool enabled(const std::string& figure) const;
   /// Whether the figures draw the algorithm `name` ([render] algorithms).
