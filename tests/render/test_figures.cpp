@@ -91,8 +91,8 @@ TEST(MapFigure, WaypointErrorVectorsInTheTrackColour) {
   EXPECT_FALSE(colour_near(render_map(without, o), p.x_px(5.0), p.y_px(2.0), spincal));
 }
 
-// A walk's map figure fitted to the truth and the tracks in focus: a track 200 m off does not
-// shrink them; it is cut at the edge, with a diamond of its colour where it leaves.
+// A walk's map figure with a focus is fitted to its truth: a track 200 m off does not shrink
+// the walk; it is cut at the edge, with a diamond of its colour where it leaves.
 TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
   MapFigure f;
   f.ground_truth = square();
@@ -102,7 +102,7 @@ TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
   f.tracks.push_back({"magnetic", away});
   const auto o = small();
   const auto wide = map_projection(f, o);
-  f.focus = {"gridded"};
+  f.focus = {"gridded", "magnetic"};
   const auto fitted = map_projection(f, o);
   EXPECT_GT(fitted.px_per_m, 10.0 * wide.px_per_m);  // the square fills the view again
   const Image img = render_map(f, o);
@@ -115,7 +115,13 @@ TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
     found += colour_near(img, fitted.x_px(x_m), y - 5.0, magnetic) &&
              colour_near(img, fitted.x_px(x_m), y + 5.0, magnetic);
   EXPECT_GT(found, 0) << "no diamond (a patch of the track's colour above and below the line)";
-  // Without focus the same figure shows the whole 200 m and draws no diamond.
+  // A track not in focus is not drawn; without focus the figure shows the whole 200 m.
+  f.focus = {"gridded"};
+  const Image alone = render_map(f, o);
+  int left = 0;
+  for (double x_m = 10.0; x_m < right_m; x_m += 0.05)
+    left += colour_near(alone, fitted.x_px(x_m), y, magnetic);
+  EXPECT_EQ(left, 0);
   MapFigure plain = f;
   plain.focus.clear();
   const Image all = render_map(plain, o);

@@ -52,14 +52,21 @@ bool in_focus(const MapFigure& f, const std::string& name) {
   return f.focus.empty() || std::find(f.focus.begin(), f.focus.end(), name) != f.focus.end();
 }
 
-// Of the tracks drawn and in focus only: one left out by [render] algorithms does not shrink
-// the others, and one that ends 80 m away does not make a blob of the good ones.
+// With a focus and something true to fit to, the truth, the waypoints and the track whose
+// waypoint errors are drawn (the best: waypoints are a walk's corners, not all of it): a track
+// that ends 80 m away does not make a blob of the walk. Otherwise every track drawn (one left
+// out by [render] algorithms does not shrink the others).
 Bounds map_bounds(const MapFigure& f, const RenderOptions& options) {
   Bounds b;
-  for (const auto& t : f.tracks)
-    if (options.draws(t.name) && in_focus(f, t.name)) b.add(t.track);
   if (f.ground_truth) b.add(*f.ground_truth);
   for (const auto& w : f.waypoints) b.add(w.x_m, w.y_m);
+  if (!f.focus.empty() && !b.empty()) {
+    for (const auto& t : f.tracks)
+      if (f.waypoint_errors_for && t.name == *f.waypoint_errors_for) b.add(t.track);
+    return b;
+  }
+  for (const auto& t : f.tracks)
+    if (options.draws(t.name) && in_focus(f, t.name)) b.add(t.track);
   return b;
 }
 
@@ -90,13 +97,14 @@ void line_of(Canvas& c, const Frame& f, const core::Track& t, Rgb colour, int th
   c.line(f, x, y, colour, th, style);
 }
 
-// The tracks the options draw, in drawing order.
+// The tracks the options draw and the figure is about, in drawing order.
 std::vector<const NamedTrack*> drawn(const MapFigure& fig, const RenderOptions& options) {
   std::vector<std::string> names;
   for (const auto& t : fig.tracks) names.push_back(t.name);
   std::vector<const NamedTrack*> out;
   for (const std::size_t i : drawing_order(names))
-    if (options.draws(fig.tracks[i].name)) out.push_back(&fig.tracks[i]);
+    if (options.draws(fig.tracks[i].name) && in_focus(fig, fig.tracks[i].name))
+      out.push_back(&fig.tracks[i]);
   return out;
 }
 
@@ -187,7 +195,8 @@ void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig,
                const std::vector<const NamedTrack*>& tracks) {
   for (const NamedTrack* named : tracks) {
     const auto& t = named->track;
-    if (t.empty()) continue;
+    // A track that ends outside the view has its diamond at the edge instead.
+    if (t.empty() || !inside(f, t.back().pose.x(), t.back().pose.y())) continue;
     const cv::Point2d p = f.px(t.back().pose.x(), t.back().pose.y());
     const cv::Point q(static_cast<int>(std::lround(p.x)), static_cast<int>(std::lround(p.y)));
     cv::rectangle(c.mat(), {q.x - 5, q.y - 5}, {q.x + 5, q.y + 5},
@@ -232,7 +241,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   if (fig.ground_truth) line_of(c, f, *fig.ground_truth, kTruthColour, 2, LineStyle::solid);
   draw_waypoints(c, f, fig, tracks);
   draw_ends(c, f, fig, tracks);
-  if (!fig.focus.empty()) draw_exits(c, f, tracks);
+  draw_exits(c, f, tracks);
   if (!fig.waypoints.empty()) {
     const bool one = fig.waypoint_errors_for && !fig.waypoint_errors_for->empty();
     const bool none = fig.waypoint_errors_for && fig.waypoint_errors_for->empty();
@@ -243,7 +252,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   }
   legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
   legend.push_back({"ends (track colour)", detail::kGrey, LegendEntry::kSquare});
-  if (!fig.focus.empty())
+  if (!fig.focus.empty())  // without focus the view holds every track whole
     legend.push_back({"leaves the view", detail::kGrey, LegendEntry::kDiamond});
   c.legend(legend);
   draw_scale_and_north(c, f);

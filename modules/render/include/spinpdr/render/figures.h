@@ -31,8 +31,9 @@ struct MapFigure {
   std::optional<core::Track> ground_truth;
   std::vector<core::Waypoint> waypoints;
   const mrpt::maps::COccupancyGridMap2D* map = nullptr;  ///< nullptr: a metric grid
-  /// The tracks the view is fitted to, beside the truth and the waypoints; empty: every track
-  /// drawn. A track that leaves the view is cut at its edge, with a marker where it leaves.
+  /// The tracks drawn; empty: every track. With a focus the view is fitted to the ground truth,
+  /// the waypoints and the waypoint_errors_for track (when there are), and a track that leaves
+  /// it is cut at its edge, with a diamond where it leaves.
   std::vector<std::string> focus;
   /// The one track whose error at each waypoint is drawn ("": none); nullopt: every track's.
   std::optional<std::string> waypoint_errors_for;
