@@ -1,4 +1,4 @@
-# The particle filter's benchmark and its office_floorplan study (README "Particle filter").
+# The particle filter's benchmark and its office_floorplan study (docs/particle-filter.md).
 add_executable(pf_bench pf_bench.cpp)
 target_link_libraries(pf_bench PRIVATE spinpdr::mapmatch)
 spinpdr_warnings(pf_bench)

@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench/run_benchmarks.sh [--rounds N] [--no-10h] [--baseline BUILD_DIR]
 #
-# Prints one Markdown table of spinpdr's performance figures (README "Performance"):
+# Prints one Markdown table of spinpdr's performance figures (docs/performance.md):
 #   - IMU samples/s of each heading algorithm's update() (bench_heading, Google Benchmark);
 #   - `spinpdr run` with all eight algorithms on the simulated 1-hour rawlog
 #     (config_ini/scenarios/long_1h.ini) against a bare MRPT deserialisation loop over the same

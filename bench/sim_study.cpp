@@ -3,7 +3,7 @@
 // Simulates the scenario once per seed (default 1 to 10), runs each rawlog through the
 // pipeline with RUN.ini (its [input] pointed at the simulated files) and prints, per
 // algorithm, the median and worst closure %, the median ATE and final error over the seeds,
-// then the worst step-count error. For the README's accuracy tables on simulated walks.
+// then the worst step-count error. For the accuracy tables on simulated walks in docs/accuracy.md.
 // --set overrides a scenario key, as `spinpdr sim --set` does (e.g. anomalies.random_count=0).
 #include <unistd.h>
 

@@ -153,20 +153,20 @@ TEST(RunMetrics, FloorsWithoutTheSchemaNameTheKey) {
   EXPECT_THROW(floor_metrics_from_json(j, "x"), core::IoError);
 }
 
-// The README's table of the keys is the one the code writes.
+// The table of the keys in docs/outputs.md is the one the code writes.
 TEST(RunMetrics, TheReadmeSchemaTableIsTheCodes) {
-  std::ifstream in(std::string(SPINPDR_SOURCE_DIR) + "/README.md");
-  ASSERT_TRUE(in) << "README.md not found beside " << SPINPDR_SOURCE_DIR;
+  std::ifstream in(std::string(SPINPDR_SOURCE_DIR) + "/docs/outputs.md");
+  ASSERT_TRUE(in) << "docs/outputs.md not found beside " << SPINPDR_SOURCE_DIR;
   std::stringstream text;
   text << in.rdbuf();
   const std::string begin = "<!-- metrics-schema: generated, tests/eval/test_run_metrics.cpp -->\n";
   const std::string end = "<!-- metrics-schema end -->";
   const auto a = text.str().find(begin);
   const auto b = text.str().find(end);
-  ASSERT_NE(a, std::string::npos) << "README.md has no line " << begin;
-  ASSERT_NE(b, std::string::npos) << "README.md has no line " << end;
+  ASSERT_NE(a, std::string::npos) << "docs/outputs.md has no line " << begin;
+  ASSERT_NE(b, std::string::npos) << "docs/outputs.md has no line " << end;
   EXPECT_EQ(text.str().substr(a + begin.size(), b - a - begin.size()), schema_markdown())
-      << "put this table between the two markers in README.md:\n"
+      << "put this table between the two markers in docs/outputs.md:\n"
       << schema_markdown();
 }
 

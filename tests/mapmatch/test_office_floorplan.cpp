@@ -1,6 +1,6 @@
 // The issue-8 study on the real Malaga campus map (config_ini/scenarios/office_floorplan.ini),
 // with 5 degrees of heading bias and 8 % long steps injected. A smaller version of
-// bench/pf_study (which prints the 10-seed table for the README): 3 seeds, fewer particles.
+// bench/pf_study (which prints the 10-seed table in docs/particle-filter.md): 3 seeds, fewer particles.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -17,7 +17,7 @@ namespace {
 const std::string kMap = "/usr/share/mrpt/datasets/2006-MalagaCampus.gridmap.gz";
 
 // The issue's goals for the known start, held on seeds 1-3 (measured 0.25-0.29 m with 5000
-// particles; the 10-seed table in README "Particle filter" has 0.23-0.43 m): smoothed ATE at
+// particles; the 10-seed table in docs/particle-filter.md has 0.23-0.43 m): smoothed ATE at
 // most 0.5 m and at most a quarter of the unconstrained track's, no smoothed wall crossing.
 // The issue's global-localisation goal (converged within 60 steps) is not met and not asserted:
 // the walk's first 54 steps are one straight line east, which fits many places on this map,
@@ -60,7 +60,7 @@ TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
 // from MRPT's laser simplemap): three laps around its courtyard (building_floorplan.ini). Its
 // free space is wide (a hall around the courtyard, rays through doors and windows), so the
 // walls hold the track less tightly than the campus corridors do: on 10 seeds the smoothed ATE
-// is 0.40-0.75 of the unconstrained one (README "Particle filter"). Seed 2 (0.53) is held to
+// is 0.40-0.75 of the unconstrained one (docs/particle-filter.md). Seed 2 (0.53) is held to
 // beating the unconstrained track at all, with no wall crossed, and the uniform start, which
 // localises on it at step 70, to localising by the end.
 TEST(BuildingFloorplan, TheFilterKeepsAWalkOnTheLaserBuiltMapOffItsWalls) {

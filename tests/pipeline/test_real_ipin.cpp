@@ -148,7 +148,7 @@ TEST_F(RealIpin, TheIniStepConstantsAreFitStepsOnTheStepsOfTheWaypointPaths) {
 }
 
 // The goals for the best method, with the step constant fitted on the other five
-// trials (as bench/ipin_loo prints them for the README): medians of closure at most 3 %, of
+// trials (as bench/ipin_loo prints them for docs/accuracy.md): medians of closure at most 3 %, of
 // the waypoint p75 at most 3.5 m and of the aligned p75 at most 2 m. gridded meets them
 // (measured 1.44 %, 3.02 m, 1.01 m); smoothed, the best before it, meets only the last (4.05 %,
 // 4.29 m, 1.90 m).

@@ -1,6 +1,6 @@
 // The paper's experiment, simulated: 10 seeds of config_ini/scenarios/paper_loop150.ini run
 // with config_ini/paper_chest.ini, and the indoor loop with steel anomalies
-// (indoor_disturbed.ini). bench/sim_study prints the same figures for the README.
+// (indoor_disturbed.ini). bench/sim_study prints the same figures for docs/accuracy.md.
 #include "spinpdr/study/sim_study.h"
 
 #include <gtest/gtest.h>
@@ -45,7 +45,7 @@ TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
 
 // The issue's goal for the methods beyond the paper: where anomalies beside the corridors turn
 // the field, fused (gated magnetometer and gyro) closes the loop in at most half of spincal's
-// closure and within 1 %. Measured 0.54 % against 1.38 % (README, "Accuracy on simulated
+// closure and within 1 %. Measured 0.54 % against 1.38 % (docs/accuracy.md, "Accuracy on simulated
 // walks").
 TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
   test::TempDir dir;
@@ -65,7 +65,7 @@ TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
 // Beyond the issue's goal: smoothed (fused's gyro and one offset line fitted to the field of
 // the whole walk) on the same steel walk. Each anomaly pulls on the line for the few metres
 // it lasts instead of steering the heading there, so the line should do no worse than fused's
-// gates: measured closure 0.33 % against 0.54 %, ATE 0.14 m against 0.23 m (README).
+// gates: measured closure 0.33 % against 0.54 %, ATE 0.14 m against 0.23 m (docs/accuracy.md).
 TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
   test::TempDir dir;
   const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
