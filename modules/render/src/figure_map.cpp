@@ -124,10 +124,12 @@ double nice_floor(double x) {
 
 // A scale bar and a north arrow (ENU: north is +y, up), at the foot of the legend column so
 // that they never hide a track.
-void draw_scale_and_north(Canvas& c, const Frame& f) {
+void draw_scale_and_north(Canvas& c, const Frame& f, std::size_t legend_entries) {
   cv::Mat& m = c.mat();
   const cv::Rect& box = c.legend_rect();
   if (box.width < 40) return;
+  // A small figure's legend reaches down to where they would go: the axes say metres anyway.
+  if (24 * static_cast<int>(legend_entries) + 160 > box.height) return;
   const double px_per_m = f.rect.width / (f.x1 - f.x0);
   const double len_m = nice_floor(std::min(0.25 * (f.x1 - f.x0), (box.width - 20) / px_per_m));
   const int len_px = static_cast<int>(std::lround(len_m * px_per_m));
@@ -255,7 +257,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   if (!fig.focus.empty())  // without focus the view holds every track whole
     legend.push_back({"leaves the view", detail::kGrey, LegendEntry::kDiamond});
   c.legend(legend);
-  draw_scale_and_north(c, f);
+  draw_scale_and_north(c, f, legend.size());
   c.title(fig.title);
   return c.image();
 }
@@ -291,7 +293,7 @@ Image render_particles(const ParticleFigure& fig, const RenderOptions& options) 
     legend.push_back({label.str(), series_colour(i), LegendEntry::kDot});
   }
   c.legend(legend);
-  draw_scale_and_north(c, f);
+  draw_scale_and_north(c, f, legend.size());
   c.title(fig.title);
   return c.image();
 }
