@@ -164,6 +164,24 @@ TEST(Run, SmoothedRebuildsTheSameStepsAlongItsCorrectedHeading) {
   EXPECT_LT(worst, 10.0 * M_PI / 180.0);  // a chest sensor's sway within a step: a few degrees
 }
 
+// metrics.json says which methods could run live: the streaming estimators (final at each
+// sample, delay 0) and not the batch ones, which need the whole walk.
+TEST(Run, EveryAlgorithmSaysWhetherItIsCausalAndItsDelay) {
+  test::TempDir dir;
+  const auto out = run_committed_loop(dir, "spincal, fused, smoothed, gridded, truth");
+  for (const auto& [name, a] : out.metrics.algorithms) {
+    const bool batch = name == "smoothed" || name == "gridded" || name == "truth";
+    EXPECT_EQ(a.causal, !batch) << name;
+    EXPECT_EQ(a.delay_s.has_value(), !batch) << name;
+    if (a.delay_s) {
+      EXPECT_EQ(*a.delay_s, 0.0) << name;
+    }
+  }
+  const auto j = eval::to_json(out.metrics)["algorithms"];
+  EXPECT_EQ(j["fused"]["causal"], true);
+  EXPECT_TRUE(j["gridded"]["delay_s"].is_null());
+}
+
 TEST(Run, GriddedPutsTheLoopsStraightLegsOnTheGridAndLeavesItsSlantedOnes) {
   // The committed simulated loop runs east, north, then two legs slanted 26 and 19 deg off the
   // grid, then south: gridded is smoothed with the legs along the grid snapped onto it.

@@ -46,6 +46,10 @@ std::optional<T> nullable(const nlohmann::json& j, const char* key, const Where&
 const std::vector<SchemaRow>& algorithm_schema() {
   static const std::vector<SchemaRow> rows = {
       {"status", "-", "`ok`, or `error` when the algorithm could not run (then `error` says why)"},
+      {"causal", "-",
+       "`true` when its heading at a sample needs only the samples up to it (it could run live)"},
+      {"delay_s", "s",
+       "causal ones: how long after a sample its heading is final (null: not causal)"},
       {"calibration", "-",
        "the field calibration it used (`spin`, `motion`, `factory`, `fallback: ...`; null: none)"},
       {"steps", "-", "steps in its track (batch methods: those kept)"},
@@ -149,6 +153,8 @@ FloorMetrics floor_metrics_from_json(const nlohmann::json& j, const std::string&
 
 Json to_json(const AlgorithmMetrics& m) {
   Json j = {{"status", m.ok ? "ok" : "error"},
+            {"causal", m.causal},
+            {"delay_s", or_null(m.delay_s)},
             {"calibration", or_null(m.calibration)},
             {"steps", m.steps},
             {"distance_m", or_null(m.distance_m)},
@@ -182,6 +188,8 @@ AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std:
   const auto status = required<std::string>(j, "status", where);
   if (status != "ok" && status != "error") fail(where, "status", "is neither ok nor error");
   m.ok = status == "ok";
+  m.causal = required<bool>(j, "causal", where);
+  m.delay_s = nullable<double>(j, "delay_s", where);
   m.error = nullable<std::string>(j, "error", where);
   m.calibration = nullable<std::string>(j, "calibration", where);
   m.steps = required<std::size_t>(j, "steps", where);

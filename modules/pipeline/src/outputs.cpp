@@ -156,11 +156,17 @@ eval::StepMetrics RunWriter::steps_metrics() const {
 eval::AlgorithmMetrics RunWriter::slot_metrics(Slot& s, const LaneContext& context) {
   if (s.error.empty() && !s.lane->started())
     s.error = "no heading estimate during the walk (no magnetometer samples?)";
-  if (s.error.empty()) return s.lane->finish(context);
   eval::AlgorithmMetrics m;
-  m.steps = step_events_.size();
-  m.ok = false;
-  m.error = s.error;
+  if (s.error.empty()) {
+    m = s.lane->finish(context);
+  } else {
+    m.steps = step_events_.size();
+    m.ok = false;
+    m.error = s.error;
+  }
+  // The estimators update on every sample: a heading is final the moment it is computed.
+  m.causal = info(s.id).causal;
+  if (m.causal) m.delay_s = 0.0;
   return m;
 }
 

@@ -39,6 +39,11 @@ struct AlgorithmMetrics {
   std::vector<std::pair<std::string, double>> diagnostics;  ///< the estimator's own counts
   std::optional<std::size_t> wall_crossings;                ///< with the particle filter's map
   std::optional<std::size_t> reseeds;                       ///< the particle filter's own tracks
+  /// Whether its heading at a sample depends only on the samples up to it (it could run live);
+  /// false for the batch methods, which need the whole walk, and the particle stage's tracks.
+  bool causal = false;
+  /// Causal ones: how long after a sample its heading is final [s] (0: at that sample).
+  std::optional<double> delay_s;
 };
 
 /// One figure of an algorithm's metrics, for tables and studies that pick one:
@@ -85,8 +90,8 @@ struct RunMetrics {
   std::string run;
   std::string rawlog;
   std::uint64_t samples = 0;
-  double t0_s = 0.0;          ///< the first sample [s, UNIX]
-  double duration_s = 0.0;    ///< from the first sample to the last [s]
+  double t0_s = 0.0;        ///< the first sample [s, UNIX]
+  double duration_s = 0.0;  ///< from the first sample to the last [s]
   /// `[heading] reference`, the algorithm Table 2 is against; null when it did not run.
   std::optional<std::string> heading_reference;
   double walk_start_s = 0.0;  ///< [s, UNIX]

@@ -31,6 +31,10 @@ struct AlgorithmInfo {
   /// Takes the sensor's two horizontal axes as level (no tilt compensation): a tilted sensor
   /// biases it.
   bool assumes_level;
+  /// Its heading at a sample needs only the samples up to it, final at once (metrics.json
+  /// `causal`, `delay_s` = 0): every streaming estimator. The batch methods need the whole
+  /// walk; `truth` is read from a file.
+  bool causal;
 };
 
 /// Every algorithm, in the order of the enum.
