@@ -59,5 +59,15 @@ TEST(ChoiceHint, SuggestsANearNameOrListsThemAll) {
   EXPECT_EQ(choice_hint("kalman", names), " (valid: spincal, madgwick, mahony)");
 }
 
+TEST(ShownText, ListsAreJoinedAndListedAsASentence) {
+  EXPECT_EQ(joined({}), "");
+  EXPECT_EQ(joined({"a", "b", "c"}), "a, b, c");
+  EXPECT_EQ(joined({"a", "b"}, " | "), "a | b");
+  EXPECT_EQ(listed({}), "");
+  EXPECT_EQ(listed({"spincal"}), "spincal");
+  EXPECT_EQ(listed({"spincal", "magnetic"}), "spincal and magnetic");
+  EXPECT_EQ(listed({"a", "b", "c"}), "a, b and c");
+}
+
 }  // namespace
 }  // namespace spinpdr::config

@@ -26,12 +26,6 @@ std::string number_text(double v) {
   return o.str();
 }
 
-std::string joined(const std::vector<std::string>& items, const char* separator) {
-  std::string out;
-  for (const auto& i : items) out += (out.empty() ? "" : separator) + i;
-  return out;
-}
-
 // A range as the reference shows it: "[0, 50]", ">= 0" when only one end is bounded.
 template <typename T>
 std::string range_text(T min, T max) {
@@ -160,11 +154,9 @@ bool Section::get_choice(const std::string& key, std::string& value,
   const auto* v = lookup(key);
   if (!v) return false;
   if (std::find(choices.begin(), choices.end(), v->text) == choices.end()) {
-    std::string all;
-    for (const auto& c : choices) all += (all.empty() ? "" : ", ") + c;
     const auto near = nearest_name(v->text, choices);
     fail(*v, key,
-         "'" + shown_text(v->text) + "' is not one of " + all +
+         "'" + shown_text(v->text) + "' is not one of " + joined(choices) +
              (near.empty() ? std::string() : " (did you mean '" + near + "'?)"));
   }
   value = v->text;
@@ -172,7 +164,7 @@ bool Section::get_choice(const std::string& key, std::string& value,
 }
 
 bool Section::get_list(const std::string& key, std::vector<std::string>& value) {
-  record(key, "list", joined(value, ", "));
+  record(key, "list", joined(value));
   const auto* v = lookup(key);
   if (!v) return false;
   std::vector<std::string> items;
@@ -194,7 +186,7 @@ bool Section::get_list(const std::string& key, std::vector<std::string>& value) 
 bool Section::get_list(const std::string& key, std::vector<double>& value) {
   std::vector<std::string> shown;
   for (const double x : value) shown.push_back(number_text(x));
-  record(key, "list of numbers", joined(shown, ", "));
+  record(key, "list of numbers", joined(shown));
   std::vector<std::string> items;
   if (!get_list(key, items)) return false;
   std::vector<double> numbers;

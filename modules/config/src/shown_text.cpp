@@ -98,12 +98,26 @@ std::string visible_text(std::string_view text) {
   return out;
 }
 
+std::string joined(const std::vector<std::string>& items, std::string_view separator) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i > 0) out += separator;
+    out += items[i];
+  }
+  return out;
+}
+
+std::string listed(const std::vector<std::string>& items) {
+  std::string out;
+  for (std::size_t i = 0; i < items.size(); ++i)
+    out += (i == 0 ? "" : i + 1 == items.size() ? " and " : ", ") + items[i];
+  return out;
+}
+
 std::string choice_hint(const std::string& word, const std::vector<std::string>& names) {
   const auto near = nearest_name(word, names);
   if (!near.empty()) return " (did you mean '" + near + "'?)";
-  std::string all;
-  for (const auto& n : names) all += (all.empty() ? "" : ", ") + n;
-  return " (valid: " + all + ")";
+  return " (valid: " + joined(names) + ")";
 }
 
 }  // namespace spinpdr::config

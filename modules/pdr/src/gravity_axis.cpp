@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/angles.h"
 #include "spinpdr/core/units.h"
 
@@ -28,13 +29,6 @@ std::string axes_perpendicular_to(char letter) {
   }
   const auto last_comma = out.rfind(", ");
   return out.replace(last_comma, 2, " or ");
-}
-
-std::string joined(const std::vector<std::string>& names) {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i)
-    out += (i == 0 ? "" : i + 1 == names.size() ? " and " : ", ") + names[i];
-  return out;
 }
 
 std::string wrong_axis_warning(const GravityAxis& gravity, const SensorParams& sensor,
@@ -139,8 +133,8 @@ std::optional<std::string> axes_warning(const GravityAxis& gravity, const Sensor
   if (off_deg <= kTiltedAngle_deg || level_algorithms.empty()) return std::nullopt;
   const bool one = level_algorithms.size() == 1;
   return "the sensor leans " + fixed(off_deg, 0) + " deg from up_axis = " + sensor.up_axis +
-         " (a phone held in the hand?): " + joined(level_algorithms) + (one ? " takes" : " take") +
-         " its two horizontal axes as level and " +
+         " (a phone held in the hand?): " + config::listed(level_algorithms) +
+         (one ? " takes" : " take") + " its two horizontal axes as level and " +
          (one ? "its heading is" : "their headings are") +
          " biased by the tilt; spincal3d, fused, smoothed and gridded undo it";
 }

@@ -32,11 +32,10 @@ void check_names(const config::Ini& ini, const char* key, const std::vector<std:
                  const std::vector<std::string>& known, const char* what) {
   for (const auto& g : given) {
     if (std::find(known.begin(), known.end(), g) != known.end()) continue;
-    std::string list;
-    for (const auto& k : known) list += (list.empty() ? "" : ", ") + k;
     const auto near = config::nearest_name(g, known);
     throw config::ConfigError(ini.find("render", key)->origin + ": [render] " + key + ": unknown " +
-                              what + " '" + config::shown_text(g) + "' (one of " + list +
+                              what + " '" + config::shown_text(g) + "' (one of " +
+                              config::joined(known) +
                               (near.empty() ? "" : "; did you mean '" + near + "'?") + ")");
   }
 }

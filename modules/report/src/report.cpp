@@ -14,6 +14,7 @@
 
 #include "report_data.h"
 #include "run_files.h"
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/render/figures.h"
@@ -255,12 +256,7 @@ void RunFigures::map_figure(Made& made) const {
 // worth looking at, with one track's waypoint errors; every track in a small overview.
 void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
                                 const std::string& grid) const {
-  std::string names;
-  for (std::size_t i = 0; i < focus.algorithms.size(); ++i)
-    names += (i == 0                             ? ""
-              : i + 1 == focus.algorithms.size() ? " and "
-                                                 : ", ") +
-             focus.algorithms[i];
+  const std::string names = config::listed(focus.algorithms);
   const bool configured = !options_.render.map_algorithms.empty();
   const bool all_in = f.tracks.size() <= focus.algorithms.size();
   f.focus = focus.algorithms;

@@ -22,6 +22,12 @@ std::string shown_text(std::string_view text, std::size_t max_bytes = 200);
 /// \u code points), for comparing names that a stray one should not make unrecognisable.
 std::string visible_text(std::string_view text);
 
+/// `items` with `separator` between them: "a, b, c".
+std::string joined(const std::vector<std::string>& items, std::string_view separator = ", ");
+
+/// `items` as a sentence lists them: "a", "a and b", "a, b and c".
+std::string listed(const std::vector<std::string>& items);
+
 /// The end of an "unknown NAME" message: " (did you mean 'X'?)" when a name in `names` is near
 /// `word` (nearest_name), otherwise the list " (valid: a, b, c)".
 std::string choice_hint(const std::string& word, const std::vector<std::string>& names);
