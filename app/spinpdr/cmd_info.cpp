@@ -9,6 +9,7 @@
 #include "spinpdr/io/imu_reader.h"
 #include "spinpdr/io/rawlog_info.h"
 #include "spinpdr/pdr/gravity_axis.h"
+#include "spinpdr/pipeline/calibration.h"
 
 namespace spinpdr::app {
 namespace {
@@ -19,11 +20,11 @@ struct InfoArgs {
   io::InfoOptions options;
 };
 
-// A second pass over the first IMU stream, stopped after the span a run averages over too
-// (the first minutes), so that both see the same direction.
+// A second pass over the first IMU stream, stopped after the span a run's first pass averages
+// over, so that both see the same direction.
 std::optional<pdr::GravityAxis> find_gravity_axis(const std::string& file) {
   io::ImuReader reader(file);
-  pdr::GravityAxisCheck check;
+  pdr::GravityAxisCheck check(pipeline::first_pass_gravity_params());
   core::ImuSample s;
   while (!check.done() && reader.next(s)) check.update(s);
   return check.result();

@@ -46,7 +46,7 @@ FirstPass first_pass(const RunConfig& cfg, const Eigen::Matrix3d& body_from_sens
   MotionData motion;
   std::vector<std::pair<double, double>> acc_norms;
   SampleChecks checks(cfg.input.rawlog);
-  pdr::GravityAxisCheck gravity;
+  pdr::GravityAxisCheck gravity(first_pass_gravity_params());
   core::ImuSample s;
   std::vector<double> dts;
   double last_t = 0.0;

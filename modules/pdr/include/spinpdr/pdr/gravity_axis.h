@@ -16,6 +16,7 @@ struct GravityAxisParams {
   /// walk, where the sensor sits as the user means it to (the pipeline's first pass reads as
   /// much). A hand-held phone is tilted 20-60 deg on purpose, and the first still second may
   /// be the phone being picked up, so the mean over minutes says more than any one stretch.
+  /// (pipeline::first_pass_gravity_params() sets it to what the first pass reads.)
   double span_s = 300.0;
   /// The mean is taken per block of this length first [s]: over a second (two steps) the
   /// body's own acceleration averages out, so the blocks' spread is the sensor turning, not

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "spinpdr/magcal/spin_detection.h"
+#include "spinpdr/pdr/gravity_axis.h"
 #include "spinpdr/pdr/heading.h"
 #include "spinpdr/pdr/spincal3d.h"
 #include "spinpdr/pdr/walk_start.h"
@@ -17,6 +18,14 @@ namespace spinpdr::pipeline {
 /// The spin must start within this long after the first sample: the first pass keeps this
 /// much of the yaw rate and horizontal field (about 12 MB at 100 Hz), never the whole file.
 constexpr double kSpinSearch_s = 300.0;
+
+/// The axes check of a run's first pass, which reads kSpinSearch_s of the recording: `spinpdr
+/// info` checks with it too, so that both judge the same stretch.
+inline pdr::GravityAxisParams first_pass_gravity_params() {
+  pdr::GravityAxisParams p;
+  p.span_s = kSpinSearch_s;
+  return p;
+}
 
 /// What the first pass collects: body-frame yaw rate and horizontal field (forward, left).
 struct SpinData {
