@@ -14,24 +14,16 @@ using detail::LegendEntry;
 using detail::Range;
 using detail::ticked_frame;
 
-// Wrapped to (-180, 180].
-double wrapped_deg(double deg) {
-  double d = std::fmod(deg, 360.0);
-  if (d > 180.0) d -= 360.0;
-  if (d <= -180.0) d += 360.0;
-  return d;
-}
-
 // Continuous degrees: from one sample to the next the short way round, across gaps and
 // non-finite samples too (which stay NaN).
 std::vector<double> unwrapped_deg(const std::vector<double>& rad) {
   std::vector<double> out(rad.size(), NAN);
-  double last = NAN;
+  double last_rad = NAN;
   for (std::size_t k = 0; k < rad.size(); ++k) {
     if (!std::isfinite(rad[k])) continue;
-    const double d = rad[k] * core::kRadToDeg;
-    out[k] = std::isfinite(last) ? last + wrapped_deg(d - last) : wrapped_deg(d);
-    last = out[k];
+    last_rad = std::isfinite(last_rad) ? last_rad + core::wrap_pi(rad[k] - last_rad)
+                                       : core::wrap_pi(rad[k]);
+    out[k] = last_rad * core::kRadToDeg;
   }
   return out;
 }
