@@ -122,15 +122,16 @@ std::vector<std::string> run_messages(const RunEntry& r) {
 std::string markdown_page(const Batch& b, const Tables& tables) {
   std::ostringstream o;
   o << "# " << b.title << "\n\n" << batch_line(b) << ".\n\n";
-  for (const Table* t : {&tables.overview, &tables.heading, &tables.closure}) {
+  for (const Table* t : tables.batch()) {
     o << "## " << t->caption << "\n\n";
     md_table(o, *t);
   }
   o << "## Runs\n\n";
-  for (const auto& r : b.runs) {
+  for (std::size_t i = 0; i < b.runs.size(); ++i) {
+    const auto& r = b.runs[i];
     o << "### " << r.name << "\n\n";
     if (r.status != "ok") o << "**error:** " << r.error << "\n\n";
-    md_table(o, run_table(r));
+    md_table(o, tables.runs[i]);
     const auto messages = run_messages(r);
     for (const auto& m : messages) o << "- " << m << "\n";
     for (const auto& n : r.notes) o << "- warning: " << n << "\n";
@@ -156,13 +157,14 @@ std::string html_page(const Batch& b, const Tables& tables) {
        "figure{margin:1em 0}img{max-width:100%;height:auto;border:1px solid #ddd}\n"
        ".error{color:#a00}\n</style>\n</head>\n<body>\n<main>\n<h1>"
     << html_escape(b.title) << "</h1>\n<p>" << html_escape(batch_line(b)) << ".</p>\n";
-  for (const Table* t : {&tables.overview, &tables.heading, &tables.closure}) html_table(o, *t);
+  for (const Table* t : tables.batch()) html_table(o, *t);
   o << "<h2>Runs</h2>\n";
-  for (const auto& r : b.runs) {
+  for (std::size_t i = 0; i < b.runs.size(); ++i) {
+    const auto& r = b.runs[i];
     o << "<section id=\"run-" << html_escape(r.name) << "\">\n<h3>" << html_escape(r.name)
       << "</h3>\n";
     if (r.status != "ok") o << "<p class=\"error\">error: " << html_escape(r.error) << "</p>\n";
-    html_table(o, run_table(r));
+    html_table(o, tables.runs[i]);
     const auto messages = run_messages(r);
     if (!r.notes.empty() || !messages.empty()) {
       o << "<ul>\n";

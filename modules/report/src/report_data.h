@@ -45,6 +45,9 @@ struct Table {
 /// The tables of the report, in page order.
 struct Tables {
   Table overview, heading, closure;
+  std::vector<Table> runs;  ///< run_table() of each run, in batch order
+  /// The batch's tables, in page order: Table 1, 2, 3.
+  std::vector<const Table*> batch() const { return {&overview, &heading, &closure}; }
 };
 
 /// Table 1: the runs, what they recorded and what they are judged against.
@@ -58,6 +61,7 @@ Table closure_table(const Batch& batch);
 /// One run: a row per algorithm with its status, steps, distance, closure (or final error),
 /// ATE and waypoint error; columns that no algorithm of the run has are left out.
 Table run_table(const RunEntry& run);
+/// Every table of the report, each built once for both pages.
 Tables report_tables(const Batch& batch);
 
 std::string markdown_page(const Batch& batch, const Tables& tables);

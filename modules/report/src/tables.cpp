@@ -220,7 +220,9 @@ Table run_table(const RunEntry& run) {
 }
 
 Tables report_tables(const Batch& batch) {
-  return {overview_table(batch), heading_table(batch), closure_table(batch)};
+  Tables t{overview_table(batch), heading_table(batch), closure_table(batch), {}};
+  for (const auto& run : batch.runs) t.runs.push_back(run_table(run));
+  return t;
 }
 
 }  // namespace spinpdr::report::detail
