@@ -6,6 +6,7 @@
 #include <iomanip>
 #include <sstream>
 
+#include "spinpdr/config/shown_text.h"
 #include "spinpdr/core/errors.h"
 #include "spinpdr/io/text_files.h"
 #include "spinpdr/mapmatch/map_file.h"
@@ -185,10 +186,10 @@ std::vector<std::string> earlier_run_folders(const std::string& out_dir,
 std::string earlier_runs_warning(const std::string& out_dir,
                                  const std::vector<std::string>& folders) {
   if (folders.empty()) return {};
-  std::string names;
-  for (std::size_t i = 0; i < folders.size() && i < 5; ++i)
-    names += (i == 0 ? "" : ", ") + folders[i];
-  if (folders.size() > 5) names += ", ...";
+  std::vector<std::string> shown(folders.begin(),
+                                 folders.begin() + std::min<std::ptrdiff_t>(folders.size(), 5));
+  if (folders.size() > 5) shown.push_back("...");
+  const std::string names = config::joined(shown);
   return out_dir + " holds " + std::to_string(folders.size()) + " run folder" +
          (folders.size() == 1 ? "" : "s") + " of an earlier batch (" + names +
          "): kept, but summary.csv, summary.json and the report list only this batch's runs; "
