@@ -58,21 +58,23 @@ TEST(RenderOptions, LoadsTheRenderSection) {
   EXPECT_EQ(defaults.figures.size(), known_figures().size());
 }
 
+// What loading `text` as a [render] INI says: its error message, or "no error".
+std::string load_message(const std::string& text) {
+  try {
+    RenderOptions::load(config::Ini::parse(text, "r.ini", "."));
+  } catch (const config::ConfigError& e) {
+    return e.what();
+  }
+  return "no error";
+}
+
 TEST(RenderOptions, RejectsUnknownKeysFiguresAndSizes) {
-  const auto message = [](const std::string& text) {
-    try {
-      RenderOptions::load(config::Ini::parse(text, "r.ini", "."));
-    } catch (const config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  EXPECT_NE(message("[render]\nwidht_px = 640\n").find("r.ini:2"), std::string::npos);
-  EXPECT_NE(message("[render]\nwidht_px = 640\n").find("width_px"), std::string::npos);
-  const auto fig = message("[render]\nfigures = map, hedaing\n");
+  EXPECT_NE(load_message("[render]\nwidht_px = 640\n").find("r.ini:2"), std::string::npos);
+  EXPECT_NE(load_message("[render]\nwidht_px = 640\n").find("width_px"), std::string::npos);
+  const auto fig = load_message("[render]\nfigures = map, hedaing\n");
   EXPECT_NE(fig.find("r.ini:2"), std::string::npos) << fig;
   EXPECT_NE(fig.find("did you mean 'heading'"), std::string::npos) << fig;
-  EXPECT_NE(message("[render]\nwidth_px = 10\n").find("r.ini:2"), std::string::npos);
+  EXPECT_NE(load_message("[render]\nwidth_px = 10\n").find("r.ini:2"), std::string::npos);
 }
 
 TEST(RenderOptions, AlgorithmsChooseTheTracksDerivedOnesFollow) {
@@ -90,21 +92,13 @@ TEST(RenderOptions, AlgorithmsChooseTheTracksDerivedOnesFollow) {
 }
 
 TEST(RenderOptions, RejectsUnknownAlgorithmsNamingFileAndLine) {
-  const auto message = [](const std::string& text) {
-    try {
-      RenderOptions::load(config::Ini::parse(text, "r.ini", "."));
-    } catch (const config::ConfigError& e) {
-      return std::string(e.what());
-    }
-    return std::string("no error");
-  };
-  const auto typo = message("[render]\nwidth_px = 640\nalgorithms = spincal, madgwik\n");
+  const auto typo = load_message("[render]\nwidth_px = 640\nalgorithms = spincal, madgwik\n");
   EXPECT_NE(typo.find("r.ini:3: [render] algorithms: unknown algorithm 'madgwik'"),
             std::string::npos)
       << typo;
   EXPECT_NE(typo.find("did you mean 'madgwick'"), std::string::npos) << typo;
-  EXPECT_NE(message("[render]\nalgorithms =\n").find("r.ini:2"), std::string::npos);
-  EXPECT_NE(message("[render]\nalgorithms = spincal,\n").find("r.ini:2"), std::string::npos);
+  EXPECT_NE(load_message("[render]\nalgorithms =\n").find("r.ini:2"), std::string::npos);
+  EXPECT_NE(load_message("[render]\nalgorithms = spincal,\n").find("r.ini:2"), std::string::npos);
 }
 
 }  // namespace
