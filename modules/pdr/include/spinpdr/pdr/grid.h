@@ -48,13 +48,16 @@ struct GridSnap {
 /// Straight steps (GridParams::straight_steps, straight_deg) of `steps`, in time order.
 std::vector<bool> straight_steps(const std::vector<StepHeading>& steps, const GridParams& p);
 
-/// The grid is the length-weighted circular mean of directions x psi over the straight steps,
-/// divided by directions (a step's heading modulo the spacing votes for the grid's
-/// orientation), then the same over the straight steps within max_error_deg of it, again until
-/// it settles: stretches off the grid do not pull it. Each of those steps gets the knot that
-/// turns it onto its direction; every other step, turning or off the grid, takes the
-/// correction interpolated between its neighbours, so that it keeps its heading relative to
-/// theirs.
+/// The grid's orientation from the `chosen` steps: the length-weighted circular mean of
+/// directions x psi over them, divided by directions, taken again over those of them within
+/// max_error_deg of it until it settles; nullopt when none is chosen or their votes cancel.
+std::optional<double> fit_grid(const std::vector<StepHeading>& steps,
+                               const std::vector<bool>& chosen, const GridParams& p);
+
+/// Snaps with the grid that fit_grid votes from the straight steps: each straight step within
+/// max_error_deg of a direction gets the knot that turns it onto that direction; every other
+/// step, turning or off the grid, takes the correction interpolated between its neighbours, so
+/// that it keeps its heading relative to theirs.
 GridSnap snap_to_grid(const std::vector<StepHeading>& steps, const GridParams& p);
 
 }  // namespace spinpdr::pdr
