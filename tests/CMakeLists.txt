@@ -44,6 +44,7 @@ add_executable(test_pdr
   pdr/test_heading.cpp
   pdr/test_heuristic.cpp
   pdr/test_grid.cpp
+  pdr/test_live.cpp
   pdr/test_mounting.cpp
   pdr/test_step_detector.cpp
   pdr/test_spincal3d.cpp

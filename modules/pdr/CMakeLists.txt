@@ -15,6 +15,7 @@ spinpdr_add_module(pdr
     src/fused.cpp
     src/smoothed.cpp
     src/grid.cpp
+    src/live.cpp
     src/turn_check.cpp
     src/walk_start.cpp
     src/floor_detector.cpp

@@ -142,7 +142,7 @@ file(WRITE ${_run}/xsens.ini
 file(WRITE ${_run}/kalman.ini "[input]\nrawlog = ${_demo}\n[heading]\nalgorithms = magnetic, kalman\n")
 spinpdr_cli_test(run_help 0 "Usage: spinpdr run.*--out" run --help)
 spinpdr_cli_test(run_unknown_algorithm 1
-                 "kalman.ini:4: \\[heading\\] algorithms: unknown algorithm 'kalman' \\(valid: spincal, magnetic, rotvec, heuristic, madgwick, mahony, spincal3d, fused, smoothed, gridded, truth\\)"
+                 "kalman.ini:4: \\[heading\\] algorithms: unknown algorithm 'kalman' \\(valid: spincal, magnetic, rotvec, heuristic, madgwick, mahony, spincal3d, fused, smoothed, gridded, live, truth\\)"
                  run ${_run}/kalman.ini --out ${_run}/out)
 spinpdr_cli_test(run_missing_ini 1 "error: /no/such/run.ini: no such file" run /no/such/run.ini)
 spinpdr_cli_test(run_unknown_key 1

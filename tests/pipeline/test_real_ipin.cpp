@@ -65,13 +65,14 @@ TEST_F(RealIpin, TheBarometerSeesNoFloorChangeOnTheOneFloorTrials) {
 }
 
 TEST_F(RealIpin, Spincal3dOrFusedHasTheBestClosureOnAtLeastFourOfSixTrials) {
-  // Among the eight algorithms of the issue (smoothed and gridded came later and are left
-  // out) ...
-  const auto eight = closure_table(runs_, {"smoothed", "gridded"});
+  // Among the eight algorithms of the issue (smoothed, gridded and live came later and are
+  // left out) ...
+  const auto eight = closure_table(runs_, {"smoothed", "gridded", "live"});
   EXPECT_GE(eight.best_count({"spincal3d", "fused"}), 4) << to_markdown(eight);
-  // ... and among all, with smoothed and gridded among the methods beyond the paper.
+  // ... and among all, with smoothed, gridded and live among the methods beyond the paper.
   const auto all = closure_table(runs_);
-  EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed", "gridded"}), 4) << to_markdown(all);
+  EXPECT_GE(all.best_count({"spincal3d", "fused", "smoothed", "gridded", "live"}), 4)
+      << to_markdown(all);
   for (const auto& r : runs_) {
     const auto& c = r.metrics.calibration_3d;
     // Every trial starts with the phone tumbled in the hand: the 3-D fit uses that motion.

@@ -10,7 +10,7 @@ namespace {
 
 const std::vector<std::string> kPipelineNames = {"spincal",  "magnetic", "rotvec",    "heuristic",
                                                  "madgwick", "mahony",   "spincal3d", "fused",
-                                                 "smoothed", "gridded",  "truth"};
+                                                 "smoothed", "gridded",  "live",      "truth"};
 
 TEST(Palette, EveryPipelineAlgorithmHasItsOwnStyleAndColour) {
   for (const auto& n : kPipelineNames) EXPECT_EQ(base_algorithm(n), n) << n;

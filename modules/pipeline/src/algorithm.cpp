@@ -18,6 +18,7 @@ const std::vector<AlgorithmInfo>& algorithm_table() {
       {Algorithm::fused, "fused", false, 0, false, false, true},
       {Algorithm::smoothed, "smoothed", false, 0, true, false, false},
       {Algorithm::gridded, "gridded", false, 0, true, false, false},
+      {Algorithm::live, "live", false, 0, false, false, true},
       {Algorithm::truth, "truth", false, 0, false, false, false},
   };
   return all;

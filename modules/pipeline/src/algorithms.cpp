@@ -7,6 +7,7 @@
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/gyro_heading.h"
 #include "spinpdr/pdr/heuristic.h"
+#include "spinpdr/pdr/live.h"
 #include "spinpdr/pdr/marg.h"
 #include "spinpdr/pdr/smoothed.h"
 #include "spinpdr/pdr/spincal3d.h"
@@ -37,6 +38,10 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
   if (a == Algorithm::fused)
     b.estimator = std::make_unique<pdr::FusedHeading>(cfg.fused, field.calibration,
                                                       *field.reference, declination_rad);
+  else if (a == Algorithm::live)
+    b.estimator = std::make_unique<pdr::LiveHeading>(
+        cfg.live, cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,
+        c.walk.walk_start_s, cfg.gridded);
   else
     b.batch_estimator = std::make_unique<pdr::SmoothedHeading>(
         cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,
@@ -113,6 +118,7 @@ BuiltEstimator make_estimator(Algorithm a, const RunConfig& cfg, const Calibrati
     case Algorithm::fused:
     case Algorithm::smoothed:
     case Algorithm::gridded:
+    case Algorithm::live:
       return field_estimator(a, cfg, c, declination_rad);
     case Algorithm::truth:
       if (cfg.input.ground_truth.empty())

@@ -129,7 +129,9 @@ void RunWriter::on_step(const pdr::StepEvent& e) {
   }
   for (Lane* l : lanes_) l->begin_step(step_events_.size());
   step_events_.push_back(e);
-  release(step_delay_->add(e.t_s, pdr::step_length_m(config_.step_length, e), truth_at(e.t_s)));
+  const double length_m = pdr::step_length_m(config_.step_length, e);
+  for (Lane* l : lanes_) l->estimator().on_step(e.t_s, length_m);
+  release(step_delay_->add(e.t_s, length_m, truth_at(e.t_s)));
 }
 
 void RunWriter::release(const std::vector<StepView>& steps) {

@@ -134,11 +134,13 @@ EvaluationParams EvaluationParams::load(const config::Ini& ini) {
 }
 
 const std::vector<std::string>& known_sections() {
-  static const std::vector<std::string> names = {
-      "input",      "sensor",  "step_detection", "step_length",     "heading", "spin_calibration",
-      "madgwick",   "mahony",  "heuristic",      "spincal3d",       "fused",   "walk_start",
-      "smoothed",   "gridded", "render",         "particle_filter", "perturb", "output",
-      "evaluation", "floors"};
+  static const std::vector<std::string> names = {"input",           "sensor",  "step_detection",
+                                                 "step_length",     "heading", "spin_calibration",
+                                                 "madgwick",        "mahony",  "heuristic",
+                                                 "spincal3d",       "fused",   "walk_start",
+                                                 "smoothed",        "gridded", "render",
+                                                 "particle_filter", "perturb", "output",
+                                                 "evaluation",      "floors",  "live"};
   return names;
 }
 
@@ -159,6 +161,7 @@ RunConfig RunConfig::load(const config::Ini& ini) {
   c.fused = pdr::FusedParams::load(ini);
   c.smoothed = pdr::SmoothedParams::load(ini);
   c.gridded = pdr::GridParams::load(ini);
+  c.live = pdr::LiveParams::load(ini);
   c.output = OutputParams::load(ini);
   c.evaluation = EvaluationParams::load(ini);
   c.floors = pdr::FloorParams::load(ini);

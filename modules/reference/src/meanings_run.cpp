@@ -80,7 +80,7 @@ const Entry kInput[] = {
      "three nearest steps; raw: as modelled"},
     {"heading.algorithms",
      "heading algorithms to run in one pass: spincal, magnetic, rotvec, heuristic, madgwick, "
-     "mahony, spincal3d, fused, smoothed, gridded, truth"},
+     "mahony, spincal3d, fused, smoothed, gridded, live, truth"},
     {"heading.reference",
      "the algorithm the others' heading differences (the paper's Table 2) are measured from; "
      "counts only when listed in algorithms; not smoothed or gridded"},
@@ -216,6 +216,13 @@ const Entry kFused[] = {
     {"gridded.max_error_deg",
      "straight steps farther than this from every dominant direction are off the grid: not "
      "snapped"},
+    {"live.snap",
+     "live snaps straight stretches to the grid it learns from the walk so far ([gridded] "
+     "keys); false: its line only"},
+    {"live.refit_s", "live fits its line to the field seen so far again this often"},
+    {"live.drift_after_s",
+     "live fits the line's drift once the walk's field spans this long; before, its offset "
+     "only"},
     {"output.sample_rate_hz",
      "rows per second in `heading_<algo>.txt` and `attitude_<algo>.txt`; 0: every sample. The "
      "estimators see every sample anyway"},

@@ -12,10 +12,10 @@ struct Styled {
   SeriesStyle style;
 };
 
-// Ten colours, no two alike: the seven of Okabe and Ito (2008) with their yellow, too pale on
-// white and on a grey floor plan, replaced by Paul Tol's olive, plus Tol's wine, indigo and
-// green. The dash pattern separates the pairs of nearby hues (vermillion and orange, blue and
-// sky blue, bluish green and green, reddish purple and wine), so that a reader with a colour
+// Eleven colours, no two alike: the seven of Okabe and Ito (2008) with their yellow, too pale
+// on white and on a grey floor plan, replaced by Paul Tol's olive, plus Tol's wine, indigo,
+// green and rose. The dash pattern separates the pairs of nearby hues (vermillion and orange, blue
+// and sky blue, bluish green and green, reddish purple and wine), so that a reader with a colour
 // vision deficiency still tells them apart; older methods are dashed or dotted, the paper's
 // and what goes beyond it solid.
 const std::vector<Styled>& table() {
@@ -31,6 +31,7 @@ const std::vector<Styled>& table() {
       {"fused", {{0, 158, 115}, L::solid}},         // bluish green
       {"smoothed", {{0, 114, 178}, L::solid}},      // blue
       {"gridded", {{51, 34, 136}, L::dashed}},      // indigo
+      {"live", {{204, 102, 119}, L::solid}},        // rose
       {"truth", {kTruthColour, L::dashed}},         // the ground truth's heading, our steps
   };
   return t;

@@ -34,6 +34,10 @@ class HeadingEstimator {
   virtual void align_heading(double /*psi_rad*/) {}
   /// True for estimators whose heading is relative until align_heading() (gyro only).
   virtual bool relative() const { return false; }
+  /// A walking step was detected at t_s, length_m long by the step-length model: estimators
+  /// that learn from the walk's steps (`live`) hear of each one after the samples up to it.
+  /// Most ignore it.
+  virtual void on_step(double /*t_s*/, double /*length_m*/) {}
   /// What the estimator counted that a user should see (metrics.json "diagnostics"), as
   /// name and value pairs; empty for most.
   virtual std::vector<std::pair<std::string, double>> diagnostics() const { return {}; }

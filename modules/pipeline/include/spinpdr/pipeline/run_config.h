@@ -11,6 +11,7 @@
 #include "spinpdr/pdr/fused.h"
 #include "spinpdr/pdr/grid.h"
 #include "spinpdr/pdr/heuristic.h"
+#include "spinpdr/pdr/live.h"
 #include "spinpdr/pdr/marg.h"
 #include "spinpdr/pdr/mounting.h"
 #include "spinpdr/pdr/smoothed.h"
@@ -104,6 +105,7 @@ struct RunConfig {
   pdr::FusedParams fused;                        ///< [fused]
   pdr::SmoothedParams smoothed;                  ///< [smoothed]
   pdr::GridParams gridded;                       ///< [gridded]
+  pdr::LiveParams live;                          ///< [live]
   OutputParams output;                           ///< [output]
   EvaluationParams evaluation;                   ///< [evaluation]
   pdr::FloorParams floors;                       ///< [floors]
