@@ -44,3 +44,13 @@ add_executable(real_accuracy real_accuracy.cpp)
 target_link_libraries(real_accuracy PRIVATE spinpdr::batch spinpdr::study)
 target_compile_definitions(real_accuracy PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(real_accuracy)
+
+add_executable(live_replay live_replay.cpp)
+target_link_libraries(live_replay PRIVATE spinpdr::batch)
+target_compile_definitions(live_replay PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(live_replay)
+
+add_executable(live_loo live_loo.cpp)
+target_link_libraries(live_loo PRIVATE spinpdr::batch)
+target_compile_definitions(live_loo PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+spinpdr_warnings(live_loo)

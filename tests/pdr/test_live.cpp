@@ -104,10 +104,10 @@ TEST(LiveHeading, SnapsStraightCorridorsOntoTheGridItLearnt) {
   // is 0), so the corridors are left -4.5 to +4.5 deg off, more where their field pulls. The grid,
   // voted from corridors whose errors cancel, is about right, and the snap turns each straight
   // corridor onto it.
-  LiveParams line_only;
-  line_only.snap = false;
-  const double plain = worst_settled_error_rad(loop_walk(line_only, kSideErrors));
-  const double snapped = worst_settled_error_rad(loop_walk(LiveParams{}, kSideErrors));
+  const double plain = worst_settled_error_rad(loop_walk(LiveParams{}, kSideErrors));
+  LiveParams snap;
+  snap.snap = true;
+  const double snapped = worst_settled_error_rad(loop_walk(snap, kSideErrors));
   // Measured: 8.4 and 2.0 deg. The grid's votes cancel only roughly: from 120 s on the line's
   // drift, fitted to the gyro's staircase, tilts the corridors' errors.
   EXPECT_GT(plain, 6.0 * kDeg);
@@ -117,8 +117,10 @@ TEST(LiveHeading, SnapsStraightCorridorsOntoTheGridItLearnt) {
 TEST(LiveHeading, WhatItGaveIsFinal) {
   // Two walks alike up to the middle of the fifth side, the second one's field turned by 90 deg
   // from there on: up to that time both gave the same headings, sample for sample.
-  const auto a = loop_walk(LiveParams{}, kSideErrors);
-  const auto b = loop_walk(LiveParams{}, {8.0, -7.0, 9.0, -10.0, 98.0, 83.0, 99.0, 80.0});
+  LiveParams snap;  // with its grid too, which the second half moves
+  snap.snap = true;
+  const auto a = loop_walk(snap, kSideErrors);
+  const auto b = loop_walk(snap, {8.0, -7.0, 9.0, -10.0, 98.0, 83.0, 99.0, 80.0});
   ASSERT_EQ(a.t_s.size(), b.t_s.size());
   const double split_s = kT0 + 20.0 + 4 * 22.0;
   std::size_t same = 0, differ = 0;
@@ -136,8 +138,8 @@ TEST(LiveHeading, WhatItGaveIsFinal) {
 
 TEST(LiveParams, LoadsAndRejects) {
   const auto p = LiveParams::load(
-      config::Ini::parse("[live]\nsnap = false\nrefit_s = 2\ndrift_after_s = 30\n", "t.ini", "."));
-  EXPECT_FALSE(p.snap);
+      config::Ini::parse("[live]\nsnap = true\nrefit_s = 2\ndrift_after_s = 30\n", "t.ini", "."));
+  EXPECT_TRUE(p.snap);
   EXPECT_EQ(p.refit_s, 2.0);
   EXPECT_EQ(p.drift_after_s, 30.0);
   EXPECT_THROW(LiveParams::load(config::Ini::parse("[live]\nrefit = 2\n", "t.ini", ".")),

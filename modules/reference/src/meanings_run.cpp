@@ -217,8 +217,8 @@ const Entry kFused[] = {
      "straight steps farther than this from every dominant direction are off the grid: not "
      "snapped"},
     {"live.snap",
-     "live snaps straight stretches to the grid it learns from the walk so far ([gridded] "
-     "keys); false: its line only"},
+     "true: live also snaps straight stretches to the grid it learns from the walk so far "
+     "([gridded] keys); false: its line only"},
     {"live.refit_s", "live fits its line to the field seen so far again this often"},
     {"live.drift_after_s",
      "live fits the line's drift once the walk's field spans this long; before, its offset "

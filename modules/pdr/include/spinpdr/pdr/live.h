@@ -14,10 +14,15 @@
 
 namespace spinpdr::pdr {
 
-/// [live]: the causal twin of `gridded`. Its line takes [smoothed] huber_deg, drift,
-/// max_rate_hz and learn_bias_while_walking, its grid [gridded]; these are its own.
+/// [live]: the causal twin of `smoothed`, with `gridded`'s snap as an option. Its line takes
+/// [smoothed] huber_deg, drift, max_rate_hz and learn_bias_while_walking, its grid [gridded];
+/// these are its own. The two defaults below were chosen leave-one-out on the six IPIN trials
+/// (bench/live_loo.cpp, docs/accuracy.md): every fold chose them.
 struct LiveParams {
-  bool snap = true;  ///< snap straight stretches to the grid as it is learnt (off: the line only)
+  /// Snap straight stretches to the grid as it is learnt. Off by default: on the IPIN trials
+  /// the grid voted from a walk's first corridors turns the later ones, and the closure
+  /// doubles; on a simulated grid-walk with magnetic anomalies it helps.
+  bool snap = false;
   double refit_s = 1.0;  ///< the line is fitted again to the field seen so far this often [s]
   /// The line's drift is fitted once the walk's field spans this long; before, its offset
   /// only. A gyro bias left after standing (0.1 deg/s) turns the heading 12 deg in two
@@ -36,9 +41,9 @@ bool straight_so_far(const std::deque<StepHeading>& recent, const GridParams& p)
 
 /// `live`: fused's gyro heading (bias held from walk_start_s, as smoothed's) plus an offset line
 /// fitted, every refit_s, to the calibrated field's headings of the walk so far, and with a
-/// grid, snapped to the walk's dominant directions as it learns them. Everything it uses at a
-/// sample comes from the samples and steps up to it, and nothing it gave is taken back: its
-/// heading is final at once (delay 0). What it gives up against `gridded` is hindsight: the
+/// grid ([live] snap), snapped to the walk's dominant directions as it learns them. Everything it
+/// uses at a sample comes from the samples and steps up to it, and nothing it gave is taken back:
+/// its heading is final at once (delay 0). What it gives up against `gridded` is hindsight: the
 /// line at t knows only the field up to t, a straight stretch is known only from the steps
 /// behind it, the grid is voted from the corridors walked so far, and between snaps the last
 /// correction is held rather than interpolated to the next one.

@@ -16,7 +16,7 @@ enum class Algorithm {
   fused,      ///< gyro and calibrated field in a Kalman filter with disturbance gates
   smoothed,   ///< offline: fused's gyro plus a line fitted to the field over the walk
   gridded,    ///< offline: smoothed, snapped to the walk's dominant directions
-  live,       ///< gridded's causal twin: the line and the grid from the walk so far
+  live,       ///< smoothed's causal twin: the line from the walk so far (a grid snap optional)
   truth,      ///< the ground truth's heading, as a yardstick
 };
 

@@ -1,0 +1,132 @@
+// live_replay [BATCH_INI]
+//
+// Replays each run's recording sample by sample, as a phone would feed it, through the causal
+// heading methods built as `spinpdr run` builds them (first pass, make_estimator, the step
+// detector's steps after the walk's start), and prints per method the cost of each sample
+// (update, heading_rad and, at a step, on_step, timed one sample at a time: mean, 99th
+// percentile and worst, in ns) and its delay. Default: config_ini/real/ipin2023.ini, whose six
+// IPIN phone trials are imported into a temporary folder first.
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <map>
+#include <vector>
+
+#include "spinpdr/batch/batch_config.h"
+#include "spinpdr/io/import.h"
+#include "spinpdr/io/imu_reader.h"
+#include "spinpdr/pdr/step_detector.h"
+#include "spinpdr/pdr/step_length.h"
+#include "spinpdr/pipeline/algorithms.h"
+#include "spinpdr/pipeline/first_pass.h"
+#include "spinpdr/pipeline/sample_checks.h"
+
+namespace {
+
+using namespace spinpdr;
+using Clock = std::chrono::steady_clock;
+
+const std::vector<pipeline::Algorithm> kMethods = {
+    pipeline::Algorithm::spincal3d, pipeline::Algorithm::fused, pipeline::Algorithm::live};
+
+struct Costs {
+  std::vector<double> ns;  // one per sample
+};
+
+// The run's recording as a rawlog: converted into `work` when the run reads another format.
+pipeline::RunConfig with_rawlog(pipeline::RunConfig cfg, const std::filesystem::path& work) {
+  if (cfg.input.source.empty()) return cfg;
+  const auto rawlog = (work / (cfg.name + ".rawlog")).string();
+  io::run_import(*cfg.input.importer, cfg.input.source, rawlog, cfg.input.import_options);
+  cfg.input.rawlog = rawlog;
+  cfg.input.find_side_files();
+  return cfg;
+}
+
+// Every sample of the run through each method; returns the walk's samples and steps.
+std::pair<std::uint64_t, std::uint64_t> replay(const pipeline::RunConfig& cfg,
+                                               std::map<std::string, Costs>& costs) {
+  const Eigen::Matrix3d r = pdr::body_from_sensor(cfg.sensor.up_axis, cfg.sensor.forward_axis);
+  const auto fp = pipeline::first_pass(cfg, r);
+  std::vector<std::pair<std::string, std::unique_ptr<pdr::HeadingEstimator>>> methods;
+  for (const auto a : kMethods) {
+    auto built = pipeline::make_estimator(a, cfg, fp.calibrations);
+    if (!built.estimator) throw std::runtime_error(name(a) + ": cannot run: " + built.error);
+    methods.emplace_back(name(a), std::move(built.estimator));
+  }
+  const double walk_start_s = fp.calibrations.walk.walk_start_s;
+  pdr::StepDetector detector(cfg.step_detection, fp.rate_hz);
+  io::ImuReader reader(cfg.input.rawlog, {cfg.input.sensor_label});
+  pipeline::SampleChecks checks(cfg.input.rawlog);
+  core::ImuSample raw;
+  std::uint64_t samples = 0, steps = 0;
+  double sink = 0.0;
+  while (reader.next(raw)) {
+    if (!checks.accept(raw)) continue;
+    const auto s = pdr::to_body(raw, r);
+    std::optional<pdr::StepEvent> step;
+    if (s.has_acc) step = detector.update(s.t_s, s.acc_mps2.norm());
+    if (step && step->t_s < walk_start_s) step.reset();
+    const double length_m = step ? pdr::step_length_m(cfg.step_length, *step) : 0.0;
+    ++samples;
+    steps += step.has_value();
+    for (auto& [n, e] : methods) {
+      const auto t0 = Clock::now();
+      e->update(s);
+      sink += e->heading_rad().value_or(0.0);
+      if (step) e->on_step(step->t_s, length_m);
+      costs[n].ns.push_back(std::chrono::duration<double, std::nano>(Clock::now() - t0).count());
+    }
+  }
+  if (sink == 42.0) std::cout << "";  // keeps the headings from being optimised away
+  return {samples, steps};
+}
+
+double percentile(std::vector<double> v, double q) {
+  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
+  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
+  return v[k];
+}
+
+}  // namespace
+
+int main(int argc, char** argv) try {
+  namespace fs = std::filesystem;
+  const std::string batch =
+      argc > 1 ? argv[1] : std::string(SPINPDR_SOURCE_DIR) + "/config_ini/real/ipin2023.ini";
+  const auto spec = batch::load_batch(batch);
+  const auto work =
+      fs::temp_directory_path() / ("spinpdr-live-replay-" + std::to_string(::getpid()));
+  fs::create_directories(work);
+  std::map<std::string, Costs> costs;
+  std::uint64_t samples = 0, steps = 0;
+  for (const auto& run : spec.runs) {
+    const auto [n, k] = replay(with_rawlog(run.config, work), costs);
+    samples += n;
+    steps += k;
+  }
+  fs::remove_all(work);
+  std::cout << "Replayed " << spec.runs.size() << " recordings of " << batch << ": " << samples
+            << " samples, " << steps << " walking steps, each sample timed alone (the clock adds "
+            << "about 20-40 ns to each figure)\n\n"
+            << "| method | delay s | mean ns/sample | p99 ns | worst ns |\n"
+            << "|---|---:|---:|---:|---:|\n";
+  for (const auto a : kMethods) {
+    const auto& v = costs[name(a)].ns;
+    double sum = 0.0;
+    for (const double x : v) sum += x;
+    // Streaming estimators give one heading per sample, from the samples up to it, and have no
+    // way to revise it later: its delay is 0 (metrics.json delay_s).
+    std::printf("| %s | 0 | %.0f | %.0f | %.0f |\n", name(a).c_str(),
+                sum / static_cast<double>(v.size()), percentile(v, 0.99),
+                *std::max_element(v.begin(), v.end()));
+  }
+  return 0;
+} catch (const std::exception& e) {
+  std::cerr << "live_replay: " << e.what() << "\n";
+  return 1;
+}
