@@ -44,33 +44,24 @@ void LiveHeading::reset() {
 void LiveHeading::update(const BodySample& sample) {
   State& st = state_;
   st.t_s = sample.t_s;
-  if (!line_params_.learn_bias_while_walking && sample.t_s >= walk_start_s_) st.fused.hold_bias();
-  st.fused.update(sample);
-  st.gyro_sum_rad += st.fused.gyro_psi_rad();
+  if (!line_params_.learn_bias_while_walking && sample.t_s >= walk_start_s_)
+    st.field.fused.hold_bias();
+  const bool kept = st.field.update(sample, line_params_.max_rate_hz);
+  st.gyro_sum_rad += st.field.fused.gyro_psi_rad();
   ++st.gyro_n;
-  if (st.fused.magnetic_samples() != st.fused_mag_samples) {
-    st.fused_mag_samples = st.fused.magnetic_samples();
-    const double psi = st.fused.last_magnetic_rad();
-    if (!st.start_rad) st.start_rad = psi;
-    // As smoothed's: 0.999, since samples a period apart are often a rounding under it.
-    if (sample.t_s - st.last_kept_t_s >= 0.999 / line_params_.max_rate_hz) {
-      st.last_kept_t_s = sample.t_s;
-      if (sample.t_s < walk_start_s_) st.first_walking = st.offsets.size() + 1;
-      st.offsets.push_back(
-          {sample.t_s, core::wrap_pi(psi - *st.start_rad - st.fused.gyro_psi_rad())});
-    }
-  }
-  if (!st.offsets.empty() && sample.t_s - st.last_fit_t_s >= params_.refit_s) fit_line(sample.t_s);
+  if (kept && sample.t_s < walk_start_s_) st.first_walking = st.field.offsets.size();
+  if (!st.field.offsets.empty() && sample.t_s - st.last_fit_t_s >= params_.refit_s)
+    fit_line(sample.t_s);
 }
 
 void LiveHeading::fit_line(double t_s) {
   State& st = state_;
   st.last_fit_t_s = t_s;
   // The walk's field once there is some, else the standing spot's (smoothed's choice too).
-  const auto first = st.first_walking < st.offsets.size()
-                         ? st.offsets.begin() + static_cast<std::ptrdiff_t>(st.first_walking)
-                         : st.offsets.begin();
-  const std::vector<OffsetSample> chosen(first, st.offsets.end());
+  const auto first = st.first_walking < st.field.offsets.size()
+                         ? st.field.offsets.begin() + static_cast<std::ptrdiff_t>(st.first_walking)
+                         : st.field.offsets.begin();
+  const std::vector<OffsetSample> chosen(first, st.field.offsets.end());
   const bool drift =
       line_params_.drift && chosen.back().t_s - chosen.front().t_s >= params_.drift_after_s;
   if (const auto line = fit_offset_line(chosen, line_params_.huber_deg * core::kDegToRad, drift)) {
@@ -80,12 +71,12 @@ void LiveHeading::fit_line(double t_s) {
 }
 
 std::optional<double> LiveHeading::base_rad(double gyro_psi_rad, double t_s) const {
-  if (!state_.start_rad) return std::nullopt;
-  return *state_.start_rad + gyro_psi_rad + state_.line.at(t_s);
+  if (!state_.field.start_rad) return std::nullopt;
+  return *state_.field.start_rad + gyro_psi_rad + state_.line.at(t_s);
 }
 
 std::optional<double> LiveHeading::heading_rad() const {
-  const auto base = base_rad(state_.fused.gyro_psi_rad(), state_.t_s);
+  const auto base = base_rad(state_.field.fused.gyro_psi_rad(), state_.t_s);
   if (!base) return base;
   return *base + state_.snap_rad;
 }
@@ -119,7 +110,7 @@ void LiveHeading::on_step(double t_s, double length_m) {
 std::vector<std::pair<std::string, double>> LiveHeading::diagnostics() const {
   const State& st = state_;
   std::vector<std::pair<std::string, double>> d = {
-      {"magnetic_samples", static_cast<double>(st.offsets.size())},
+      {"magnetic_samples", static_cast<double>(st.field.offsets.size())},
       {"line_fits", static_cast<double>(st.line_fits)}};
   if (st.line_fits > 0) {
     d.emplace_back("offset_deg", st.line.offset_rad / core::kDegToRad);
@@ -130,7 +121,7 @@ std::vector<std::pair<std::string, double>> LiveHeading::diagnostics() const {
     d.emplace_back("straight_steps", static_cast<double>(st.straight.size()));
     d.emplace_back("snapped_steps", static_cast<double>(st.snapped));
   }
-  for (const auto& kv : st.fused.diagnostics())
+  for (const auto& kv : st.field.fused.diagnostics())
     if (kv.first == "still_s" || kv.first == "gyro_bias_dps") d.push_back(kv);
   return d;
 }

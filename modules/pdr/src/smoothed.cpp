@@ -74,30 +74,39 @@ void SmoothedHeading::reset() {
   state_ = State(prototype_);
 }
 
-void SmoothedHeading::update(const BodySample& sample) {
-  State& st = state_;
-  if (!params_.learn_bias_while_walking && sample.t_s >= walk_start_s_) st.fused.hold_bias();
-  st.fused.update(sample);
-  if (st.fused.magnetic_samples() == st.fused_mag_samples) return;
-  st.fused_mag_samples = st.fused.magnetic_samples();
-  const double psi = st.fused.last_magnetic_rad();
-  if (!st.start_rad) st.start_rad = psi;
+bool FieldOffsets::update(const BodySample& sample, double max_rate_hz) {
+  fused.update(sample);
+  if (fused.magnetic_samples() == fused_mag_samples) return false;
+  fused_mag_samples = fused.magnetic_samples();
+  const double psi = fused.last_magnetic_rad();
+  if (!start_rad) start_rad = psi;
   // 0.999: samples a period apart are often a rounding under it.
-  if (sample.t_s - st.last_kept_t_s < 0.999 / params_.max_rate_hz) return;
-  st.last_kept_t_s = sample.t_s;
-  st.offsets.push_back({sample.t_s, core::wrap_pi(psi - *heading_rad())});
+  if (sample.t_s - last_kept_t_s < 0.999 / max_rate_hz) return false;
+  last_kept_t_s = sample.t_s;
+  offsets.push_back({sample.t_s, core::wrap_pi(psi - *gyro_heading_rad())});
+  return true;
+}
+
+std::optional<double> FieldOffsets::gyro_heading_rad() const {
+  if (!start_rad) return std::nullopt;
+  return *start_rad + fused.gyro_psi_rad();
+}
+
+void SmoothedHeading::update(const BodySample& sample) {
+  if (!params_.learn_bias_while_walking && sample.t_s >= walk_start_s_)
+    state_.field.fused.hold_bias();
+  state_.field.update(sample, params_.max_rate_hz);
 }
 
 std::optional<double> SmoothedHeading::heading_rad() const {
-  if (!state_.start_rad) return std::nullopt;
-  return *state_.start_rad + state_.fused.gyro_psi_rad();
+  return state_.field.gyro_heading_rad();
 }
 
 void SmoothedHeading::finish(double walk_start_s) {
   std::vector<OffsetSample> walking;
-  for (const auto& s : state_.offsets)
+  for (const auto& s : state_.field.offsets)
     if (s.t_s >= walk_start_s) walking.push_back(s);
-  state_.line = fit_offset_line(walking.empty() ? state_.offsets : walking,
+  state_.line = fit_offset_line(walking.empty() ? state_.field.offsets : walking,
                                 params_.huber_deg * core::kDegToRad, params_.drift);
 }
 
@@ -115,7 +124,7 @@ std::vector<bool> SmoothedHeading::steps_left_out(const std::vector<StepEvent>& 
 
 std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const {
   std::vector<std::pair<std::string, double>> d = {
-      {"magnetic_samples", static_cast<double>(state_.offsets.size())}};
+      {"magnetic_samples", static_cast<double>(state_.field.offsets.size())}};
   if (state_.line) {
     d.emplace_back("offset_deg", state_.line->offset_rad / core::kDegToRad);
     d.emplace_back("drift_dps", state_.line->drift_radps / core::kDegToRad);
@@ -125,7 +134,7 @@ std::vector<std::pair<std::string, double>> SmoothedHeading::diagnostics() const
     d.emplace_back("straight_steps", static_cast<double>(state_.snap.straight_steps));
     d.emplace_back("snapped_steps", static_cast<double>(state_.snap.t_s.size()));
   }
-  for (const auto& kv : state_.fused.diagnostics())
+  for (const auto& kv : state_.field.fused.diagnostics())
     if (kv.first == "still_s" || kv.first == "gyro_bias_dps") d.push_back(kv);
   return d;
 }

@@ -65,12 +65,8 @@ class LiveHeading : public HeadingEstimator {
 
  private:
   struct State {
-    explicit State(FusedHeading f) : fused(std::move(f)) {}
-    FusedHeading fused;
-    std::uint64_t fused_mag_samples = 0;
-    std::optional<double> start_rad;  ///< the first magnetic heading
-    std::vector<OffsetSample> offsets;
-    double last_kept_t_s = -HUGE_VAL;
+    explicit State(FusedHeading f) : field(std::move(f)) {}
+    FieldOffsets field;
     std::size_t first_walking = 0;  ///< index of the first offset at or after walk_start_s
     OffsetLine line;
     std::uint64_t line_fits = 0;

@@ -57,6 +57,22 @@ struct OffsetLine {
 std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
                                           double huber_rad, bool drift);
 
+/// What smoothed and live fit their line to: fused's gyro heading, started at the first
+/// magnetic heading, and the magnetic headings minus it, kept at most max_rate_hz.
+struct FieldOffsets {
+  explicit FieldOffsets(FusedHeading f) : fused(std::move(f)) {}
+  /// Feeds the sample to fused; true when it kept an offset.
+  bool update(const BodySample& sample, double max_rate_hz);
+  /// The gyro heading since the first magnetic heading; nullopt before it.
+  std::optional<double> gyro_heading_rad() const;
+
+  FusedHeading fused;  ///< for its gyro heading and its magnetic headings
+  std::uint64_t fused_mag_samples = 0;
+  std::optional<double> start_rad;  ///< the first magnetic heading
+  std::vector<OffsetSample> offsets;
+  double last_kept_t_s = -HUGE_VAL;
+};
+
 /// `smoothed`: fused's gyro heading (bias learnt while still before walk_start_s) plus an offset
 /// line fitted to the calibrated magnetometer's headings over the whole walk. A batch method: it
 /// needs the end of the walk before it knows its heading. While the samples stream in,
@@ -90,12 +106,8 @@ class SmoothedHeading : public BatchHeadingEstimator {
 
  private:
   struct State {
-    explicit State(FusedHeading f) : fused(std::move(f)) {}
-    FusedHeading fused;  ///< for its gyro heading and its magnetic headings
-    std::uint64_t fused_mag_samples = 0;
-    std::optional<double> start_rad;  ///< the first magnetic heading
-    std::vector<OffsetSample> offsets;
-    double last_kept_t_s = -HUGE_VAL;
+    explicit State(FusedHeading f) : field(std::move(f)) {}
+    FieldOffsets field;
     std::optional<OffsetLine> line;
     GridSnap snap;
   };
