@@ -231,6 +231,92 @@ TEST(ParticleFilter, MagnetometerEvidenceCorrectsTheBias) {
   EXPECT_NEAR(pf.estimates().back().bias_rad / kDeg, -6.0, 2.0);
 }
 
+FilterParams kld_params(int seed) {
+  auto p = params(0, seed);
+  p.kld = true;
+  p.min_particles = 100;
+  p.max_particles = 20000;
+  return p;
+}
+
+// An open room 40 m square (0.5 m cells), walls only round its edge.
+OccupancyBitmap open_room() {
+  OccupancyBitmap m;
+  m.width = m.height = 84;
+  m.x_min_m = m.y_min_m = -1.0;
+  m.resolution_m = 0.5;
+  m.blocked.assign(84 * 84, 0);
+  for (int c = 0; c < 84; ++c)
+    for (const int e : {0, 83}) {
+      m.blocked[static_cast<std::size_t>(e * 84 + c)] = 1;
+      m.blocked[static_cast<std::size_t>(c * 84 + e)] = 1;
+    }
+  return m;
+}
+
+// A uniform start fills the map's histogram: all max_particles stay while the walk is
+// ambiguous; after the turn has settled it, the count falls to a small share.
+TEST(KldSampling, TheCountFallsOnceTheCloudHasConverged) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(0.0, 1.0);
+  auto p = kld_params(2);
+  p.init = FilterStart::uniform;
+  p.bias_spread_deg = 3.0;
+  p.scale_spread = 0.01;
+  ParticleFilter pf(p, map);
+  pf.reset_uniform(0.0, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) pf.step(s);
+  const auto& est = pf.estimates();
+  EXPECT_EQ(est[1].particles, 20000u);
+  // About 30 bins of 0.5 m and 10 degrees ask for some 2000 particles.
+  EXPECT_LT(est.back().particles, 20000u / 5) << "the bound did not shrink the cloud";
+  EXPECT_GE(est.back().particles, 100u);
+  for (std::size_t k = 40; k < est.size(); ++k)
+    EXPECT_LT(distance(est[k], walk.truth[k]), 1.0) << k;
+  // The ancestry layers differ in size; the smoother follows them through no wall.
+  EXPECT_EQ(count_wall_crossings(map, pf.smoothed()), 0u);
+}
+
+// A tight start needs few particles; walking through an open room with a poor heading
+// spreads the cloud, and the bound asks for more again.
+TEST(KldSampling, TheCountGrowsBackWhenTheCloudSpreads) {
+  const auto map = open_room();
+  auto p = kld_params(3);
+  p.start_spread_m = 0.05;
+  p.bias_spread_deg = 0.5;
+  p.scale_spread = 0.01;
+  p.heading_sigma_deg = 15.0;
+  p.length_sigma = 0.3;
+  ParticleFilter pf(p, map);
+  pf.reset_at(0.0, 5.0, 20.0, 0.0);
+  for (int k = 1; k <= 40; ++k) pf.step({0.6 * k, 0.7, 0.0, std::nullopt});
+  const auto& est = pf.estimates();
+  EXPECT_LT(est[2].particles, 5000u);
+  EXPECT_GT(est.back().particles, 3 * est[2].particles);
+  EXPECT_GT(est.back().spread_m, 4.0 * est[2].spread_m);
+}
+
+TEST(KldSampling, OffKeepsTheFixedCountAndOnIsDeterministic) {
+  const auto map = l_corridor();
+  const auto walk = corridor_walk(4.0, 1.05);
+  ParticleFilter fixed(params(300, 11), map);
+  fixed.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) fixed.step(s);
+  for (const auto& e : fixed.estimates()) EXPECT_EQ(e.particles, 300u);
+  auto run = [&]() {
+    ParticleFilter pf(kld_params(11), map);
+    pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+    for (const auto& s : walk.steps) pf.step(s);
+    return pf.estimates();
+  };
+  const auto a = run(), b = run();
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    EXPECT_EQ(a[k].x_m, b[k].x_m);
+    EXPECT_EQ(a[k].particles, b[k].particles);
+  }
+}
+
 TEST(SystematicResample, CopiesInProportionToTheWeights) {
   const std::vector<double> w = {0.5, 0.0, 0.25, 0.125, 0.125};
   std::vector<std::uint32_t> out(8);

@@ -43,10 +43,19 @@ FilterParams FilterParams::load(const config::Ini& ini) {
   s.get("reseed_max_spread_m", p.reseed_max_spread_m, 0.01, 10000.0);
   s.get("reseed_reset_steps", p.reseed_reset_steps, 1);
   s.get("snapshots", p.snapshots, 0, 1000);
+  s.get("kld", p.kld);
+  s.get("kld_err", p.kld_err, 1e-4, 1.0);
+  s.get("kld_z", p.kld_z, 0.0, 10.0);
+  s.get("min_particles", p.min_particles, 1, 10'000'000);
+  s.get("max_particles", p.max_particles, 1, 10'000'000);
+  s.get("kld_bin_m", p.kld_bin_m, 0.01, 100.0);
+  s.get("kld_bin_deg", p.kld_bin_deg, 0.1, 360.0);
   s.finish();
   const std::string where = ini.section_origin("particle_filter") + ": [particle_filter] ";
   if (has_x != has_y) throw config::ConfigError(where + "start_x_m and start_y_m go together");
   p.has_start = has_x;
+  if (p.min_particles > p.max_particles)
+    throw config::ConfigError(where + "min_particles > max_particles");
   if (p.scale_min > p.scale_max) throw config::ConfigError(where + "scale_min > scale_max");
   if (p.enabled && p.map.empty()) throw config::ConfigError(where + "enabled needs map");
   if (p.enabled && p.init == FilterStart::pose && !p.has_start)

@@ -125,12 +125,21 @@ void systematic_resample(const std::vector<double>& w, double u0, std::vector<st
 
 ParticleFilter::ParticleFilter(const FilterParams& params, const OccupancyBitmap& map)
     : params_(params), map_(map), rng_(static_cast<std::uint64_t>(params.seed)) {
-  const auto n = static_cast<std::size_t>(params_.particles);
+  resize(static_cast<std::size_t>(params_.kld ? params_.max_particles : params_.particles));
+  if (params_.kld) {
+    // Twice the most bins the draws can fill: probes stay short.
+    std::size_t slots = 1;
+    while (slots < 2 * static_cast<std::size_t>(params_.max_particles)) slots *= 2;
+    state_.kld_bins.assign(slots, 0);
+  }
+}
+
+void ParticleFilter::resize(std::size_t n) {
   for (auto* v : {&state_.x, &state_.y, &state_.phi, &state_.bias, &state_.scale, &state_.w,
                   &state_.lik, &state_.scratch})
-    v->assign(n, 0.0);
-  state_.origin.assign(n, kNoParent);
-  state_.pick.assign(n, 0);
+    v->resize(n, 0.0);
+  state_.origin.resize(n, kNoParent);
+  state_.pick.resize(n, 0);
 }
 
 void ParticleFilter::draw_free_around(std::size_t i, double x_m, double y_m, double spread_m) {
@@ -258,6 +267,7 @@ void ParticleFilter::reseed(const StepInput& in) {
   const double dir = in.heading_rad + last.bias_rad;
   const double cx = last.x_m + in.length_m * last.scale * std::cos(dir);
   const double cy = last.y_m + in.length_m * last.scale * std::sin(dir);
+  if (params_.kld) resize(static_cast<std::size_t>(params_.max_particles));
   const std::size_t n = s.x.size();
   for (std::size_t i = 0; i < n; ++i) {
     draw_free_around(i, cx, cy, spread);
@@ -280,18 +290,21 @@ std::uint32_t ParticleFilter::best_index() const {
 void ParticleFilter::record_layer(bool from_reseed) {
   auto& s = state_;
   const std::size_t n = s.x.size();
-  if (s.layer_count == s.blocks.size() * s.layers_per_block) {
+  if (s.block_used + n > s.block_capacity) {
     // 32 MiB blocks, 2 MiB aligned; uninitialised on purpose (every element is written once).
     constexpr std::size_t kHuge = std::size_t(2) << 20, kBlock = std::size_t(32) << 20;
-    s.layers_per_block = std::max<std::size_t>(1, kBlock / (n * sizeof(Ancestor)));
-    const std::size_t bytes =
-        (s.layers_per_block * n * sizeof(Ancestor) + kHuge - 1) / kHuge * kHuge;
+    const std::size_t bytes = (std::max(kBlock, n * sizeof(Ancestor)) + kHuge - 1) / kHuge * kHuge;
     void* p = std::aligned_alloc(kHuge, bytes);
     if (!p) throw std::bad_alloc();
     madvise(p, bytes, MADV_HUGEPAGE);  // a hint: without it the layers work the same
     s.blocks.emplace_back(static_cast<Ancestor*>(p));
+    s.block_capacity = bytes / sizeof(Ancestor);
+    s.block_used = 0;
   }
-  Ancestor* out = layer(s.layer_count++);
+  Ancestor* out = s.blocks.back().get() + s.block_used;
+  s.block_used += n;
+  s.layers.push_back(out);
+  s.layer_sizes.push_back(static_cast<std::uint32_t>(n));
   for (std::size_t i = 0; i < n; ++i) {
     out[i] = {static_cast<float>(s.x[i]), static_cast<float>(s.y[i]),
               from_reseed ? kNoParent : s.origin[i]};
@@ -328,20 +341,91 @@ void ParticleFilter::push_estimate(double t_s) {
     var += s.w[i] * (dx * dx + dy * dy);
   }
   e.spread_m = std::sqrt(var / sw);
+  e.particles = s.x.size();
   state_.estimates.push_back(e);
 }
 
 void ParticleFilter::resample_if_needed() {
+  const std::size_t n = state_.x.size();
+  const bool low_ess =
+      effective_sample_size(state_.w) < params_.resample_ess * static_cast<double>(n);
+  if (!params_.kld) {
+    if (low_ess) resample_to(n);
+    return;
+  }
+  // A quarter's slack: the bound jitters from step to step, and a resampling copies the cloud.
+  const std::size_t target = kld_count();
+  if (low_ess || 4 * target < 3 * n || 4 * target > 5 * n) resample_to(target);
+}
+
+void ParticleFilter::resample_to(std::size_t m) {
+  auto& s = state_;
+  s.pick.resize(m);
+  systematic_resample(s.w, rng_.uniform() / static_cast<double>(m), s.pick);
+  s.scratch.resize(m);
+  for (auto* v : {&s.x, &s.y, &s.phi, &s.bias, &s.scale}) {
+    for (std::size_t i = 0; i < m; ++i) s.scratch[i] = (*v)[s.pick[i]];
+    v->swap(s.scratch);
+    s.scratch.resize(m);
+  }
+  s.origin.resize(m);
+  for (std::size_t i = 0; i < m; ++i) s.origin[i] = s.pick[i];  // origin was the identity
+  s.w.assign(m, 1.0 / static_cast<double>(m));
+  s.lik.resize(m);
+}
+
+namespace {
+
+// Fox's bound: draws for k filled bins so that the histogram's KL divergence stays within
+// err with probability given by z (the Wilson-Hilferty form of the chi-square quantile).
+double kld_bound(std::size_t k, double err, double z) {
+  if (k < 2) return 0.0;
+  const double a = 2.0 / (9.0 * static_cast<double>(k - 1));
+  const double c = 1.0 - a + std::sqrt(a) * z;
+  return static_cast<double>(k - 1) / (2.0 * err) * c * c * c;
+}
+
+}  // namespace
+
+std::size_t ParticleFilter::kld_count() {
   auto& s = state_;
   const std::size_t n = s.x.size();
-  if (effective_sample_size(s.w) >= params_.resample_ess * static_cast<double>(n)) return;
-  systematic_resample(s.w, rng_.uniform() / static_cast<double>(n), s.pick);
-  for (auto* v : {&s.x, &s.y, &s.phi, &s.bias, &s.scale}) {
-    for (std::size_t i = 0; i < n; ++i) s.scratch[i] = (*v)[s.pick[i]];
-    v->swap(s.scratch);
+  // Cumulative weights in scratch, free until resample_to.
+  double total = 0.0;
+  for (std::size_t i = 0; i < n; ++i) s.scratch[i] = total += s.w[i];
+  const double inv_xy = 1.0 / params_.kld_bin_m;
+  const double inv_phi = 1.0 / (params_.kld_bin_deg * core::kDegToRad);
+  const auto lo = static_cast<std::size_t>(params_.min_particles);
+  const auto hi = static_cast<std::size_t>(params_.max_particles);
+  const std::size_t mask = s.kld_bins.size() - 1;
+  auto& used = s.kld_used;  // slots to clear afterwards
+  // Draws in golden-ratio (Weyl) order: any prefix of them covers the weight evenly, as
+  // independent draws would, without a random number each.
+  const double u0 = rng_.uniform();
+  std::size_t k = 0, draws = 0;
+  double bound = 0.0;
+  while (draws < hi && (draws < lo || static_cast<double>(draws) < bound)) {
+    double u = u0 + 0.6180339887498949 * static_cast<double>(draws++);
+    u = (u - std::floor(u)) * total;
+    const auto it = std::upper_bound(s.scratch.begin(), s.scratch.begin() + n, u);
+    const auto i = std::min<std::size_t>(static_cast<std::size_t>(it - s.scratch.begin()), n - 1);
+    const auto bx = static_cast<std::int64_t>(std::floor(s.x[i] * inv_xy));
+    const auto by = static_cast<std::int64_t>(std::floor(s.y[i] * inv_xy));
+    const auto bp = static_cast<std::int64_t>(std::floor(wrap_near(s.phi[i]) * inv_phi));
+    const std::uint64_t key =
+        (std::uint64_t(1) << 63) | (static_cast<std::uint64_t>(bx & 0x1fffff) << 33) |
+        (static_cast<std::uint64_t>(by & 0x1fffff) << 12) | static_cast<std::uint64_t>(bp & 0xfff);
+    std::size_t slot = ((key * 0x9e3779b97f4a7c15ull) >> 20) & mask;
+    while (s.kld_bins[slot] != 0 && s.kld_bins[slot] != key) slot = (slot + 1) & mask;
+    if (s.kld_bins[slot] == 0) {
+      s.kld_bins[slot] = key;
+      used.push_back(static_cast<std::uint32_t>(slot));
+      bound = kld_bound(++k, params_.kld_err, params_.kld_z);
+    }
   }
-  for (std::size_t i = 0; i < n; ++i) s.origin[i] = s.pick[i];  // origin was the identity
-  std::fill(s.w.begin(), s.w.end(), 1.0 / static_cast<double>(n));
+  for (const auto slot : used) s.kld_bins[slot] = 0;
+  used.clear();
+  return draws;
 }
 
 core::Track ParticleFilter::mean_track() const {
@@ -352,19 +436,20 @@ core::Track ParticleFilter::mean_track() const {
 
 std::uint32_t ParticleFilter::representative_final() const {
   const auto& s = state_;
-  const std::size_t n = s.x.size(), last = s.estimates.size() - 1;
+  const std::size_t last = s.estimates.size() - 1;
   // The final stretch of ancestry: from the last (re-)seed on.
   const std::size_t first = s.reseeds.empty() ? 0 : s.reseeds.back().step;
   // Backwards: each particle's share of the final weight, and with it the smoothing mean of
   // every layer (the weighted mean of the final particles' ancestors). The final weights reach
   // the last layer through origin: after a resampling at the last step the particles are
   // copies, no longer in that layer's order, and a dead one's slot has share 0.
-  std::vector<double> share(n, 0.0), before(n);
-  for (std::size_t i = 0; i < n; ++i) share[s.origin[i]] += s.w[i];
+  std::vector<double> share(layer_size(last), 0.0), before;
+  for (std::size_t i = 0; i < s.x.size(); ++i) share[s.origin[i]] += s.w[i];
   const std::vector<double> final_share = share;
   std::vector<std::array<double, 2>> mean(last + 1);
   for (std::size_t k = last + 1; k-- > first;) {
     const Ancestor* a = layer(k);
+    const std::size_t n = layer_size(k);
     double sw = 0.0, mx = 0.0, my = 0.0;
     for (std::size_t i = 0; i < n; ++i) {
       sw += share[i];
@@ -373,14 +458,16 @@ std::uint32_t ParticleFilter::representative_final() const {
     }
     mean[k] = {mx / sw, my / sw};
     if (k == first) break;
-    std::fill(before.begin(), before.end(), 0.0);
+    before.assign(layer_size(k - 1), 0.0);
     for (std::size_t i = 0; i < n; ++i) before[a[i].parent] += share[i];
     share.swap(before);
   }
   // Forwards: each lineage's summed squared distance from those means.
-  std::vector<double> cost(n, 0.0), next(n);
+  std::vector<double> cost, next;
   for (std::size_t k = first; k <= last; ++k) {
     const Ancestor* a = layer(k);
+    const std::size_t n = layer_size(k);
+    next.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       const double dx = a[i].x_m - mean[k][0], dy = a[i].y_m - mean[k][1];
       next[i] = (k == first ? 0.0 : cost[a[i].parent]) + dx * dx + dy * dy;
@@ -388,7 +475,7 @@ std::uint32_t ParticleFilter::representative_final() const {
     cost.swap(next);
   }
   std::uint32_t best = s.layer_best;  // live by construction (the heaviest of the last layer)
-  for (std::size_t i = 0; i < n; ++i)
+  for (std::size_t i = 0; i < final_share.size(); ++i)
     if (final_share[i] > 0.0 && cost[i] < cost[best]) best = static_cast<std::uint32_t>(i);
   return best;
 }
@@ -414,6 +501,10 @@ core::Track ParticleFilter::smoothed() const {
     t[k].pose.phi(phi);
   }
   return t;
+}
+
+CloudView ParticleFilter::cloud() const {
+  return {state_.x.data(), state_.y.data(), state_.w.data(), state_.x.size()};
 }
 
 Snapshot ParticleFilter::snapshot() const {

@@ -274,6 +274,20 @@ const Entry kFilter[] = {
     {"particle_filter.reseed_reset_steps",
      "a row of re-seeds ends after this many steps without one"},
     {"particle_filter.snapshots", "particle clouds written for the report, first step to last"},
+    {"particle_filter.kld",
+     "adapt the particle count by KLD-sampling (Fox 2003, as ROS AMCL) between min_particles "
+     "and max_particles; particles is then unused"},
+    {"particle_filter.kld_err",
+     "KLD-sampling: bound on the Kullback-Leibler divergence between the particles' histogram "
+     "and the cloud's (smaller: more particles)"},
+    {"particle_filter.kld_z",
+     "KLD-sampling: the standard normal quantile z(1-delta) of the bound's confidence (AMCL's "
+     "default 0.99)"},
+    {"particle_filter.min_particles", "KLD-sampling: fewest particles"},
+    {"particle_filter.max_particles",
+     "KLD-sampling: most particles, and the count at the start and after a re-seed"},
+    {"particle_filter.kld_bin_m", "KLD-sampling: x and y size of a histogram bin"},
+    {"particle_filter.kld_bin_deg", "KLD-sampling: heading size of a histogram bin"},
     {"perturb.heading_bias_deg",
      "added to every heading, for robustness studies: unconstrained tracks and filter input alike"},
     {"perturb.step_scale",

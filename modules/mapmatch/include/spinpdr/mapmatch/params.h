@@ -27,6 +27,14 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 /// When every particle dies the cloud is re-seeded around the last estimate (moved by the
 /// step) with spread reseed_spread_m * reseed_growth^(n-1) for the n-th re-seed in a row
 /// (capped at reseed_max_spread_m; "in a row" ends after reseed_reset_steps quiet steps).
+///
+/// KLD-sampling (Fox 2003, as ROS AMCL): with `kld`, the cloud starts with max_particles and
+/// after each step the filter asks how many draws from its weighted cloud it takes until the
+/// (x, y, phi) histogram (kld_bin_m, kld_bin_deg) they fill is, with probability given by
+/// kld_z, within kld_err (Kullback-Leibler) of the cloud's: n = (k-1)/(2 kld_err)
+/// (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) kld_z)^3 for k bins, kept in min..max_particles. The
+/// cloud is resampled to that count when it is more than a quarter off, or when the ESS rule
+/// resamples anyway. A re-seed restarts at max_particles (a lost walker needs the cover).
 struct FilterParams {
   bool enabled = false;
   std::string map;                      ///< occupancy grid (see load_map); required when enabled
@@ -54,7 +62,14 @@ struct FilterParams {
   double reseed_growth = 2.0;
   double reseed_max_spread_m = 20.0;
   int reseed_reset_steps = 20;
-  int snapshots = 4;  ///< particle clouds written for the report (first step to last)
+  int snapshots = 4;      ///< particle clouds written for the report (first step to last)
+  bool kld = false;       ///< adapt the count by KLD-sampling (`particles` is then unused)
+  double kld_err = 0.01;  ///< AMCL's default: the bound on the histogram's KL divergence
+  double kld_z = 0.99;    ///< AMCL's default; the normal quantile z_(1-delta) in Fox's bound
+  int min_particles = 500;
+  int max_particles = 20000;
+  double kld_bin_m = 0.5;     ///< AMCL's x, y bin
+  double kld_bin_deg = 10.0;  ///< AMCL's heading bin
 
   static FilterParams load(const config::Ini& ini);
 };

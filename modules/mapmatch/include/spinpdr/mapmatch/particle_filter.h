@@ -24,6 +24,15 @@ struct Estimate {
   double x_m = 0.0, y_m = 0.0, phi_rad = 0.0;
   double spread_m = 0.0;  ///< weighted RMS distance of the particles from the mean
   double bias_rad = 0.0, scale = 1.0;
+  std::size_t particles = 0;  ///< the cloud's size (with KLD-sampling it changes)
+};
+
+/// The live cloud, without copies: n particles' positions and normalised weights.
+struct CloudView {
+  const double* x_m = nullptr;
+  const double* y_m = nullptr;
+  const double* w = nullptr;
+  std::size_t n = 0;
 };
 
 /// All particles dead after a step: the cloud was re-seeded.
@@ -41,7 +50,7 @@ struct Snapshot {
 
 /// The map-constrained particle filter (model in params.h). Deterministic for
 /// FilterParams::seed. The map must outlive the filter. Memory: 12 bytes per particle and
-/// step for the ancestry behind smoothed().
+/// step for the ancestry behind smoothed(); the layers may differ in size (KLD-sampling).
 class ParticleFilter {
  public:
   ParticleFilter(const FilterParams& params, const OccupancyBitmap& map);
@@ -66,6 +75,8 @@ class ParticleFilter {
   core::Track smoothed() const;
   const std::vector<Reseed>& reseeds() const { return state_.reseeds; }
   Snapshot snapshot() const;
+  CloudView cloud() const;
+  std::size_t particle_count() const { return state_.x.size(); }
   std::size_t steps() const { return state_.estimates.empty() ? 0 : state_.estimates.size() - 1; }
 
   /// The random engine: xoshiro256+ (fast, and the same stream on every platform).
@@ -95,8 +106,8 @@ class ParticleFilter {
     float x_m, y_m;
     std::uint32_t parent;  ///< index in the layer before, kNoParent after a (re-)seed
   };
-  /// Layers in big blocks (huge pages where the kernel offers them): first touches of fresh
-  /// memory, not the copying, are what the history costs.
+  /// Layers packed in big blocks (huge pages where the kernel offers them): first touches of
+  /// fresh memory, not the copying, are what the history costs.
   struct FreeBlock {
     void operator()(Ancestor* p) const;
   };
@@ -108,9 +119,13 @@ class ParticleFilter {
     std::vector<std::uint32_t> origin;  ///< index in the last history layer
     std::vector<std::uint32_t> pick;    ///< resampling scratch
     std::vector<double> scratch;        ///< resampling scratch
-    // History: layer k holds every particle after step k (one allocation per layer).
+    // History: layer k holds every particle after step k, packed into the blocks.
     std::vector<Block> blocks;
-    std::size_t layers_per_block = 1, layer_count = 0;
+    std::size_t block_used = 0, block_capacity = 0;  ///< of the last block, in Ancestors
+    std::vector<Ancestor*> layers;
+    std::vector<std::uint32_t> layer_sizes;
+    std::vector<std::uint64_t> kld_bins;  ///< KLD histogram: open addressing, 0 is empty
+    std::vector<std::uint32_t> kld_used;  ///< its filled slots
     std::uint32_t layer_best = 0;  ///< the heaviest particle of the last layer, by its index there
     std::vector<std::uint32_t> best_before_reseed;  ///< per reseed: layer_best of layer k-1
     std::vector<Estimate> estimates;
@@ -120,12 +135,14 @@ class ParticleFilter {
     double last_psi_rad = 0.0;
   };
   void record_layer(bool from_reseed);
-  Ancestor* layer(std::size_t k) const {
-    return state_.blocks[k / state_.layers_per_block].get() +
-           (k % state_.layers_per_block) * state_.x.size();
-  }
+  Ancestor* layer(std::size_t k) const { return state_.layers[k]; }
+  std::size_t layer_size(std::size_t k) const { return state_.layer_sizes[k]; }
+  void resize(std::size_t n);
   void push_estimate(double t_s);
   void resample_if_needed();
+  /// The count Fox's bound asks of the weighted cloud (see FilterParams).
+  std::size_t kld_count();
+  void resample_to(std::size_t n);
   void reseed(const StepInput& in);
   std::uint32_t best_index() const;
   std::uint32_t representative_final() const;  ///< see smoothed()
