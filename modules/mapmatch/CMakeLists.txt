@@ -5,6 +5,7 @@ spinpdr_add_module(mapmatch
     src/map_file.cpp
     src/params.cpp
     src/particle_filter.cpp
+    src/modes.cpp
   PUBLIC_DEPS
     spinpdr::core
     spinpdr::config

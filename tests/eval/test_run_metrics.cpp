@@ -37,6 +37,7 @@ AlgorithmMetrics full() {
   m.diagnostics = {{"grid_deg", 14.5}, {"snapped_steps", 40}};
   m.wall_crossings = 0;
   m.reseeds = 2;
+  m.converged_step = 40;
   return m;
 }
 

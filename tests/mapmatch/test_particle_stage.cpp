@@ -6,6 +6,8 @@
 
 #include <filesystem>
 #include <fstream>
+#include <iterator>
+#include <sstream>
 
 #include "spinpdr/config/ini.h"
 #include "spinpdr/io/text_files.h"
@@ -92,6 +94,49 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
   // The last snapshot is taken after the last step, at its time (to the millisecond).
   EXPECT_NEAR(t_last, io::read_track(out.out_dir + "/track_spincal_pf.txt").back().t_s, 1e-3);
   for (const double s : wsum) EXPECT_NEAR(s, 1.0, 1e-4);
+}
+
+// The filter's own confidence: a line per step beside the mean track, and converged_step in
+// metrics.json for both filter tracks, the first step from which the file's flag stays 1.
+TEST(ParticleStage, WritesTheFiltersOwnConfidence) {
+  test::TempDir dir;
+  const auto map = write_room(dir);
+  const auto cfg = RunConfig::load(
+      demo_ini("[particle_filter]\nenabled = true\nmap = " + map +
+               "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\nconverged_spread_m = 1.5\n"));
+  const auto out = run(cfg, dir.file("out"));
+  const auto a = eval::to_json(out.metrics)["algorithms"];
+  std::ifstream in(out.out_dir + "/track_spincal_pf.confidence.txt");
+  ASSERT_TRUE(in);
+  std::string line;
+  std::vector<int> flags;
+  std::size_t expected_step = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    // Tokens, not >> double: the second mode's columns may be nan.
+    std::istringstream f(line);
+    std::vector<std::string> tok{std::istream_iterator<std::string>(f), {}};
+    ASSERT_EQ(tok.size(), 13u) << line;
+    const auto step = std::stoul(tok[1]), particles = std::stoul(tok[2]),
+               modes = std::stoul(tok[3]);
+    const double w = std::stod(tok[4]);
+    const int converged = std::stoi(tok[12]);
+    EXPECT_EQ(step, expected_step++);
+    EXPECT_EQ(particles, 300u);
+    EXPECT_GE(modes, 1u);
+    EXPECT_GT(w, 0.0);
+    flags.push_back(converged);
+  }
+  ASSERT_EQ(flags.size(), a["spincal"]["steps"].get<std::size_t>() + 1);
+  EXPECT_EQ(flags.front(), 1);  // 0.5 m around the start: one tight mode
+  // Open floor corrects nothing: the cloud spreads past 1.5 m (2.6 m at the end of the loop)
+  // and the filter says so.
+  EXPECT_EQ(flags.back(), 0);
+  for (const char* name : {"spincal_pf", "spincal_pf_smooth"}) {
+    ASSERT_TRUE(a[name].contains("converged_step")) << name;
+    EXPECT_TRUE(a[name]["converged_step"].is_null()) << name;
+  }
+  EXPECT_FALSE(a["spincal"].contains("converged_step"));
 }
 
 TEST(ParticleStage, PerturbScalesAndTurnsTheUnconstrainedTrack) {

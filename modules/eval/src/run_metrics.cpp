@@ -78,6 +78,11 @@ const std::vector<SchemaRow>& algorithm_schema() {
       {"diagnostics", "-", "the estimator's own counts (e.g. fused's gate decisions)"},
       {"wall_crossings", "-", "with a particle filter: the track's steps through walls"},
       {"reseeds", "-", "particle-filter tracks: times the cloud died and was re-seeded"},
+      {"converged_step", "-",
+       "particle-filter tracks: the step from which the filter itself, without the truth, "
+       "judges it converged to the end (at least 20 steps): its main mode holds "
+       "`converged_weight` of the weight and the cloud's spread is at most `converged_spread_m` "
+       "([particle_filter]); null: never"},
   };
   return rows;
 }
@@ -178,6 +183,7 @@ Json to_json(const AlgorithmMetrics& m) {
   for (const auto& [key, value] : m.diagnostics) j["diagnostics"][key] = value;
   if (m.wall_crossings) j["wall_crossings"] = *m.wall_crossings;
   if (m.reseeds) j["reseeds"] = *m.reseeds;
+  if (m.reseeds) j["converged_step"] = or_null(m.converged_step);
   return j;
 }
 
@@ -220,6 +226,7 @@ AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std:
   }
   m.wall_crossings = nullable<std::size_t>(j, "wall_crossings", where);
   m.reseeds = nullable<std::size_t>(j, "reseeds", where);
+  m.converged_step = nullable<std::size_t>(j, "converged_step", where);
   return m;
 }
 

@@ -50,6 +50,8 @@ FilterParams FilterParams::load(const config::Ini& ini) {
   s.get("max_particles", p.max_particles, 1, 10'000'000);
   s.get("kld_bin_m", p.kld_bin_m, 0.01, 100.0);
   s.get("kld_bin_deg", p.kld_bin_deg, 0.1, 360.0);
+  s.get("converged_weight", p.converged_weight, 0.0, 1.0);
+  s.get("converged_spread_m", p.converged_spread_m, 0.0, 1000.0);
   s.finish();
   const std::string where = ini.section_origin("particle_filter") + ": [particle_filter] ";
   if (has_x != has_y) throw config::ConfigError(where + "start_x_m and start_y_m go together");

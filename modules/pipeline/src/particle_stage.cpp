@@ -3,12 +3,14 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <limits>
 #include <sstream>
 
 #include "spinpdr/core/angles.h"
 #include "spinpdr/eval/metrics.h"
 #include "spinpdr/mapmatch/grid.h"
 #include "spinpdr/mapmatch/map_file.h"
+#include "spinpdr/mapmatch/modes.h"
 #include "spinpdr/mapmatch/particle_filter.h"
 
 namespace spinpdr::pipeline {
@@ -48,7 +50,29 @@ void append_snapshot(std::ostringstream& o, int index, const mapmatch::Snapshot&
 struct FilterResult {
   core::Track mean, smooth;
   std::size_t reseeds = 0;
+  std::vector<mapmatch::Confidence> confidence;  ///< per step, the start first
 };
+
+// The sidecar of track_<algo>_pf.txt: the filter's own confidence, a line per step.
+std::string confidence_text(const std::vector<mapmatch::Confidence>& steps,
+                            const std::string& header) {
+  std::ostringstream o;
+  o << "# " << header << "\n"
+    << "# the filter's own confidence: main and second mode (8-connected 1 m cells; second: nan "
+       "when there is none), the whole cloud's spread, converged = main_weight >= "
+       "converged_weight and spread_m <= converged_spread_m\n"
+    << "# t_s step particles modes main_weight main_x_m main_y_m main_spread_m second_weight "
+       "second_x_m second_y_m spread_m converged\n";
+  const auto nan = std::numeric_limits<double>::quiet_NaN();
+  for (const auto& c : steps) {
+    const mapmatch::Mode second = c.second.value_or(mapmatch::Mode{nan, nan, nan, nan});
+    o << std::setprecision(17) << c.t_s << std::setprecision(6) << ' ' << c.step << ' '
+      << c.particles << ' ' << c.modes << ' ' << c.main.weight << ' ' << c.main.x_m << ' '
+      << c.main.y_m << ' ' << c.main.spread_m << ' ' << second.weight << ' ' << second.x_m << ' '
+      << second.y_m << ' ' << c.spread_m << ' ' << (c.converged ? 1 : 0) << '\n';
+  }
+  return o.str();
+}
 
 // Runs the filter on one algorithm's steps and writes its particle snapshots.
 FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitmap& map,
@@ -56,6 +80,8 @@ FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitm
                           const std::string& snapshot_path) {
   const auto& p = config.particle_filter;
   mapmatch::ParticleFilter pf(p, map);
+  mapmatch::ModeFinder modes(map, p);
+  FilterResult r;
   const double psi0 = track.front().pose.phi();
   if (p.init == mapmatch::FilterStart::uniform)
     pf.reset_uniform(track.front().t_s, psi0);
@@ -75,11 +101,15 @@ FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitm
       if (mag_track) in.mag_heading_rad = heading_at(*mag_track, in.t_s);
       pf.step(in);
     }
+    r.confidence.push_back(modes.find(pf));
     while (next < static_cast<int>(snaps.size()) && snaps[static_cast<std::size_t>(next)] == k)
       append_snapshot(o, next++, pf.snapshot());
   }
   io::write_file_atomically(snapshot_path, o.str());
-  return {pf.mean_track(), pf.smoothed(), pf.reseeds().size()};
+  r.mean = pf.mean_track();
+  r.smooth = pf.smoothed();
+  r.reseeds = pf.reseeds().size();
+  return r;
 }
 
 }  // namespace
@@ -157,6 +187,9 @@ nlohmann::ordered_json run_particle_stage(
     const std::string mean_name = name + eval::kMapMeanSuffix,
                       smooth_name = name + eval::kMapSmoothSuffix;
     io::write_track(out_dir + "/track_" + mean_name + ".txt", r.mean, header + " (weighted mean)");
+    io::write_file_atomically(out_dir + "/track_" + mean_name + ".confidence.txt",
+                              confidence_text(r.confidence, header));
+    const auto converged = mapmatch::converged_step(r.confidence);
     io::write_track(out_dir + "/track_" + smooth_name + ".txt", r.smooth,
                     header + " (ancestry smoother)");
     for (const auto& [key, t] :
@@ -164,6 +197,7 @@ nlohmann::ordered_json run_particle_stage(
       auto m = track_metrics(*t, ref);
       m.wall_crossings = mapmatch::count_wall_crossings(map, *t);
       m.reseeds = r.reseeds;
+      m.converged_step = converged;
       algorithms.emplace_back(key, std::move(m));
     }
     if (!start && !r.smooth.empty()) start = r.smooth.front().pose;

@@ -288,6 +288,12 @@ const Entry kFilter[] = {
      "KLD-sampling: most particles, and the count at the start and after a re-seed"},
     {"particle_filter.kld_bin_m", "KLD-sampling: x and y size of a histogram bin"},
     {"particle_filter.kld_bin_deg", "KLD-sampling: heading size of a histogram bin"},
+    {"particle_filter.converged_weight",
+     "the filter calls itself converged when its main mode holds at least this share of the "
+     "weight (and spread_m is within converged_spread_m)"},
+    {"particle_filter.converged_spread_m",
+     "the filter calls itself converged when its cloud's weighted RMS distance from the mean is "
+     "at most this (and its main mode holds converged_weight)"},
     {"perturb.heading_bias_deg",
      "added to every heading, for robustness studies: unconstrained tracks and filter input alike"},
     {"perturb.step_scale",

@@ -39,6 +39,9 @@ struct AlgorithmMetrics {
   std::vector<std::pair<std::string, double>> diagnostics;  ///< the estimator's own counts
   std::optional<std::size_t> wall_crossings;                ///< with the particle filter's map
   std::optional<std::size_t> reseeds;                       ///< the particle filter's own tracks
+  /// Particle-filter tracks (written with reseeds): the step from which the filter itself
+  /// judges it converged; null: never.
+  std::optional<std::size_t> converged_step;
   /// Whether its heading at a sample depends only on the samples up to it (it could run live);
   /// false for the batch methods, which need the whole walk, and the particle stage's tracks.
   bool causal = false;

@@ -35,6 +35,10 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 /// (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) kld_z)^3 for k bins, kept in min..max_particles. The
 /// cloud is resampled to that count when it is more than a quarter off, or when the ESS rule
 /// resamples anyway. A re-seed restarts at max_particles (a lost walker needs the cover).
+///
+/// Confidence: the filter judges itself converged at a step when its main mode (particles in
+/// 8-connected 1 m cells) holds at least converged_weight of the weight and the whole cloud's
+/// spread (weighted RMS distance from the mean) is at most converged_spread_m.
 struct FilterParams {
   bool enabled = false;
   std::string map;                      ///< occupancy grid (see load_map); required when enabled
@@ -70,6 +74,8 @@ struct FilterParams {
   int max_particles = 20000;
   double kld_bin_m = 0.5;     ///< AMCL's x, y bin
   double kld_bin_deg = 10.0;  ///< AMCL's heading bin
+  double converged_weight = 0.95;
+  double converged_spread_m = 2.0;
 
   static FilterParams load(const config::Ini& ini);
 };

@@ -29,12 +29,13 @@ void check_particle_filter(const RunConfig& config, const config::Ini& ini);
 /// `[particle_filter] enabled` it loads the map, runs the filter on the step sequence of each
 /// algorithm in `[particle_filter] algorithms` (default: the heading reference), writes
 /// `track_<algo>_pf.txt` (weighted mean), `track_<algo>_pf_smooth.txt` (ancestry smoother)
-/// and `particles_<algo>.txt` (`snapshot t_s x_m y_m phi_rad weight`), adds the algorithms
+/// `particles_<algo>.txt` (`snapshot t_s x_m y_m phi_rad weight`) and
+/// `track_<algo>_pf.confidence.txt` (the filter's own confidence per step), adds the algorithms
 /// `<algo>_pf` and `<algo>_pf_smooth` to `algorithms` with the usual metric keys plus
-/// `wall_crossings` and `reseeds`, and `wall_crossings` to every unconstrained track (placed
-/// in the map at the start pose, or at the first smoothed pose when the start is unknown).
-/// Returns the top-level metrics to add (`map`, `perturb`, `map_start`), empty when there is
-/// none. `tracks` are the unconstrained tracks by algorithm, `[perturb]` already applied.
+/// `wall_crossings`, `reseeds` and `converged_step`, and `wall_crossings` to every unconstrained
+/// track (placed in the map at the start pose, or at the first smoothed pose when the start is
+/// unknown). Returns the top-level metrics to add (`map`, `perturb`, `map_start`), empty when there
+/// is none. `tracks` are the unconstrained tracks by algorithm, `[perturb]` already applied.
 nlohmann::ordered_json run_particle_stage(
     const RunConfig& config, const std::string& out_dir,
     const std::vector<std::pair<std::string, const core::Track*>>& tracks,
