@@ -9,6 +9,9 @@
 // --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
 // computer science building of share/maps).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.
+// A second table: the filter's own converged_step against the truth's, steps it called itself
+// converged while over 5 m off, and a third run per seed, the uniform start with KLD-sampling,
+// against the fixed count (particles after convergence, process CPU time, smoothed ATE).
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +22,7 @@
 
 int main(int argc, char** argv) {
   spinpdr::mapmatch::OfficeStudyOptions o;
+  o.kld = true;
   int seeds = 10;
   std::string keep;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -54,6 +58,10 @@ int main(int argc, char** argv) {
             << " (uniform start)";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
+  std::cout << "\nThe filter's own judgement (track_spincal_pf.confidence.txt, converged_step) "
+               "against the truth's, and the uniform start with KLD-sampling (max_particles = "
+            << o.particles_uniform << ") against the fixed count:\n\n"
+            << spinpdr::mapmatch::confidence_table(runs, o.particles_uniform);
   if (keep.empty()) std::filesystem::remove_all(dir);
   return 0;
 }

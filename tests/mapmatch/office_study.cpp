@@ -1,10 +1,13 @@
 #include "office_study.h"
 
+#include <time.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <iomanip>
+#include <iterator>
 #include <limits>
 #include <sstream>
 #include <tuple>
@@ -27,7 +30,8 @@ const std::string kSource = SPINPDR_SOURCE_DIR;
 // The run configuration: paper_chest.ini (the chest mount the scenario simulates) with the paper's
 // heading only, the known errors injected, and the filter on the scenario's map.
 pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario& sc,
-                               const OfficeStudyOptions& o, bool uniform) {
+                               const OfficeStudyOptions& o, bool uniform, bool kld = false,
+                               bool filter = true) {
   auto ini = config::Ini::load(kSource + "/config_ini/paper_chest.ini");
   const auto set = [&](const char* section, const char* key, const std::string& v) {
     ini.set(section, key, v, "office_study");
@@ -61,7 +65,12 @@ pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario&
     // Every 20th step on the 400-step walk: one snapshot at step 60, the goal's deadline.
     set("particle_filter", "snapshots", "21");
   }
+  if (kld) {
+    set("particle_filter", "kld", "true");
+    set("particle_filter", "max_particles", std::to_string(o.particles_uniform));
+  }
   for (const auto& [key, value] : o.filter_keys) set("particle_filter", key.c_str(), value);
+  if (!filter) set("particle_filter", "enabled", "false");
   return pipeline::RunConfig::load(ini);
 }
 
@@ -104,6 +113,38 @@ std::pair<long, double> weight_near_truth(const std::string& path, std::size_t s
   return {picked_step, total > 0.0 ? near / total : std::numeric_limits<double>::quiet_NaN()};
 }
 
+double process_cpu_s() {
+  timespec ts{};
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return static_cast<double>(ts.tv_sec) + 1e-9 * static_cast<double>(ts.tv_nsec);
+}
+
+// The filter's own view of a run (its confidence sidecar and converged_step) against the truth.
+OwnJudgement judge(const std::string& out_dir, const nlohmann::ordered_json& metrics,
+                   const core::Track& truth, double false_m, double cpu_s) {
+  OwnJudgement j;
+  j.cpu_s = cpu_s;
+  const auto& c = metrics["algorithms"]["spincal_pf"]["converged_step"];
+  j.converged_step = c.is_number() ? c.get<long>() : -1;
+  const auto mean = io::read_track(out_dir + "/track_spincal_pf.txt");
+  std::ifstream in(out_dir + "/track_spincal_pf.confidence.txt");
+  std::string line;
+  std::size_t k = 0;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::istringstream f(line);
+    std::vector<std::string> tok{std::istream_iterator<std::string>(f), {}};
+    if (tok.size() < 13 || k >= mean.size()) break;
+    j.particles.push_back(std::stoul(tok[2]));
+    const auto t = eval::interpolate(truth, mean[k].t_s);
+    const bool off =
+        t && std::hypot(mean[k].pose.x() - t->x(), mean[k].pose.y() - t->y()) > false_m;
+    j.false_steps += tok[12] == "1" && off;
+    ++k;
+  }
+  return j;
+}
+
 std::string fixed(double v, int digits) {
   if (std::isnan(v)) return "-";
   std::ostringstream o;
@@ -138,14 +179,18 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     const auto sim = study::write_simulation(sc, prefix, {1, "IMU"});
     OfficeSeed r;
     r.seed = seed;
+    const auto truth = io::read_track(sim.files.ground_truth);
+    double c0 = process_cpu_s();
     const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");
     r.pose_run = eval::to_json(pose.metrics);
+    r.pose_own = judge(pose.out_dir, r.pose_run, truth, o.false_m, process_cpu_s() - c0);
     r.pose_smooth = io::read_track(pose.out_dir + "/track_spincal_pf_smooth.txt");
-    const auto truth = io::read_track(sim.files.ground_truth);
     r.pose_settled_step = convergence_step(io::read_track(pose.out_dir + "/track_spincal_pf.txt"),
                                            truth, o.converged_m);
+    c0 = process_cpu_s();
     const auto uniform = pipeline::run(run_config(sim, sc, o, true), work_dir + "/uniform");
     r.uniform_run = eval::to_json(uniform.metrics);
+    r.uniform_own = judge(uniform.out_dir, r.uniform_run, truth, o.false_m, process_cpu_s() - c0);
     const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
     r.steps = mean.size() - 1;
     r.converged_step = convergence_step(mean, truth, o.converged_m);
@@ -154,6 +199,18 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
         weight_near_truth(snapshots, r.steps, 21, 60, truth, o.converged_m);
     r.final_weight_near =
         weight_near_truth(snapshots, r.steps, 21, static_cast<long>(r.steps), truth, 5.0).second;
+    if (o.kld) {
+      c0 = process_cpu_s();
+      const auto kld = pipeline::run(run_config(sim, sc, o, true, true), work_dir + "/kld");
+      r.kld_run = eval::to_json(kld.metrics);
+      r.kld_own = judge(kld.out_dir, r.kld_run, truth, o.false_m, process_cpu_s() - c0);
+      r.kld_converged_step = convergence_step(io::read_track(kld.out_dir + "/track_spincal_pf.txt"),
+                                              truth, o.converged_m);
+      // The same run without the filter: what of the runs' time is PDR.
+      c0 = process_cpu_s();
+      pipeline::run(run_config(sim, sc, o, true, false, false), work_dir + "/pdr");
+      r.pdr_cpu_s = process_cpu_s() - c0;
+    }
     out.push_back(std::move(r));
   }
   return out;
@@ -188,6 +245,102 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
   o << "\nsmoothed ATE <= 0.5 m: " << ate_ok << "/" << n << "; <= PDR/4: " << ratio_ok << "/" << n
     << "; smoothed wall crossings: " << smooth_walls
     << "; uniform start converged within 60 steps: " << converged << "/" << n << "\n";
+  return o.str();
+}
+
+}  // namespace spinpdr::mapmatch
+
+namespace spinpdr::mapmatch {
+namespace {
+
+double ate_of(const nlohmann::ordered_json& run, const std::string& a) {
+  const auto& m = run["algorithms"];
+  return m.contains(a) && m[a]["ate_rmse_m"].is_number() ? m[a]["ate_rmse_m"].get<double>()
+                                                         : std::numeric_limits<double>::quiet_NaN();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return std::numeric_limits<double>::quiet_NaN();
+  std::sort(v.begin(), v.end());
+  return v[v.size() / 2];
+}
+
+// Median count over the steps from `from` on (NaN when never converged).
+double count_after(const OwnJudgement& j, long from) {
+  if (from < 0) return std::numeric_limits<double>::quiet_NaN();
+  std::vector<double> v;
+  for (std::size_t k = static_cast<std::size_t>(from); k < j.particles.size(); ++k)
+    v.push_back(static_cast<double>(j.particles[k]));
+  return median(v);
+}
+
+// Tallies of the filter's own converged_step against the truth's over many runs.
+struct Agreement {
+  int both = 0, within = 0, own_only = 0, truth_only = 0, false_runs = 0, runs = 0;
+  void add(long truth, const OwnJudgement& own) {
+    ++runs;
+    false_runs += own.false_steps > 0;
+    if (truth >= 0 && own.converged_step >= 0) {
+      ++both;
+      within += std::abs(truth - own.converged_step) <= 20;
+    }
+    own_only += truth < 0 && own.converged_step >= 0;
+    truth_only += truth >= 0 && own.converged_step < 0;
+  }
+};
+
+std::string dash_if_negative(long v) {
+  return v < 0 ? std::string("never") : std::to_string(v);
+}
+
+}  // namespace
+
+std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_particles) {
+  std::ostringstream o;
+  o << "| seed | known start: settled (truth) | own converged_step | false steps | uniform: "
+       "converged (truth) | own converged_step | false steps | uniform KLD: converged (truth) | "
+       "own converged_step | false steps | KLD particles after convergence (median) | at the "
+       "end | CPU s PDR only | CPU s fixed | CPU s KLD | filter KLD/fixed | ATE smooth fixed [m] | "
+       "ATE smooth KLD [m] |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  Agreement agree;
+  int small = 0, kld_converged = 0, kld_as_good = 0;
+  std::vector<double> ratios;
+  for (const auto& s : seeds) {
+    agree.add(s.pose_settled_step, s.pose_own);
+    agree.add(s.converged_step, s.uniform_own);
+    agree.add(s.kld_converged_step, s.kld_own);
+    const double after = count_after(s.kld_own, s.kld_converged_step);
+    kld_converged += s.kld_converged_step >= 0;
+    small += after <= 0.1 * max_particles;
+    // The filter's share: the run's time less the same run's without the filter.
+    const double ratio = (s.kld_own.cpu_s - s.pdr_cpu_s) / (s.uniform_own.cpu_s - s.pdr_cpu_s);
+    ratios.push_back(ratio);
+    const double ate_fixed = ate_of(s.uniform_run, "spincal_pf_smooth");
+    const double ate_kld = ate_of(s.kld_run, "spincal_pf_smooth");
+    kld_as_good += ate_kld <= ate_fixed;
+    o << "| " << s.seed << " | " << dash_if_negative(s.pose_settled_step) << " | "
+      << dash_if_negative(s.pose_own.converged_step) << " | " << s.pose_own.false_steps << " | "
+      << dash_if_negative(s.converged_step) << " | "
+      << dash_if_negative(s.uniform_own.converged_step) << " | " << s.uniform_own.false_steps
+      << " | " << dash_if_negative(s.kld_converged_step) << " | "
+      << dash_if_negative(s.kld_own.converged_step) << " | " << s.kld_own.false_steps << " | "
+      << fixed(after, 0) << " | "
+      << (s.kld_own.particles.empty() ? std::string("-")
+                                      : std::to_string(s.kld_own.particles.back()))
+      << " | " << fixed(s.pdr_cpu_s, 2) << " | " << fixed(s.uniform_own.cpu_s, 2) << " | "
+      << fixed(s.kld_own.cpu_s, 2) << " | " << fixed(ratio, 2) << " | " << fixed(ate_fixed, 2)
+      << " | " << fixed(ate_kld, 2) << " |\n";
+  }
+  const auto n = seeds.size();
+  o << "\nown converged_step within 20 steps of the truth's where both exist: " << agree.within
+    << "/" << agree.both << " runs; own only: " << agree.own_only
+    << "; truth only: " << agree.truth_only
+    << "; runs 'converged' while over 5 m off: " << agree.false_runs << "/" << agree.runs
+    << "\nKLD: median count after convergence <= " << max_particles / 10 << ": " << small << "/"
+    << kld_converged << " converged runs; filter CPU time KLD/fixed (run less PDR only): median "
+    << fixed(median(ratios), 2) << "; smoothed ATE KLD <= fixed: " << kld_as_good << "/" << n
+    << "\n";
   return o.str();
 }
 

@@ -25,6 +25,18 @@ struct OfficeStudyOptions {
   /// [particle_filter] keys set after the study's own (e.g. {"heading_sigma_deg", "1"}).
   std::vector<std::pair<std::string, std::string>> filter_keys;
   double converged_m = 2.0;  ///< the uniform-start estimate is converged once it stays this close
+  double false_m = 5.0;      ///< "converged" by the filter's own judgement while this far off
+  /// Also run the uniform start with KLD-sampling (max_particles = particles_uniform).
+  bool kld = false;
+};
+
+/// What the filter said of itself in one run (track_spincal_pf.confidence.txt), against the
+/// truth.
+struct OwnJudgement {
+  long converged_step = -1;            ///< metrics.json converged_step; -1: null
+  long false_steps = 0;                ///< steps it called converged with its mean over false_m off
+  double cpu_s = 0.0;                  ///< process CPU time of the whole run (PDR included)
+  std::vector<std::size_t> particles;  ///< per step, the start first
 };
 
 struct OfficeSeed {
@@ -47,6 +59,10 @@ struct OfficeSeed {
   /// the walk by the end even where its weighted mean, pulled by a small far-away mode, did not
   /// stay within converged_m.
   double final_weight_near = std::numeric_limits<double>::quiet_NaN();
+  OwnJudgement pose_own, uniform_own, kld_own;
+  nlohmann::ordered_json kld_run;  ///< metrics.json of the uniform start with KLD-sampling
+  long kld_converged_step = -1;    ///< as converged_step, for that run
+  double pdr_cpu_s = 0.0;          ///< the run without the filter (with kld)
   double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
   long wall_crossings(const std::string& algorithm) const;
 };
@@ -58,5 +74,7 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& options,
 
 /// The per-seed Markdown table and a summary line per goal.
 std::string office_table(const std::vector<OfficeSeed>& seeds);
+/// The filter's own convergence against the truth's, and KLD-sampling against the fixed count.
+std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_particles);
 
 }  // namespace spinpdr::mapmatch

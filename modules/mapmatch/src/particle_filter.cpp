@@ -385,33 +385,40 @@ double kld_bound(std::size_t k, double err, double z) {
   return static_cast<double>(k - 1) / (2.0 * err) * c * c * c;
 }
 
+// The fewest bins whose bound reaches `count`.
+std::size_t kld_bins_for(int count, double err, double z) {
+  std::size_t k = 2;
+  while (kld_bound(k, err, z) < count) k *= 2;
+  std::size_t lo = k / 2, hi = k;  // bound(lo) < count <= bound(hi)
+  while (hi - lo > 1) {
+    const std::size_t mid = (lo + hi) / 2;
+    (kld_bound(mid, err, z) < count ? lo : hi) = mid;
+  }
+  return hi;
+}
+
 }  // namespace
 
 std::size_t ParticleFilter::kld_count() {
   auto& s = state_;
   const std::size_t n = s.x.size();
-  // Cumulative weights in scratch, free until resample_to.
-  double total = 0.0;
-  for (std::size_t i = 0; i < n; ++i) s.scratch[i] = total += s.w[i];
   const double inv_xy = 1.0 / params_.kld_bin_m;
   const double inv_phi = 1.0 / (params_.kld_bin_deg * core::kDegToRad);
-  const auto lo = static_cast<std::size_t>(params_.min_particles);
-  const auto hi = static_cast<std::size_t>(params_.max_particles);
   const std::size_t mask = s.kld_bins.size() - 1;
   auto& used = s.kld_used;  // slots to clear afterwards
-  // Draws in golden-ratio (Weyl) order: any prefix of them covers the weight evenly, as
-  // independent draws would, without a random number each.
-  const double u0 = rng_.uniform();
-  std::size_t k = 0, draws = 0;
-  double bound = 0.0;
-  while (draws < hi && (draws < lo || static_cast<double>(draws) < bound)) {
-    double u = u0 + 0.6180339887498949 * static_cast<double>(draws++);
-    u = (u - std::floor(u)) * total;
-    const auto it = std::upper_bound(s.scratch.begin(), s.scratch.begin() + n, u);
-    const auto i = std::min<std::size_t>(static_cast<std::size_t>(it - s.scratch.begin()), n - 1);
-    const auto bx = static_cast<std::int64_t>(std::floor(s.x[i] * inv_xy));
-    const auto by = static_cast<std::int64_t>(std::floor(s.y[i] * inv_xy));
-    const auto bp = static_cast<std::int64_t>(std::floor(wrap_near(s.phi[i]) * inv_phi));
+  // The bins the live particles fill. Fox draws from the cloud until the bound for the bins
+  // drawn so far is met; counting the bins of the whole cloud instead reaches the same fixed
+  // point (a cloud that covers more bins than it has particles grows, one that covers few
+  // shrinks to their bound) in one pass in memory order, a binary search per draw cheaper.
+  // Past this many bins the bound is above max_particles: no need to count further.
+  const std::size_t enough = kld_bins_for(params_.max_particles, params_.kld_err, params_.kld_z);
+  // Truncation after an offset is floor() for anything within 1e5 bins of the origin.
+  constexpr double kOffset = 1e5;
+  for (std::size_t i = 0; i < n && used.size() < enough; ++i) {
+    if (!(s.w[i] > 0.0)) continue;
+    const auto bx = static_cast<std::int64_t>(s.x[i] * inv_xy + kOffset);
+    const auto by = static_cast<std::int64_t>(s.y[i] * inv_xy + kOffset);
+    const auto bp = static_cast<std::int64_t>(wrap_near(s.phi[i]) * inv_phi + kOffset);
     const std::uint64_t key =
         (std::uint64_t(1) << 63) | (static_cast<std::uint64_t>(bx & 0x1fffff) << 33) |
         (static_cast<std::uint64_t>(by & 0x1fffff) << 12) | static_cast<std::uint64_t>(bp & 0xfff);
@@ -420,12 +427,14 @@ std::size_t ParticleFilter::kld_count() {
     if (s.kld_bins[slot] == 0) {
       s.kld_bins[slot] = key;
       used.push_back(static_cast<std::uint32_t>(slot));
-      bound = kld_bound(++k, params_.kld_err, params_.kld_z);
     }
   }
+  const std::size_t k = used.size();
   for (const auto slot : used) s.kld_bins[slot] = 0;
   used.clear();
-  return draws;
+  const double bound = std::ceil(kld_bound(k, params_.kld_err, params_.kld_z));
+  return static_cast<std::size_t>(std::clamp(bound, static_cast<double>(params_.min_particles),
+                                             static_cast<double>(params_.max_particles)));
 }
 
 core::Track ParticleFilter::mean_track() const {

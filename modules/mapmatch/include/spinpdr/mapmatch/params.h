@@ -29,12 +29,13 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 /// (capped at reseed_max_spread_m; "in a row" ends after reseed_reset_steps quiet steps).
 ///
 /// KLD-sampling (Fox 2003, as ROS AMCL): with `kld`, the cloud starts with max_particles and
-/// after each step the filter asks how many draws from its weighted cloud it takes until the
-/// (x, y, phi) histogram (kld_bin_m, kld_bin_deg) they fill is, with probability given by
-/// kld_z, within kld_err (Kullback-Leibler) of the cloud's: n = (k-1)/(2 kld_err)
-/// (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) kld_z)^3 for k bins, kept in min..max_particles. The
-/// cloud is resampled to that count when it is more than a quarter off, or when the ESS rule
-/// resamples anyway. A re-seed restarts at max_particles (a lost walker needs the cover).
+/// after each step the count is Fox's bound for the k bins of the (x, y, phi) histogram
+/// (kld_bin_m, kld_bin_deg) that its live particles fill, n = (k-1)/(2 kld_err)
+/// (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) kld_z)^3 (the histogram within kld_err, as KL
+/// divergence, of the cloud's with the confidence of the normal quantile kld_z), kept in
+/// min..max_particles. The cloud is resampled to that count when it is more than a quarter
+/// off, or when the ESS rule /// resamples anyway. A re-seed restarts at max_particles (a lost
+/// walker needs the cover).
 ///
 /// Confidence: the filter judges itself converged at a step when its main mode (particles in
 /// 8-connected 1 m cells) holds at least converged_weight of the weight and the whole cloud's

@@ -140,7 +140,7 @@ class ParticleFilter {
   void resize(std::size_t n);
   void push_estimate(double t_s);
   void resample_if_needed();
-  /// The count Fox's bound asks of the weighted cloud (see FilterParams).
+  /// The count Fox's bound asks for the bins the live cloud fills (see FilterParams).
   std::size_t kld_count();
   void resample_to(std::size_t n);
   void reseed(const StepInput& in);
