@@ -1,5 +1,5 @@
 // pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N]
-//          [--set key=value]... [--keep DIR]
+//          [--set key=value]... [--noise defaults] [--keep DIR]
 //
 // The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
 // simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
@@ -8,6 +8,8 @@
 // goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
 // --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
 // computer science building of share/maps).
+// --noise defaults leaves out the study's start spread, error spreads and process noise (the
+// filter's defaults, as a new user would run it).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.
 // A second table: the filter's own converged_step against the truth's, steps it called itself
 // converged while over 5 m off, and a third run per seed, the uniform start with KLD-sampling,
@@ -37,13 +39,15 @@ int main(int argc, char** argv) {
       o.scenario = argv[i + 1];
     else if (a == "--keep")
       keep = argv[i + 1];
+    else if (a == "--noise" && std::string(argv[i + 1]) == "defaults")
+      o.study_noise = false;
     else if (a == "--set" && std::string(argv[i + 1]).find('=') != std::string::npos) {
       const std::string kv = argv[i + 1];
       o.filter_keys.emplace_back(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
     } else {
       std::cerr
           << "usage: pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N] "
-             "[--set particle_filter_key=value]... [--keep DIR]\n";
+             "[--set particle_filter_key=value]... [--noise defaults] [--keep DIR]\n";
       return 2;
     }
   }
@@ -56,6 +60,7 @@ int main(int argc, char** argv) {
   std::cout << "scenario: " << std::filesystem::path(o.scenario).filename().string()
             << ", particles: " << o.particles_pose << " (known start), " << o.particles_uniform
             << " (uniform start)";
+  if (!o.study_noise) std::cout << ", the filter's default spreads and noise";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
   std::cout << "\nThe filter's own judgement (track_spincal_pf.confidence.txt, converged_step) "

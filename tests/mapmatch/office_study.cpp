@@ -51,15 +51,17 @@ pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario&
   // they started, not the exact spot the step detector first fires).
   set("particle_filter", "start_x_m", std::to_string(sc.route.stops_m.front().x()));
   set("particle_filter", "start_y_m", std::to_string(sc.route.stops_m.front().y()));
-  set("particle_filter", "start_spread_m", "1.0");
-  set("particle_filter", "bias_spread_deg", "8");
-  set("particle_filter", "scale_spread", "0.12");
-  // Less process noise than the defaults: the simulated PDR's own step errors are small,
-  // and a quieter cloud gives a smoother ancestry (chosen on seeds 1-3 of this study).
-  set("particle_filter", "heading_sigma_deg", "1");
-  set("particle_filter", "length_sigma", "0.03");
-  set("particle_filter", "bias_walk_deg", "0.05");
-  set("particle_filter", "scale_walk", "0.001");
+  if (o.study_noise) {
+    set("particle_filter", "start_spread_m", "1.0");
+    set("particle_filter", "bias_spread_deg", "8");
+    set("particle_filter", "scale_spread", "0.12");
+    // Less process noise than the defaults: the simulated PDR's own step errors are small,
+    // and a quieter cloud gives a smoother ancestry (chosen on seeds 1-3 of this study).
+    set("particle_filter", "heading_sigma_deg", "1");
+    set("particle_filter", "length_sigma", "0.03");
+    set("particle_filter", "bias_walk_deg", "0.05");
+    set("particle_filter", "scale_walk", "0.001");
+  }
   if (uniform) {
     set("particle_filter", "init", "uniform");
     // Every 20th step on the 400-step walk: one snapshot at step 60, the goal's deadline.

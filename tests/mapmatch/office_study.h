@@ -22,6 +22,9 @@ struct OfficeStudyOptions {
   int particles_uniform = 20000;  ///< global localisation
   double heading_bias_deg = 5.0;  ///< [perturb]
   double step_scale = 1.08;
+  /// The study's start spread, error spreads and process noise (chosen on seeds 1-3 of the
+  /// campus study); false: the filter's defaults, as a new user would run it (issue 24).
+  bool study_noise = true;
   /// [particle_filter] keys set after the study's own (e.g. {"heading_sigma_deg", "1"}).
   std::vector<std::pair<std::string, std::string>> filter_keys;
   double converged_m = 2.0;  ///< the uniform-start estimate is converged once it stays this close
