@@ -55,8 +55,8 @@ pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario&
     set("particle_filter", "start_spread_m", "1.0");
     set("particle_filter", "bias_spread_deg", "8");
     set("particle_filter", "scale_spread", "0.12");
-    // Less process noise than the defaults: the simulated PDR's own step errors are small,
-    // and a quieter cloud gives a smoother ancestry (chosen on seeds 1-3 of this study).
+    // Chosen on seeds 1-3 of this study, and the defaults since issue 24 (set here all the
+    // same, so that the study's figures do not move with the defaults).
     set("particle_filter", "heading_sigma_deg", "1");
     set("particle_filter", "length_sigma", "0.03");
     set("particle_filter", "bias_walk_deg", "0.05");

@@ -127,7 +127,14 @@ TEST(ParticleFilter, TheSmoothedTrackEndsInsideTheFinalCloud) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(6.0, 1.08);
   for (int seed = 1; seed <= 8; ++seed) {
-    ParticleFilter pf(params(500, seed), map);
+    // The process noise these figures were measured with (the defaults before issue 24): a
+    // noisier cloud, whose lineages wander further from its mean.
+    auto p = params(500, seed);
+    p.heading_sigma_deg = 2.0;
+    p.length_sigma = 0.05;
+    p.bias_walk_deg = 0.2;
+    p.scale_walk = 0.003;
+    ParticleFilter pf(p, map);
     pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
     for (const auto& s : walk.steps) pf.step(s);
     const Estimate& end = pf.estimates().back();

@@ -103,7 +103,10 @@ TEST(ParticleStage, WritesTheFiltersOwnConfidence) {
   const auto map = write_room(dir);
   const auto cfg = RunConfig::load(
       demo_ini("[particle_filter]\nenabled = true\nmap = " + map +
-               "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\nconverged_spread_m = 1.5\n"));
+               "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\nconverged_spread_m = 1.5\n"
+               // The noise the figures below were measured with (the defaults before issue 24).
+               "heading_sigma_deg = 2\nlength_sigma = 0.05\nbias_walk_deg = 0.2\n"
+               "scale_walk = 0.003\n"));
   const auto out = run(cfg, dir.file("out"));
   const auto a = eval::to_json(out.metrics)["algorithms"];
   std::ifstream in(out.out_dir + "/track_spincal_pf.confidence.txt");

@@ -55,10 +55,14 @@ struct FilterParams {
   double bias_spread_deg = 5.0;     ///< std of the initial heading bias
   double scale_spread = 0.1;        ///< std of the initial step-length scale around 1
   double scale_min = 0.5, scale_max = 1.5;
-  double length_sigma = 0.05;      ///< relative step-length noise per step
-  double heading_sigma_deg = 2.0;  ///< heading noise per step (white)
-  double bias_walk_deg = 0.2;      ///< heading bias random walk per step
-  double scale_walk = 0.003;       ///< step-scale random walk per step
+  // The heading bias and the step scale are near-constants of a walk (a calibration residue, a
+  // wrong k): random walks of 0.05 deg and 0.1 % per step let them drift 1 deg and 2 % over 400
+  // steps. With 2 deg white heading noise, 5 % length noise and walks four times larger (the
+  // defaults until issue 24), the campus study's smoothed ATE was 0.5 m or less on 1 seed of 10.
+  double length_sigma = 0.03;      ///< relative step-length noise per step
+  double heading_sigma_deg = 1.0;  ///< heading noise per step (white)
+  double bias_walk_deg = 0.05;     ///< heading bias random walk per step
+  double scale_walk = 0.001;       ///< step-scale random walk per step
   double free_threshold = 0.5;     ///< a cell is free when MRPT's P(free) is above this
   double resample_ess = 0.5;       ///< resample when ESS < resample_ess * particles
   std::string mag_algorithm;       ///< heading algorithm used as magnetometer evidence; empty: none
