@@ -6,6 +6,7 @@ spinpdr_add_module(mapmatch
     src/params.cpp
     src/particle_filter.cpp
     src/modes.cpp
+    src/kld_sampling.cpp
   PUBLIC_DEPS
     spinpdr::core
     spinpdr::config
