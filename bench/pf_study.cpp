@@ -1,5 +1,5 @@
 // pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N]
-//          [--set key=value]... [--keep DIR]
+//          [--set key=value]... [--noise defaults] [--keep DIR]
 //
 // The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
 // simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
@@ -8,7 +8,12 @@
 // goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
 // --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
 // computer science building of share/maps).
+// --noise defaults leaves out the study's start spread, error spreads and process noise (the
+// filter's defaults, as a new user would run it).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.
+// A second table: the filter's own converged_step against the truth's, steps it called itself
+// converged while over 5 m off, and a third run per seed, the uniform start with KLD-sampling,
+// against the fixed count (particles after convergence, process CPU time, smoothed ATE).
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -19,6 +24,7 @@
 
 int main(int argc, char** argv) {
   spinpdr::mapmatch::OfficeStudyOptions o;
+  o.kld = true;
   int seeds = 10;
   std::string keep;
   for (int i = 1; i + 1 < argc; i += 2) {
@@ -33,13 +39,15 @@ int main(int argc, char** argv) {
       o.scenario = argv[i + 1];
     else if (a == "--keep")
       keep = argv[i + 1];
+    else if (a == "--noise" && std::string(argv[i + 1]) == "defaults")
+      o.study_noise = false;
     else if (a == "--set" && std::string(argv[i + 1]).find('=') != std::string::npos) {
       const std::string kv = argv[i + 1];
       o.filter_keys.emplace_back(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
     } else {
       std::cerr
           << "usage: pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N] "
-             "[--set particle_filter_key=value]... [--keep DIR]\n";
+             "[--set particle_filter_key=value]... [--noise defaults] [--keep DIR]\n";
       return 2;
     }
   }
@@ -52,8 +60,13 @@ int main(int argc, char** argv) {
   std::cout << "scenario: " << std::filesystem::path(o.scenario).filename().string()
             << ", particles: " << o.particles_pose << " (known start), " << o.particles_uniform
             << " (uniform start)";
+  if (!o.study_noise) std::cout << ", the filter's default spreads and noise";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
+  std::cout << "\nThe filter's own judgement (track_spincal_pf.confidence.txt, converged_step) "
+               "against the truth's, and the uniform start with KLD-sampling (max_particles = "
+            << o.particles_uniform << ") against the fixed count:\n\n"
+            << spinpdr::mapmatch::confidence_table(runs, o.particles_uniform);
   if (keep.empty()) std::filesystem::remove_all(dir);
   return 0;
 }

@@ -27,6 +27,19 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 /// When every particle dies the cloud is re-seeded around the last estimate (moved by the
 /// step) with spread reseed_spread_m * reseed_growth^(n-1) for the n-th re-seed in a row
 /// (capped at reseed_max_spread_m; "in a row" ends after reseed_reset_steps quiet steps).
+///
+/// KLD-sampling (Fox 2003, as ROS AMCL): with `kld`, the cloud starts with max_particles and
+/// after each step the count is Fox's bound for the k bins of the (x, y, phi) histogram
+/// (kld_bin_m, kld_bin_deg) that its live particles fill, n = (k-1)/(2 kld_err)
+/// (1 - 2/(9(k-1)) + sqrt(2/(9(k-1))) kld_z)^3 (the histogram within kld_err, as KL
+/// divergence, of the cloud's with the confidence of the normal quantile kld_z), kept in
+/// min..max_particles. The cloud is resampled to that count when it is more than a quarter
+/// off, or when the ESS rule /// resamples anyway. A re-seed restarts at max_particles (a lost
+/// walker needs the cover).
+///
+/// Confidence: the filter judges itself converged at a step when its main mode (particles in
+/// 8-connected 1 m cells) holds at least converged_weight of the weight and the whole cloud's
+/// spread (weighted RMS distance from the mean) is at most converged_spread_m.
 struct FilterParams {
   bool enabled = false;
   std::string map;                      ///< occupancy grid (see load_map); required when enabled
@@ -42,10 +55,14 @@ struct FilterParams {
   double bias_spread_deg = 5.0;     ///< std of the initial heading bias
   double scale_spread = 0.1;        ///< std of the initial step-length scale around 1
   double scale_min = 0.5, scale_max = 1.5;
-  double length_sigma = 0.05;      ///< relative step-length noise per step
-  double heading_sigma_deg = 2.0;  ///< heading noise per step (white)
-  double bias_walk_deg = 0.2;      ///< heading bias random walk per step
-  double scale_walk = 0.003;       ///< step-scale random walk per step
+  // The heading bias and the step scale are near-constants of a walk (a calibration residue, a
+  // wrong k): random walks of 0.05 deg and 0.1 % per step let them drift 1 deg and 2 % over 400
+  // steps. With 2 deg white heading noise, 5 % length noise and walks four times larger (the
+  // defaults until issue 24), the campus study's smoothed ATE was 0.5 m or less on 1 seed of 10.
+  double length_sigma = 0.03;      ///< relative step-length noise per step
+  double heading_sigma_deg = 1.0;  ///< heading noise per step (white)
+  double bias_walk_deg = 0.05;     ///< heading bias random walk per step
+  double scale_walk = 0.001;       ///< step-scale random walk per step
   double free_threshold = 0.5;     ///< a cell is free when MRPT's P(free) is above this
   double resample_ess = 0.5;       ///< resample when ESS < resample_ess * particles
   std::string mag_algorithm;       ///< heading algorithm used as magnetometer evidence; empty: none
@@ -54,7 +71,16 @@ struct FilterParams {
   double reseed_growth = 2.0;
   double reseed_max_spread_m = 20.0;
   int reseed_reset_steps = 20;
-  int snapshots = 4;  ///< particle clouds written for the report (first step to last)
+  int snapshots = 4;      ///< particle clouds written for the report (first step to last)
+  bool kld = false;       ///< adapt the count by KLD-sampling (`particles` is then unused)
+  double kld_err = 0.01;  ///< AMCL's default: the bound on the histogram's KL divergence
+  double kld_z = 0.99;    ///< AMCL's default; the normal quantile z_(1-delta) in Fox's bound
+  int min_particles = 500;
+  int max_particles = 20000;
+  double kld_bin_m = 0.5;     ///< AMCL's x, y bin
+  double kld_bin_deg = 10.0;  ///< AMCL's heading bin
+  double converged_weight = 0.95;
+  double converged_spread_m = 2.0;
 
   static FilterParams load(const config::Ini& ini);
 };
