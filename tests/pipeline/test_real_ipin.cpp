@@ -1,10 +1,11 @@
-// spincal3d, fused, smoothed and gridded on the IPIN 2023 Track 3 training trials
+// spincal3d, fused, smoothed, gridded and live on the IPIN 2023 Track 3 training trials
 // (../shared/datasets): issue 5's goal, what the first pass finds on them, which steps
 // smoothed leaves out, and issue 6's goals.
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -169,6 +170,38 @@ TEST_F(RealIpin, GriddedMeetsTheGoalsWithTheStepConstantOfTheOtherTrials) {
   EXPECT_LE(*stats::median(closure), 3.0);
   EXPECT_LE(*stats::median(p75), 3.5);
   EXPECT_LE(*stats::median(aligned), 2.0);
+}
+
+// live, the causal method, with the step constant fitted on the other five trials: its medians
+// of closure, waypoint p75 and aligned p75 (measured 2.65 %, 3.07 m, 1.97 m) are below those of
+// fused (7.12 %, 7.29 m, 2.28 m) and spincal3d (8.51 %, 9.16 m, 3.00 m), the causal methods
+// before it, and it closes better than both on at least 4 of the 6 trials (docs/accuracy.md).
+TEST_F(RealIpin, LiveIsTheBestCausalMethodWithTheStepConstantOfTheOtherTrials) {
+  test::TempDir work;
+  const auto loo = ipin_leave_one_out(files_, shared_run_sections(kIpinIni), work.path().string());
+  ASSERT_EQ(loo.runs.size(), 6u);
+  const std::vector<std::string> names = {"live", "fused", "spincal3d"};
+  std::map<std::string, std::vector<double>> closure, p75, aligned;
+  int live_best = 0;
+  for (const auto& r : loo.runs) {
+    std::map<std::string, double> run_closure;
+    for (const auto& n : names) {
+      const auto* m = eval::find(r.metrics.algorithms, n);
+      ASSERT_TRUE(m && m->ok && m->closure_pct && m->waypoint_p75_m && m->waypoint_aligned_p75_m)
+          << r.name << ": " << n;
+      closure[n].push_back(*m->closure_pct);
+      p75[n].push_back(*m->waypoint_p75_m);
+      aligned[n].push_back(*m->waypoint_aligned_p75_m);
+      run_closure[n] = *m->closure_pct;
+    }
+    live_best += run_closure["live"] < std::min(run_closure["fused"], run_closure["spincal3d"]);
+  }
+  for (const std::string other : {"fused", "spincal3d"}) {
+    EXPECT_LT(*stats::median(closure["live"]), *stats::median(closure[other])) << other;
+    EXPECT_LT(*stats::median(p75["live"]), *stats::median(p75[other])) << other;
+    EXPECT_LT(*stats::median(aligned["live"]), *stats::median(aligned[other])) << other;
+  }
+  EXPECT_GE(live_best, 4);
 }
 
 }  // namespace
