@@ -87,7 +87,9 @@ TEST(RunFiles, TheMapIsFittedToTheReferenceAndTheTwoBest) {
   f = map_focus(m, {}, [](const std::string& n) { return n != "magnetic"; });
   EXPECT_EQ(f.algorithms, (std::vector<std::string>{"spincal", "fused", "smoothed"}));
   EXPECT_EQ(map_focus(m, {"gridded"}, all).algorithms, std::vector<std::string>{"gridded"});
-  EXPECT_EQ(map_focus(m, {"gridded"}, all).best, "magnetic");  // its errors still the best's
+  // [render] map_algorithms: the best among those listed, the only tracks drawn.
+  EXPECT_EQ(map_focus(m, {"gridded"}, all).best, "gridded");
+  EXPECT_EQ(map_focus(m, {"gridded", "fused"}, all).best, "fused");
 }
 
 TEST(RunFiles, TheReferenceIsTheOneMetricsJsonNamesWhenItGaveATrack) {

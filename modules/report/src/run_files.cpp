@@ -131,9 +131,15 @@ MapFocus map_focus(const eval::RunMetrics& metrics, const std::vector<std::strin
   const bool waypoints = metrics.waypoints.has_value();
   const eval::Figure figure =
       waypoints ? &eval::AlgorithmMetrics::waypoint_p75_m : &eval::AlgorithmMetrics::ate_rmse_m;
+  // With map_algorithms the best is one of them: the figure draws only those, and its caption
+  // and waypoint errors name the best.
+  const auto listed = [&](const std::string& n) {
+    return configured.empty() ||
+           std::find(configured.begin(), configured.end(), n) != configured.end();
+  };
   std::vector<std::pair<double, std::string>> ranked;
   for (const auto& [name, a] : metrics.algorithms)
-    if (a.ok && name != "truth" && drawn(name) && a.*figure)
+    if (a.ok && name != "truth" && drawn(name) && listed(name) && a.*figure)
       ranked.emplace_back(*(a.*figure), name);
   std::sort(ranked.begin(), ranked.end());
   if (!ranked.empty() && (waypoints || metrics.ground_truth)) {

@@ -40,9 +40,10 @@ struct MapFocus {
   std::string best;                     ///< by `metric`: the one whose waypoint errors show
   std::string metric;                   ///< "waypoint p75" or "ATE"; empty when none ranks
 };
-/// `configured` ([render] map_algorithms) when given, else the reference and the two best
-/// of the algorithms that gave a track and `drawn` accepts, by waypoint p75 when the run has
-/// waypoints, else by ATE when it has a ground truth; every track for a walk with neither.
+/// `configured` ([render] map_algorithms) when given, and the best among them; else the
+/// reference and the two best of the algorithms that gave a track and `drawn` accepts, by waypoint
+/// p75 when the run has waypoints, else by ATE when it has a ground truth; every track for a walk
+/// with neither.
 MapFocus map_focus(const eval::RunMetrics& metrics, const std::vector<std::string>& configured,
                    const std::function<bool(const std::string&)>& drawn);
 
