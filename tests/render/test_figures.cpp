@@ -129,6 +129,29 @@ TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
   EXPECT_TRUE(colour_near(all, p.x_px(205.0), p.y_px(5.0), magnetic));
 }
 
+TEST(MapFigure, TheLegendShowsTheExitMarkerOnlyWhenATrackLeavesTheView) {
+  // Two figures alike but for magnetic's track: 200 m east out of the view, or round the
+  // square inside it. The legend's marker is the only grey (150, 150, 150) diamond there is.
+  const auto grey = [](const Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height_px; ++y)
+      for (int x = 0; x < img.width_px; ++x) n += img.at(x, y) == Rgb{150, 150, 150};
+    return n;
+  };
+  MapFigure leaves;
+  leaves.ground_truth = square();
+  leaves.tracks.push_back({"gridded", square(0.5)});
+  core::Track away;
+  for (int i = 0; i <= 400; ++i) away.push_back({0.5 * i, {5.0 + 0.5 * i, 5.0, 0.0}});
+  leaves.tracks.push_back({"magnetic", away});
+  leaves.focus = {"gridded", "magnetic"};
+  MapFigure stays = leaves;
+  stays.tracks[1].track = square(1.0);
+  const auto o = small();
+  // A filled diamond of radius 7 px is about 100 px.
+  EXPECT_GT(grey(render_map(leaves, o)), grey(render_map(stays, o)) + 50);
+}
+
 TEST(MapFigure, WaypointErrorsOfOneTrackOnly) {
   MapFigure f;
   f.tracks.push_back({"spincal", square()});

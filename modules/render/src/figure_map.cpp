@@ -174,9 +174,10 @@ cv::Point2d edge_point(const Frame& f, cv::Point2d a, cv::Point2d b) {
 }
 
 // A diamond in the track's colour where a track leaves the view: a track cut at the edge is
-// not mistaken for one that ends there.
-void draw_exits(Canvas& c, const Frame& f, const std::vector<const NamedTrack*>& tracks) {
+// not mistaken for one that ends there. Returns how many it drew.
+std::size_t draw_exits(Canvas& c, const Frame& f, const std::vector<const NamedTrack*>& tracks) {
   cv::Mat roi = c.mat()(f.rect);
+  std::size_t drawn = 0;
   for (const NamedTrack* named : tracks) {
     const auto& t = named->track;
     for (std::size_t i = 1; i < t.size(); ++i) {
@@ -189,8 +190,10 @@ void draw_exits(Canvas& c, const Frame& f, const std::vector<const NamedTrack*>&
       const std::vector<cv::Point> diamond = {{x, y - r}, {x + r, y}, {x, y + r}, {x - r, y}};
       cv::fillConvexPoly(roi, diamond, detail::scalar(algorithm_style(named->name).colour));
       cv::polylines(roi, diamond, true, detail::scalar(detail::kBlack), 1);
+      ++drawn;
     }
   }
+  return drawn;
 }
 
 void draw_ends(Canvas& c, const Frame& f, const MapFigure& fig,
@@ -243,7 +246,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   if (fig.ground_truth) line_of(c, f, *fig.ground_truth, kTruthColour, 2, LineStyle::solid);
   draw_waypoints(c, f, fig, tracks);
   draw_ends(c, f, fig, tracks);
-  draw_exits(c, f, tracks);
+  const std::size_t exits = draw_exits(c, f, tracks);
   if (!fig.waypoints.empty()) {
     const bool one = fig.waypoint_errors_for && !fig.waypoint_errors_for->empty();
     const bool none = fig.waypoint_errors_for && fig.waypoint_errors_for->empty();
@@ -254,8 +257,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   }
   legend.push_back({"start (circle)", detail::kBlack, LegendEntry::kMarker});
   legend.push_back({"ends (track colour)", detail::kGrey, LegendEntry::kSquare});
-  if (!fig.focus.empty())  // without focus the view holds every track whole
-    legend.push_back({"leaves the view", detail::kGrey, LegendEntry::kDiamond});
+  if (exits > 0) legend.push_back({"leaves the view", detail::kGrey, LegendEntry::kDiamond});
   c.legend(legend);
   draw_scale_and_north(c, f, legend.size());
   c.title(fig.title);
