@@ -198,6 +198,13 @@ TEST(GravityAxis, AHandHeldPhoneIsTiltedNotWrong) {
   EXPECT_NE(one->find("magnetic takes its two horizontal axes as level and its heading is"),
             std::string::npos)
       << *one;
+  // The remedy, when the run names the methods the tilt does not bias.
+  const auto remedy =
+      axes_warning(tilted_from_z(40.0), sensor("+z", "+y"), kLevel, {"spincal3d", "live"});
+  ASSERT_TRUE(remedy);
+  EXPECT_NE(remedy->find("biased by the tilt; spincal3d and live undo it"), std::string::npos)
+      << *remedy;
+  EXPECT_EQ(one->find("undo it"), std::string::npos) << *one;
 }
 
 TEST(GravityAxis, ThresholdsAreThirtyDegreesTiltedAndSeventyWrong) {

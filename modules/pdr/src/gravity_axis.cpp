@@ -123,7 +123,8 @@ double angle_from_axis_deg(const GravityAxis& gravity, const std::string& axis) 
 }
 
 std::optional<std::string> axes_warning(const GravityAxis& gravity, const SensorParams& sensor,
-                                        const std::vector<std::string>& level_algorithms) {
+                                        const std::vector<std::string>& level_algorithms,
+                                        const std::vector<std::string>& tilt_compensated) {
   // A direction smeared over a turning sensor tells nothing about the axes.
   if (gravity.direction_spread_deg > kSteadyDirectionSpread_deg) return std::nullopt;
   const double off_deg = angle_from_axis_deg(gravity, sensor.up_axis);
@@ -135,8 +136,8 @@ std::optional<std::string> axes_warning(const GravityAxis& gravity, const Sensor
   return "the sensor leans " + fixed(off_deg, 0) + " deg from up_axis = " + sensor.up_axis +
          " (a phone held in the hand?): " + config::listed(level_algorithms) +
          (one ? " takes" : " take") + " its two horizontal axes as level and " +
-         (one ? "its heading is" : "their headings are") +
-         " biased by the tilt; spincal3d, fused, smoothed and gridded undo it";
+         (one ? "its heading is" : "their headings are") + " biased by the tilt" +
+         (tilt_compensated.empty() ? "" : "; " + config::listed(tilt_compensated) + " undo it");
 }
 
 std::string describe_gravity_axis(const GravityAxis& gravity) {

@@ -29,6 +29,14 @@ std::vector<std::string> level_algorithms(const RunConfig& cfg) {
   return names;
 }
 
+// Every algorithm a tilted sensor does not bias, for the same warning's remedy.
+std::vector<std::string> tilt_compensated() {
+  std::vector<std::string> names;
+  for (const auto& a : algorithm_table())
+    if (a.compensates_tilt) names.push_back(a.name);
+  return names;
+}
+
 // Converts [input] source into `<out_dir>/<name>.rawlog` unless that file is newer than the
 // source and the import configuration: one INI goes from the recording to the report, and a
 // second run does not convert again.
@@ -70,7 +78,8 @@ RunOutcome run(const RunConfig& config, const std::string& out_root) {
 
   // Wrong axes give plausible-looking nonsense (no spin, a tilted field): said before anything.
   if (fp.gravity)
-    if (const auto w = pdr::axes_warning(*fp.gravity, cfg.sensor, level_algorithms(cfg)))
+    if (const auto w =
+            pdr::axes_warning(*fp.gravity, cfg.sensor, level_algorithms(cfg), tilt_compensated()))
       outcome.warnings.push_back(cfg.name + ": " + *w);
   if (!fp.calibrations.spin.warning.empty())
     outcome.warnings.push_back(cfg.name + ": " + fp.calibrations.spin.warning);

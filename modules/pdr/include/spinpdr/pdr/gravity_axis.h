@@ -105,9 +105,11 @@ constexpr double kSteadyDirectionSpread_deg = 45.0;
 ///  - beyond kWrongAxisAngle_deg, the up_axis to write (and that forward_axis must change with
 ///    it when it would no longer be perpendicular), or that no axis fits a sensor this tilted;
 ///  - between the two, that `level_algorithms` (those run that take the horizontal axes as
-///    level) are biased by the tilt; nothing when that list is empty.
+///    level) are biased by the tilt, and that `tilt_compensated` (when given) are not;
+///    nothing when `level_algorithms` is empty.
 std::optional<std::string> axes_warning(const GravityAxis& gravity, const SensorParams& sensor,
-                                        const std::vector<std::string>& level_algorithms);
+                                        const std::vector<std::string>& level_algorithms,
+                                        const std::vector<std::string>& tilt_compensated = {});
 
 /// "+y (1.2 deg off, mean over 300.0 s)": the nearest axis, how far off, over how long.
 std::string describe_gravity_axis(const GravityAxis& gravity);

@@ -32,6 +32,9 @@ struct AlgorithmInfo {
   /// Takes the sensor's two horizontal axes as level (no tilt compensation): a tilted sensor
   /// biases it.
   bool assumes_level;
+  /// Its heading comes from a field turned into the horizontal by gravity (3-D calibration and
+  /// tilt compensation, or a MARG filter's attitude): a tilted sensor does not bias it.
+  bool compensates_tilt;
   /// Its heading at a sample needs only the samples up to it, final at once (metrics.json
   /// `causal`, `delay_s` = 0): every streaming estimator. The batch methods need the whole
   /// walk; `truth` is read from a file.
