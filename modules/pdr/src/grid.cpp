@@ -9,17 +9,16 @@
 
 namespace spinpdr::pdr {
 
-void get_directions(config::Section& s, const config::Ini& ini, const std::string& section,
-                    int& directions) {
-  if (s.get("directions", directions, 4, 8) && directions != 4 && directions != 8)
-    throw config::ConfigError(ini.find(section, "directions")->origin + ": [" + section +
-                              "] directions: 4 or 8");
+void get_directions(config::Section& s, int& directions) {
+  // A choice, so that the error and the key reference list the two values, not a range.
+  static const config::Choices<int> kDirections = {{"4", 4}, {"8", 8}};
+  s.get_choice("directions", directions, kDirections);
 }
 
 GridParams GridParams::load(const config::Ini& ini) {
   GridParams p;
   config::Section s(ini, "gridded");
-  get_directions(s, ini, "gridded", p.directions);
+  get_directions(s, p.directions);
   s.get("straight_steps", p.straight_steps, 1, 100);
   s.get("straight_deg", p.straight_deg, 0.0, 90.0);
   s.get("max_error_deg", p.max_error_deg, 0.0, 45.0);

@@ -11,7 +11,7 @@ namespace spinpdr::pdr {
 HeuristicParams HeuristicParams::load(const config::Ini& ini) {
   HeuristicParams p;
   config::Section s(ini, "heuristic");
-  get_directions(s, ini, "heuristic", p.directions);
+  get_directions(s, p.directions);
   if (s.get("grid_deg", p.grid_deg) && p.grid_deg != "auto") {
     double deg = 0.0;
     s.get("grid_deg", deg, -360.0, 360.0);  // a number when not "auto"

@@ -27,10 +27,9 @@ struct GridParams {
   static GridParams load(const config::Ini& ini);  ///< [gridded]
 };
 
-/// Reads `directions` of `section` (through its Section `s`): 4 or 8, anything else an error
-/// naming the file and line. [heuristic] and [gridded] both have it.
-void get_directions(config::Section& s, const config::Ini& ini, const std::string& section,
-                    int& directions);
+/// Reads `directions` through the section's `s`: 4 or 8, anything else an error naming the
+/// file and line. [heuristic] and [gridded] both have it.
+void get_directions(config::Section& s, int& directions);
 
 /// The heading corrections that snap a walk's straight steps to the grid.
 struct GridSnap {
