@@ -40,7 +40,8 @@ const Unit& choose_unit(config::Section& s, const std::string& key, std::string&
 }
 
 void load_delimiter(config::Section& s, const config::Ini& ini, CsvImportOptions& o) {
-  std::string d;
+  // The default, as the key reference shows it.
+  std::string d = o.delimiter == ',' && !o.merge_blanks ? "comma" : std::string(1, o.delimiter);
   if (!s.get("delimiter", d)) return;
   o.merge_blanks = d == "whitespace";
   if (d == "tab" || d == "\\t") {

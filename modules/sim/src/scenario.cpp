@@ -32,8 +32,12 @@ bool get_numbers(Section& s, const Ini& ini, const std::string& key, std::size_t
   return true;
 }
 
-bool get_vector3(Section& s, const Ini& ini, const std::string& key, Eigen::Vector3d& out) {
+// `out` holds the default, which the key reference shows, unless it only stands for "not
+// given" (`shown` false).
+bool get_vector3(Section& s, const Ini& ini, const std::string& key, Eigen::Vector3d& out,
+                 bool shown = true) {
   std::vector<double> v;
+  if (shown) v = {out.x(), out.y(), out.z()};
   if (!get_numbers(s, ini, key, 3, v)) return false;
   out = Eigen::Vector3d(v[0], v[1], v[2]);
   return true;
@@ -157,10 +161,10 @@ void load_noise(const Ini& ini, NoiseParams& p) {
   p = noise_profile(profile);
   s.get("acc_noise_mps2", p.acc_noise_mps2, 0.0, 5.0);
   s.get("acc_bias_sd_mps2", p.acc_bias_sd_mps2, 0.0, 5.0);
-  p.acc_bias_given = get_vector3(s, ini, "acc_bias_mps2", p.acc_bias_mps2);
+  p.acc_bias_given = get_vector3(s, ini, "acc_bias_mps2", p.acc_bias_mps2, false);
   s.get("gyro_noise_degps", p.gyro_noise_degps, 0.0, 50.0);
   s.get("gyro_bias_sd_degps", p.gyro_bias_sd_degps, 0.0, 50.0);
-  p.gyro_bias_given = get_vector3(s, ini, "gyro_bias_degps", p.gyro_bias_degps);
+  p.gyro_bias_given = get_vector3(s, ini, "gyro_bias_degps", p.gyro_bias_degps, false);
   s.get("gyro_bias_walk_degps_per_sqrt_s", p.gyro_bias_walk_degps_per_sqrt_s, 0.0, 5.0);
   s.get("mag_noise_uT", p.mag_noise_uT, 0.0, 50.0);
   s.finish();
@@ -172,7 +176,8 @@ void load_magnetic(const Ini& ini, MagneticParams& p) {
   s.get("inclination_deg", p.inclination_deg, -90.0, 90.0);
   s.get("declination_deg", p.declination_deg, -180.0, 180.0);
   get_vector3(s, ini, "hard_iron_uT", p.iron.hard_iron_uT);
-  std::vector<double> m;
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> shown = p.iron.soft_iron;
+  std::vector<double> m(shown.data(), shown.data() + 9);  // the default, for the key reference
   if (get_numbers(s, ini, "soft_iron", 9, m)) {
     p.iron.soft_iron = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(m.data());
     if (std::abs(p.iron.soft_iron.determinant()) < 1e-3)
