@@ -350,6 +350,19 @@ TEST(Report, TheMapFigureShowsTheReferenceAndTheBestTracks) {
   EXPECT_NE(test::read_bytes(out + "/report.md")
                 .find("Tracks of fused and madgwick ([render] map_algorithms)"),
             std::string::npos);
+  // With every track listed, the overview would repeat the figure: there is none. With one
+  // of them swapped for an algorithm the run did not run (as many names), there is again.
+  std::vector<std::string> every;
+  for (const auto& [name, a] : m.algorithms)
+    if (a.ok) every.push_back(name);
+  o.map_algorithms = every;
+  write_report(out, o);
+  EXPECT_EQ(test::read_bytes(out + "/report.md").find("fig_map_all.png"), std::string::npos);
+  ASSERT_EQ(eval::find(m.algorithms, "gridded"), nullptr);  // paper_chest.ini does not run it
+  o.map_algorithms.back() = "gridded";
+  write_report(out, o);
+  EXPECT_NE(test::read_bytes(out + "/report.md").find("](loop_a/fig_map_all.png)"),
+            std::string::npos);
 }
 
 // Table 1 first: a row per run, from its metrics.json; the failed run says so and no more.

@@ -258,7 +258,11 @@ void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::M
                                 const std::string& grid) const {
   const std::string names = config::listed(focus.algorithms);
   const bool configured = !options_.render.map_algorithms.empty();
-  const bool all_in = f.tracks.size() <= focus.algorithms.size();
+  // The overview would repeat the figure when every track is in focus anyway.
+  const bool all_in = std::all_of(f.tracks.begin(), f.tracks.end(), [&](const auto& t) {
+    return std::find(focus.algorithms.begin(), focus.algorithms.end(), t.name) !=
+           focus.algorithms.end();
+  });
   f.focus = focus.algorithms;
   f.waypoint_errors_for = f.waypoints.empty() ? "" : focus.best;
   add(made, "fig_map.png",
