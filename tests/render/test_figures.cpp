@@ -152,6 +152,26 @@ TEST(MapFigure, TheLegendShowsTheExitMarkerOnlyWhenATrackLeavesTheView) {
   EXPECT_GT(grey(render_map(leaves, o)), grey(render_map(stays, o)) + 50);
 }
 
+TEST(MapFigure, ALongLegendFitsASmallFigure) {
+  // Eleven tracks, the truth, the start and the ends on a 480 x 320 overview: at 24 px a line
+  // the ends' grey square (the last line) would fall below the figure; closer lines fit it.
+  MapFigure f;
+  f.ground_truth = square();
+  for (const char* n : {"spincal", "magnetic", "rotvec", "heuristic", "madgwick", "mahony",
+                        "spincal3d", "fused", "smoothed", "gridded", "live"})
+    f.tracks.push_back({n, square(0.1)});
+  RenderOptions o = small();
+  o.width_px = 480;
+  o.height_px = 320;
+  const Image img = render_map(f, o);
+  const auto p = map_projection(f, o);
+  int grey = 0;  // in the legend, right of the plot
+  for (int y = 0; y < img.height_px; ++y)
+    for (int x = p.px0 + static_cast<int>(p.px_per_m * 10.0) + 20; x < img.width_px; ++x)
+      grey += img.at(x, y) == Rgb{150, 150, 150};
+  EXPECT_GT(grey, 50) << "the ends' 10 x 10 px square";
+}
+
 TEST(MapFigure, WaypointErrorsOfOneTrackOnly) {
   MapFigure f;
   f.tracks.push_back({"spincal", square()});

@@ -197,8 +197,14 @@ void Canvas::axes(const Frame& f, const std::string& x_label, const std::string&
   vertical_text(y_label, {6, f.rect.y + f.rect.height / 2}, 0.55);
 }
 
+int Canvas::legend_step_px(std::size_t entries) const {
+  if (entries == 0) return 24;
+  return std::clamp((legend_.height - 12) / static_cast<int>(entries), 14, 24);
+}
+
 void Canvas::legend(const std::vector<LegendEntry>& entries) {
   if (legend_.width <= 0) return;
+  const int step = legend_step_px(entries.size());
   int y = legend_.y + 12;
   for (const auto& e : entries) {
     const cv::Point a(legend_.x, y), b(legend_.x + 40, y);
@@ -227,7 +233,7 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
       }
     }
     text(e.label, {legend_.x + 48, y + 5}, 0.5, kBlack);
-    y += 24;
+    y += step;
   }
 }
 

@@ -66,6 +66,9 @@ class Canvas {
   /// Frame, ticks with labels, axis labels; grid lines across the plot when `grid`.
   void axes(const Frame& f, const std::string& x_label, const std::string& y_label, bool grid);
   void legend(const std::vector<LegendEntry>& entries);
+  /// The legend's line spacing for `entries` lines: 24 px, closer (down to 14 px, the text's
+  /// height) when that many would run past the bottom of a small figure.
+  int legend_step_px(std::size_t entries) const;
   /// A line through the points, clipped to the plot; a gap where consecutive x differ by more
   /// than max_gap or |dy| exceeds max_jump (in data units), and at non-finite points.
   void line(const Frame& f, const std::vector<double>& x, const std::vector<double>& y, Rgb c,

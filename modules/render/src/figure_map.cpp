@@ -129,7 +129,8 @@ void draw_scale_and_north(Canvas& c, const Frame& f, std::size_t legend_entries)
   const cv::Rect& box = c.legend_rect();
   if (box.width < 40) return;
   // A small figure's legend reaches down to where they would go: the axes say metres anyway.
-  if (24 * static_cast<int>(legend_entries) + 160 > box.height) return;
+  if (c.legend_step_px(legend_entries) * static_cast<int>(legend_entries) + 160 > box.height)
+    return;
   const double px_per_m = f.rect.width / (f.x1 - f.x0);
   const double len_m = nice_floor(std::min(0.25 * (f.x1 - f.x0), (box.width - 20) / px_per_m));
   const int len_px = static_cast<int>(std::lround(len_m * px_per_m));
