@@ -7,7 +7,7 @@
 // first stop and, separately, uniformly over the whole map. Prints the per-seed table and the
 // goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
 // --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
-// computer science building of share/maps).
+// computer science building of share/maps; building_walk.ini: its rooms and wings).
 // --noise defaults leaves out the study's start spread, error spreads and process noise (the
 // filter's defaults, as a new user would run it).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.

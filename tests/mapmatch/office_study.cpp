@@ -225,13 +225,18 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
        "pf | walls smooth | reseeds | known start: mean settled at step | uniform: weight near "
        "truth at step | uniform: converged at step | uniform: weight within 5 m at the end |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
-  int converged = 0, ratio_ok = 0, ate_ok = 0;
+  int converged = 0, ratio_ok = 0, ate_ok = 0, by80 = 0, by150 = 0, third_ok = 0;
   long smooth_walls = 0;
+  std::vector<long> steps;  // the uniform start's converged step, never as the largest
   for (const auto& s : seeds) {
     const double pdr = s.ate("spincal"), smooth = s.ate("spincal_pf_smooth");
     const long conv = s.converged_step;
     converged += conv >= 0 && conv <= 60;
+    by80 += conv >= 0 && conv <= 80;
+    by150 += conv >= 0 && conv <= 150;
+    steps.push_back(conv >= 0 ? conv : std::numeric_limits<long>::max());
     ratio_ok += smooth <= 0.25 * pdr;
+    third_ok += smooth <= pdr / 3.0;
     ate_ok += smooth <= 0.5;
     smooth_walls += s.wall_crossings("spincal_pf_smooth");
     o << "| " << s.seed << " | " << s.steps << " | " << fixed(pdr, 2) << " | "
@@ -247,6 +252,19 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
   o << "\nsmoothed ATE <= 0.5 m: " << ate_ok << "/" << n << "; <= PDR/4: " << ratio_ok << "/" << n
     << "; smoothed wall crossings: " << smooth_walls
     << "; uniform start converged within 60 steps: " << converged << "/" << n << "\n";
+  // Issue 24's building-walk goals: the median of the uniform start's converged steps (the
+  // mean of the middle two for an even count; never if one of them never converged), how many
+  // by step 80 and 150, and the known start's smoothed ATE against a third of the PDR's.
+  std::sort(steps.begin(), steps.end());
+  std::string med = "-";
+  if (!steps.empty()) {
+    const long a = steps[(n - 1) / 2], b = steps[n / 2];
+    med = b == std::numeric_limits<long>::max() ? "never"
+                                                : fixed(0.5 * static_cast<double>(a + b), 1);
+  }
+  o << "uniform start converged: median step " << med << "; by step 80: " << by80 << "/" << n
+    << "; by step 150: " << by150 << "/" << n << "; smoothed ATE <= PDR/3: " << third_ok << "/" << n
+    << "\n";
   return o.str();
 }
 
