@@ -17,6 +17,7 @@
 
 #include "spinpdr/batch/batch_config.h"
 #include "spinpdr/pipeline/run.h"
+#include "spinpdr/stats/order.h"
 
 namespace {
 
@@ -32,10 +33,7 @@ struct Candidate {
 };
 
 double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  if (v.empty()) return NAN;
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+  return stats::median(std::move(v)).value_or(NAN);
 }
 
 double value(const std::optional<double>& v) {
