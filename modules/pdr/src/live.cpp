@@ -34,7 +34,8 @@ LiveHeading::LiveHeading(const LiveParams& params, const SmoothedParams& line,
       line_params_(line),
       grid_(params.snap ? grid : std::nullopt),
       walk_start_s_(walk_start_s),
-      prototype_(gyro, calibration, reference, declination_rad),
+      prototype_(FusedHeading(gyro, calibration, reference, declination_rad),
+                 FieldOffsets::hold_from_s(line, walk_start_s)),
       state_(prototype_) {}
 
 void LiveHeading::reset() {
@@ -44,11 +45,11 @@ void LiveHeading::reset() {
 void LiveHeading::update(const BodySample& sample) {
   State& st = state_;
   st.t_s = sample.t_s;
-  if (!line_params_.learn_bias_while_walking && sample.t_s >= walk_start_s_)
-    st.field.fused.hold_bias();
   const bool kept = st.field.update(sample, line_params_.max_rate_hz);
-  st.gyro_sum_rad += st.field.fused.gyro_psi_rad();
-  ++st.gyro_n;
+  if (grid_) {  // only the snap needs each step's heading
+    st.gyro_sum_rad += st.field.fused.gyro_psi_rad();
+    ++st.gyro_n;
+  }
   if (kept && sample.t_s < walk_start_s_) st.first_walking = st.field.offsets.size();
   if (!st.field.offsets.empty() && sample.t_s - st.last_fit_t_s >= params_.refit_s)
     fit_line(sample.t_s);
@@ -83,12 +84,12 @@ std::optional<double> LiveHeading::heading_rad() const {
 
 void LiveHeading::on_step(double t_s, double length_m) {
   State& st = state_;
-  if (st.gyro_n == 0) return;
+  if (!grid_ || st.gyro_n == 0) return;
   const double gyro = st.gyro_sum_rad / static_cast<double>(st.gyro_n);
   st.gyro_sum_rad = 0.0;
   st.gyro_n = 0;
   const auto base = base_rad(gyro, t_s);
-  if (!grid_ || !base) return;
+  if (!base) return;
   st.recent.push_back({t_s, gyro, length_m});
   while (st.recent.size() > static_cast<std::size_t>(grid_->straight_steps) + 1)
     st.recent.pop_front();

@@ -66,8 +66,8 @@ SmoothedHeading::SmoothedHeading(const SmoothedParams& params, const FusedParams
                                  double walk_start_s, std::optional<GridParams> grid)
     : params_(params),
       grid_(grid),
-      walk_start_s_(walk_start_s),
-      prototype_(gyro, calibration, reference, declination_rad),
+      prototype_(FusedHeading(gyro, calibration, reference, declination_rad),
+                 FieldOffsets::hold_from_s(params, walk_start_s)),
       state_(prototype_) {}
 
 void SmoothedHeading::reset() {
@@ -75,6 +75,7 @@ void SmoothedHeading::reset() {
 }
 
 bool FieldOffsets::update(const BodySample& sample, double max_rate_hz) {
+  if (sample.t_s >= hold_bias_from_s) fused.hold_bias();
   fused.update(sample);
   if (fused.magnetic_samples() == fused_mag_samples) return false;
   fused_mag_samples = fused.magnetic_samples();
@@ -93,8 +94,6 @@ std::optional<double> FieldOffsets::gyro_heading_rad() const {
 }
 
 void SmoothedHeading::update(const BodySample& sample) {
-  if (!params_.learn_bias_while_walking && sample.t_s >= walk_start_s_)
-    state_.field.fused.hold_bias();
   state_.field.update(sample, params_.max_rate_hz);
 }
 

@@ -65,7 +65,7 @@ class LiveHeading : public HeadingEstimator {
 
  private:
   struct State {
-    explicit State(FusedHeading f) : field(std::move(f)) {}
+    explicit State(FieldOffsets f) : field(std::move(f)) {}
     FieldOffsets field;
     std::size_t first_walking = 0;  ///< index of the first offset at or after walk_start_s
     OffsetLine line;
@@ -88,7 +88,7 @@ class LiveHeading : public HeadingEstimator {
   SmoothedParams line_params_;
   std::optional<GridParams> grid_;
   double walk_start_s_;
-  FusedHeading prototype_;
+  FieldOffsets prototype_;
   State state_;
 };
 

@@ -60,13 +60,21 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
 /// What smoothed and live fit their line to: fused's gyro heading, started at the first
 /// magnetic heading, and the magnetic headings minus it, kept at most max_rate_hz.
 struct FieldOffsets {
-  explicit FieldOffsets(FusedHeading f) : fused(std::move(f)) {}
+  /// From hold_bias_from_s on, fused keeps the gyro bias it learnt (FusedHeading::hold_bias;
+  /// HUGE_VAL: it learns all along).
+  FieldOffsets(FusedHeading f, double hold_bias_from_s)
+      : fused(std::move(f)), hold_bias_from_s(hold_bias_from_s) {}
+  /// From SmoothedParams::learn_bias_while_walking: walk_start_s, or never.
+  static double hold_from_s(const SmoothedParams& p, double walk_start_s) {
+    return p.learn_bias_while_walking ? HUGE_VAL : walk_start_s;
+  }
   /// Feeds the sample to fused; true when it kept an offset.
   bool update(const BodySample& sample, double max_rate_hz);
   /// The gyro heading since the first magnetic heading; nullopt before it.
   std::optional<double> gyro_heading_rad() const;
 
   FusedHeading fused;  ///< for its gyro heading and its magnetic headings
+  double hold_bias_from_s;
   std::uint64_t fused_mag_samples = 0;
   std::optional<double> start_rad;  ///< the first magnetic heading
   std::vector<OffsetSample> offsets;
@@ -106,15 +114,14 @@ class SmoothedHeading : public BatchHeadingEstimator {
 
  private:
   struct State {
-    explicit State(FusedHeading f) : field(std::move(f)) {}
+    explicit State(FieldOffsets f) : field(std::move(f)) {}
     FieldOffsets field;
     std::optional<OffsetLine> line;
     GridSnap snap;
   };
   SmoothedParams params_;
   std::optional<GridParams> grid_;
-  double walk_start_s_;
-  FusedHeading prototype_;
+  FieldOffsets prototype_;
   State state_;
 };
 
