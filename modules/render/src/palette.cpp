@@ -15,8 +15,8 @@ struct Styled {
 // Eleven colours, no two alike: the seven of Okabe and Ito (2008) with their yellow, too pale
 // on white and on a grey floor plan, replaced by Paul Tol's olive, plus Tol's wine, indigo,
 // green and rose. The dash pattern separates the pairs of nearby hues (vermillion and orange, blue
-// and sky blue, bluish green and green, reddish purple and wine), so that a reader with a colour
-// vision deficiency still tells them apart; older methods are dashed or dotted, the paper's
+// and sky blue, bluish green and green, reddish purple with wine and rose), so that a reader with a
+// colour vision deficiency still tells them apart; older methods are dashed or dotted, the paper's
 // and what goes beyond it solid.
 const std::vector<Styled>& table() {
   using L = LineStyle;
