@@ -165,6 +165,29 @@ TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
   EXPECT_LT(std::abs(core::wrap_pi(*fused.heading_rad() - body.psi)), 1.0 * kDeg);
 }
 
+// A phone stands only a few seconds before a walk. After 4 s still (3 s of them judged still:
+// the first window takes 1 s), the bias learnt is the mean of those samples: 0.2 deg/s white
+// noise over 300 samples leaves 0.2 / sqrt(300) = 0.012 deg/s on an axis. A low-pass with
+// tau 2 s started from zero would still hold exp(-3 / 2) = 22 % of the 5.5 deg/s, 1.2 deg/s.
+TEST(FusedHeading, AShortStandLearnsTheWholeBias) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  body.bias_radps = Eigen::Vector3d(1.0, -2.0, 5.0) * kDeg;
+  std::mt19937 rng(11);
+  std::normal_distribution<double> gyro_noise(0.0, 0.2 * kDeg), acc_noise(0.0, 0.02);
+  for (int i = 0; i <= 400; ++i) {
+    auto s = body.sample(i * kDt, 0.0, kField);
+    for (int k = 0; k < 3; ++k) {
+      s.gyr_radps[k] += gyro_noise(rng);
+      s.acc_mps2[k] += acc_noise(rng);
+    }
+    fused.update(s);
+  }
+  // 0.1 deg/s: four times the noise's 0.021 deg/s over three axes, a tenth of the old error.
+  EXPECT_LT((fused.gyro_bias_radps() - body.bias_radps).norm(), 0.1 * kDeg);
+}
+
 // A turn in place that starts smoothly from rest, as people and the simulator's spin do
 // (smootherstep ramp to 200 deg/s in 1 s, the rate 2000 t^3 deg/s at first), then slows down
 // to rest the same way. Its first 0.17 s stay within the detector's 9 deg/s (3 allowed

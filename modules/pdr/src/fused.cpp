@@ -161,8 +161,13 @@ void FusedHeading::update(const BodySample& s) {
     if (still) {
       // From the window's middle, not this sample: see centre_gyr_radps.
       const Eigen::Vector3d& g = st.stillness.centre_gyr_radps();
-      st.bias_radps += lowpass_weight(dt, params_.bias_tau_s) * (g - st.bias_radps);
       st.still_s += dt;
+      // The mean of all still samples until they span bias_tau_s, then the low-pass: a
+      // low-pass started from zero would still hold exp(-still/tau) of the bias after a short
+      // stand (10 % after 4.6 s with tau 2 s), an error the heading integrates.
+      const double w = std::max(lowpass_weight(dt, params_.bias_tau_s),
+                                st.still_s > 0.0 ? dt / st.still_s : 1.0);
+      st.bias_radps += w * (g - st.bias_radps);
     }
     if (up) {
       const Eigen::Vector3d w = s.gyr_radps - st.bias_radps;

@@ -193,7 +193,9 @@ const Entry kFused[] = {
     {"fused.still_gyr_std_dps", "still: the standard deviation of every gyro axis is below this"},
     {"fused.still_max_rate_dps",
      "still: the mean rate is below this too (a steady turn has no spread)"},
-    {"fused.bias_tau_s", "time constant of the gyro-bias average while still"},
+    {"fused.bias_tau_s",
+     "the gyro bias is the mean of the still samples until they span this long, then a low-pass of "
+     "this time constant"},
     {"smoothed.huber_deg",
      "residuals beyond this get Huber weights, so disturbed stretches pull the offset line less"},
     {"smoothed.drift", "fit a constant drift rate too (the gyro bias left after standing)"},

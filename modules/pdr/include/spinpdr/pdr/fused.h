@@ -55,7 +55,9 @@ struct FusedParams {
   /// ... and a mean rate below this [deg/s]: a steady turn has no spread either. Above the
   /// biases of real phones (3-7 deg/s after a reboot).
   double still_max_rate_dps = 10.0;
-  double bias_tau_s = 2.0;  ///< time constant of the bias average while still [s]
+  /// The bias is the mean of the still samples until they span this long, then their
+  /// low-pass with this time constant, which follows a bias that wanders [s].
+  double bias_tau_s = 2.0;
 
   static FusedParams load(const config::Ini& ini);  ///< [fused]
 };
