@@ -4,7 +4,8 @@
 // held in front of the body): imports each logfile, runs it with the settings of
 // config_ini/real/ipin2023.ini (study::shared_run_sections) and prints closure % per trial and
 // algorithm as a Markdown table, with how many trials the methods beyond the paper win (spincal3d,
-// fused, smoothed, gridded), and how many spincal3d or fused win among the eight of issue 5
+// fused, smoothed, gridded, live), how many spincal3d or fused win among the eight of issue 5
+// (smoothed, gridded and live left out), and how many live wins among the causal methods
 // (smoothed and gridded left out).
 #include <unistd.h>
 #include <filesystem>
@@ -33,12 +34,14 @@ int main(int argc, char** argv) try {
   const auto table = spinpdr::study::closure_table(runs);
   std::cout << "IPIN 2023 Track 3 training trials: closure % of the distance walked\n\n"
             << spinpdr::study::to_markdown(table)
-            << "\nspincal3d, fused, smoothed or gridded best on "
-            << table.best_count({"spincal3d", "fused", "smoothed", "gridded"}) << " of "
+            << "\nspincal3d, fused, smoothed, gridded or live best on "
+            << table.best_count({"spincal3d", "fused", "smoothed", "gridded", "live"}) << " of "
             << table.runs.size()
-            << " trials; without smoothed and gridded, spincal3d or fused best on "
-            << spinpdr::study::closure_table(runs, {"smoothed", "gridded"})
+            << " trials; without smoothed, gridded and live, spincal3d or fused best on "
+            << spinpdr::study::closure_table(runs, {"smoothed", "gridded", "live"})
                    .best_count({"spincal3d", "fused"})
+            << "; among the causal methods (without smoothed and gridded), live best on "
+            << spinpdr::study::closure_table(runs, {"smoothed", "gridded"}).best_count({"live"})
             << "\n";
   fs::remove_all(work);
   return 0;
