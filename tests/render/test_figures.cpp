@@ -129,7 +129,7 @@ TEST(MapFigure, TheViewFollowsTheFocusAndAWanderingTrackIsCutWithAMarker) {
   EXPECT_TRUE(colour_near(all, p.x_px(205.0), p.y_px(5.0), magnetic));
 }
 
-TEST(MapFigure, TheLegendShowsTheExitMarkerOnlyWhenATrackLeavesTheView) {
+TEST(MapFigure, TheLegendShowsTheExitMarkerOnlyWhenATrackLeavesTheViewAndCountsThem) {
   // Two figures alike but for magnetic's track: 200 m east out of the view, or round the
   // square inside it. The legend's marker is the only grey (150, 150, 150) diamond there is.
   const auto grey = [](const Image& img) {
@@ -149,7 +149,11 @@ TEST(MapFigure, TheLegendShowsTheExitMarkerOnlyWhenATrackLeavesTheView) {
   stays.tracks[1].track = square(1.0);
   const auto o = small();
   // A filled diamond of radius 7 px is about 100 px.
-  EXPECT_GT(grey(render_map(leaves, o)), grey(render_map(stays, o)) + 50);
+  std::size_t n_leaves = 9, n_stays = 9;
+  EXPECT_GT(grey(render_map(leaves, o, &n_leaves)), grey(render_map(stays, o, &n_stays)) + 50);
+  // What the report's caption is written from.
+  EXPECT_EQ(n_leaves, 1u);
+  EXPECT_EQ(n_stays, 0u);
 }
 
 TEST(MapFigure, ALongLegendFitsASmallFigure) {

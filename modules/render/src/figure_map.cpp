@@ -230,7 +230,8 @@ MapProjection map_projection(const MapFigure& figure, const RenderOptions& optio
   return p;
 }
 
-Image render_map(const MapFigure& fig, const RenderOptions& options) {
+Image render_map(const MapFigure& fig, const RenderOptions& options,
+                 std::size_t* tracks_leaving_view) {
   Canvas c(options, true);
   const Frame f = world_frame(c.plot(), map_bounds(fig, options), fig.map);
   if (fig.map) draw_grid_map(c, f, *fig.map);
@@ -248,6 +249,7 @@ Image render_map(const MapFigure& fig, const RenderOptions& options) {
   draw_waypoints(c, f, fig, tracks);
   draw_ends(c, f, fig, tracks);
   const std::size_t exits = draw_exits(c, f, tracks);
+  if (tracks_leaving_view) *tracks_leaving_view = exits;
   if (!fig.waypoints.empty()) {
     const bool one = fig.waypoint_errors_for && !fig.waypoint_errors_for->empty();
     const bool none = fig.waypoint_errors_for && fig.waypoint_errors_for->empty();

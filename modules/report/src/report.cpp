@@ -252,6 +252,14 @@ void RunFigures::map_figure(Made& made) const {
   map_with_focus(made, f, focus, grid);
 }
 
+// What the map's caption says of the tracks cut at the view's edge: nothing when none is.
+std::string exits_caption(std::size_t leaving) {
+  if (leaving == 0) return "";
+  if (leaving == 1) return "; the track that leaves the view ends in a diamond at its edge";
+  return "; the " + std::to_string(leaving) +
+         " tracks that leave the view end in diamonds at its edge";
+}
+
 // The figure a reader looks at to see where they walked: fitted to the truth and the tracks
 // worth looking at, with one track's waypoint errors; every track in a small overview.
 void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
@@ -265,6 +273,8 @@ void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::M
   });
   f.focus = focus.algorithms;
   f.waypoint_errors_for = f.waypoints.empty() ? "" : focus.best;
+  std::size_t leaving = 0;
+  const render::Image image = render::render_map(f, options_.render, &leaving);
   add(made, "fig_map.png",
       "Tracks of " + names +
           (configured ? " ([render] map_algorithms)"
@@ -273,8 +283,8 @@ void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::M
           (f.waypoints.empty() || focus.best.empty()
                ? ""
                : ", waypoints with " + focus.best + "'s error") +
-          "; a track that leaves the view ends in a diamond at its edge (" + grid + ")",
-      render::render_map(f, options_.render));
+          exits_caption(leaving) + " (" + grid + ")",
+      image);
   if (all_in) return;
   render::MapFigure all = f;
   all.focus.clear();

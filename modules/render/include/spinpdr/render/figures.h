@@ -49,7 +49,10 @@ struct MapProjection {
 };
 /// The projection render_map uses for this figure at this size.
 MapProjection map_projection(const MapFigure& figure, const RenderOptions& options);
-Image render_map(const MapFigure& figure, const RenderOptions& options);
+/// tracks_leaving_view, when given, gets how many drawn tracks leave the view (their diamonds),
+/// so that a caption speaks of them only when there are some.
+Image render_map(const MapFigure& figure, const RenderOptions& options,
+                 std::size_t* tracks_leaving_view = nullptr);
 
 /// A time series: t [s], values in the figure's unit.
 struct Series {
