@@ -174,6 +174,15 @@ TEST(MapFigure, ALongLegendFitsASmallFigure) {
     for (int x = p.px0 + static_cast<int>(p.px_per_m * 10.0) + 20; x < img.width_px; ++x)
       grey += img.at(x, y) == Rgb{150, 150, 150};
   EXPECT_GT(grey, 50) << "the ends' 10 x 10 px square";
+  // The longest label, "ends (track colour)", would pass the right edge at the plot's text
+  // size; at a smaller one no text reaches the last 3 columns.
+  int dark = 0;
+  for (int y = 0; y < img.height_px; ++y)
+    for (int x = img.width_px - 3; x < img.width_px; ++x) {
+      const Rgb c = img.at(x, y);
+      dark += c.r < 128 && c.g < 128 && c.b < 128;
+    }
+  EXPECT_EQ(dark, 0) << "a legend label is cut at the figure's right edge";
 }
 
 TEST(MapFigure, WaypointErrorsOfOneTrackOnly) {

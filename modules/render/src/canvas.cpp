@@ -127,7 +127,8 @@ std::string tick_label(double v, double spacing) {
 
 namespace {
 int legend_width(const RenderOptions& options, bool legend) {
-  return legend ? std::min(260, options.width_px / 4) : 0;
+  // A quarter of the figure, but room for a legend line at a legible size in a small one.
+  return legend ? std::min(260, std::max(180, options.width_px / 4)) : 0;
 }
 }  // namespace
 
@@ -202,9 +203,23 @@ int Canvas::legend_step_px(std::size_t entries) const {
   return std::clamp((legend_.height - 12) / static_cast<int>(entries), 14, 24);
 }
 
+double Canvas::legend_text_scale(const std::vector<LegendEntry>& entries) const {
+  // One size for every label, the largest at which the longest fits the figure (a small
+  // overview's column is narrow); under 0.3 the text would not be legible, so it is cut.
+  const int room = mat_.cols - (legend_.x + 48) - 4;
+  double scale = 0.5;
+  for (const auto& e : entries) {
+    int baseline = 0;
+    const int w = cv::getTextSize(e.label, kFont, 0.5, 1, &baseline).width;
+    if (w > room) scale = std::min(scale, 0.5 * room / w);
+  }
+  return std::max(0.3, scale);
+}
+
 void Canvas::legend(const std::vector<LegendEntry>& entries) {
   if (legend_.width <= 0) return;
   const int step = legend_step_px(entries.size());
+  const double scale = legend_text_scale(entries);
   int y = legend_.y + 12;
   for (const auto& e : entries) {
     const cv::Point a(legend_.x, y), b(legend_.x + 40, y);
@@ -232,7 +247,7 @@ void Canvas::legend(const std::vector<LegendEntry>& entries) {
         break;
       }
     }
-    text(e.label, {legend_.x + 48, y + 5}, 0.5, kBlack);
+    text(e.label, {legend_.x + 48, y + 5}, scale, kBlack);
     y += step;
   }
 }

@@ -69,6 +69,9 @@ class Canvas {
   /// The legend's line spacing for `entries` lines: 24 px, closer (down to 14 px, the text's
   /// height) when that many would run past the bottom of a small figure.
   int legend_step_px(std::size_t entries) const;
+  /// The labels' text scale: 0.5, smaller (down to 0.3) when the longest would pass the
+  /// figure's right edge.
+  double legend_text_scale(const std::vector<LegendEntry>& entries) const;
   /// A line through the points, clipped to the plot; a gap where consecutive x differ by more
   /// than max_gap or |dy| exceeds max_jump (in data units), and at non-finite points.
   void line(const Frame& f, const std::vector<double>& x, const std::vector<double>& y, Rgb c,
