@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -24,6 +25,7 @@
 #include "spinpdr/pipeline/algorithms.h"
 #include "spinpdr/pipeline/first_pass.h"
 #include "spinpdr/pipeline/sample_checks.h"
+#include "spinpdr/stats/order.h"
 
 namespace {
 
@@ -86,12 +88,6 @@ std::pair<std::uint64_t, std::uint64_t> replay(const pipeline::RunConfig& cfg,
   return {samples, steps};
 }
 
-double percentile(std::vector<double> v, double q) {
-  const auto k = static_cast<std::size_t>(q * static_cast<double>(v.size() - 1));
-  std::nth_element(v.begin(), v.begin() + static_cast<std::ptrdiff_t>(k), v.end());
-  return v[k];
-}
-
 }  // namespace
 
 int main(int argc, char** argv) try {
@@ -121,9 +117,9 @@ int main(int argc, char** argv) try {
     for (const double x : v) sum += x;
     // Streaming estimators give one heading per sample, from the samples up to it, and have no
     // way to revise it later: its delay is 0 (metrics.json delay_s).
-    std::printf("| %s | 0 | %.0f | %.0f | %.0f |\n", name(a).c_str(),
-                sum / static_cast<double>(v.size()), percentile(v, 0.99),
-                *std::max_element(v.begin(), v.end()));
+    std::printf(
+        "| %s | 0 | %.0f | %.0f | %.0f |\n", name(a).c_str(), sum / static_cast<double>(v.size()),
+        spinpdr::stats::quantile(v, 0.99).value_or(NAN), *std::max_element(v.begin(), v.end()));
   }
   return 0;
 } catch (const std::exception& e) {
