@@ -7,6 +7,8 @@
 
 #include <cmath>
 #include <numeric>
+#include <string>
+#include <utility>
 
 #include "test_support.h"
 
@@ -45,7 +47,7 @@ TEST(SimStudy, PaperLoop150MeetsTheGoalsOverTenSeeds) {
 
 // The issue's goal for the methods beyond the paper: where anomalies beside the corridors turn
 // the field, fused (gated magnetometer and gyro) closes the loop in at most half of spincal's
-// closure and within 1 %. Measured 0.54 % against 1.38 % (docs/accuracy.md, "Accuracy on simulated
+// closure and within 1 %. Measured 0.51 % against 1.38 % (docs/accuracy.md, "Accuracy on simulated
 // walks").
 TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
   test::TempDir dir;
@@ -65,7 +67,7 @@ TEST(SimStudy, IndoorDisturbedFusedHalvesTheClosureOfSpincal) {
 // Beyond the issue's goal: smoothed (fused's gyro and one offset line fitted to the field of
 // the whole walk) on the same steel walk. Each anomaly pulls on the line for the few metres
 // it lasts instead of steering the heading there, so the line should do no worse than fused's
-// gates: measured closure 0.33 % against 0.54 %, ATE 0.14 m against 0.23 m (docs/accuracy.md).
+// gates: measured closure 0.33 % against 0.51 %, ATE 0.14 m against 0.23 m (docs/accuracy.md).
 TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
   test::TempDir dir;
   const auto runs = ten_seeds(dir, "config_ini/scenarios/indoor_disturbed.ini",
@@ -74,6 +76,24 @@ TEST(SimStudy, IndoorDisturbedSmoothedDoesNoWorseThanFused) {
   EXPECT_LE(median_over_seeds(runs, "smoothed", kClosure),
             median_over_seeds(runs, "fused", kClosure));
   EXPECT_LE(median_over_seeds(runs, "smoothed", kAte), median_over_seeds(runs, "fused", kAte));
+}
+
+// Issue 26's goal for the causal heading on the simulated walks: live's median closure no
+// worse than fused's by more than 10 %, on the paper's loop and on the steel walk. Measured
+// 0.13 % against 0.26 % and 0.53 % against 0.51 % (docs/accuracy.md); before the gyro bias
+// was the mean of the still samples, the steel walk's was 0.83 % against 0.54 %.
+TEST(SimStudy, LiveClosesWithinTenPercentOfFusedOnBothSimulatedWalks) {
+  for (const auto& [scenario, run_ini] :
+       {std::pair<std::string, std::string>{"config_ini/scenarios/paper_loop150.ini",
+                                            "config_ini/paper_chest.ini"},
+        {"config_ini/scenarios/indoor_disturbed.ini", "config_ini/sim/indoor_disturbed.ini"}}) {
+    test::TempDir dir;
+    const auto runs = ten_seeds(dir, scenario, run_ini);
+    ASSERT_EQ(runs.size(), 10u);
+    EXPECT_LE(median_over_seeds(runs, "live", kClosure),
+              1.1 * median_over_seeds(runs, "fused", kClosure))
+        << scenario;
+  }
 }
 
 // The simulator turns the Earth's field by its [magnetic] declination_deg and the estimators
