@@ -135,14 +135,12 @@ TEST(FusedHeading, DipOnlyAnomalyIsRejectedToo) {
   EXPECT_FALSE(fused.last_field_undisturbed());
 }
 
-TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
-  FusedParams p;
-  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
-  Turning body;
-  body.bias_radps = Eigen::Vector3d(1.0, -2.0, 5.0) * kDeg;  // |b| 5.5 deg/s, 5 about z
-  std::mt19937 rng(7);
+// `last` + 1 samples of `body` standing still from t = 0, with 0.2 deg/s gyro and 0.02 m/s^2
+// accelerometer white noise from `seed`.
+void stand_still(FusedHeading& fused, const Turning& body, int last, unsigned seed) {
+  std::mt19937 rng(seed);
   std::normal_distribution<double> gyro_noise(0.0, 0.2 * kDeg), acc_noise(0.0, 0.02);
-  for (int i = 0; i <= 3000; ++i) {  // 30 s still
+  for (int i = 0; i <= last; ++i) {
     auto s = body.sample(i * kDt, 0.0, kField);
     for (int k = 0; k < 3; ++k) {
       s.gyr_radps[k] += gyro_noise(rng);
@@ -150,6 +148,14 @@ TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
     }
     fused.update(s);
   }
+}
+
+TEST(FusedHeading, BiasConvergesOnAStillSensorWithA5DegPerSecondBias) {
+  FusedParams p;
+  FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
+  Turning body;
+  body.bias_radps = Eigen::Vector3d(1.0, -2.0, 5.0) * kDeg;  // |b| 5.5 deg/s, 5 about z
+  stand_still(fused, body, 3000, 7);                         // 30 s
   // Averaging 0.2 deg/s white noise over tau = 2 s at 100 Hz leaves about
   // 0.2 / sqrt(2 * 2 * 100) = 0.01 deg/s; the window start (1 s) costs nothing after 29 s.
   EXPECT_LT((fused.gyro_bias_radps() - body.bias_radps).norm(), 0.05 * kDeg);
@@ -174,16 +180,7 @@ TEST(FusedHeading, AShortStandLearnsTheWholeBias) {
   FusedHeading fused(p, FieldCalibration{}, kReference, 0.0);
   Turning body;
   body.bias_radps = Eigen::Vector3d(1.0, -2.0, 5.0) * kDeg;
-  std::mt19937 rng(11);
-  std::normal_distribution<double> gyro_noise(0.0, 0.2 * kDeg), acc_noise(0.0, 0.02);
-  for (int i = 0; i <= 400; ++i) {
-    auto s = body.sample(i * kDt, 0.0, kField);
-    for (int k = 0; k < 3; ++k) {
-      s.gyr_radps[k] += gyro_noise(rng);
-      s.acc_mps2[k] += acc_noise(rng);
-    }
-    fused.update(s);
-  }
+  stand_still(fused, body, 400, 11);
   // 0.1 deg/s: four times the noise's 0.021 deg/s over three axes, a tenth of the old error.
   EXPECT_LT((fused.gyro_bias_radps() - body.bias_radps).norm(), 0.1 * kDeg);
 }
