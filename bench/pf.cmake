@@ -8,3 +8,8 @@ target_include_directories(pf_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/mapmatch
 target_link_libraries(pf_study PRIVATE spinpdr::study)
 target_compile_definitions(pf_study PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 spinpdr_warnings(pf_study)
+
+# Where the filter's particles die on one walk, by the map's cell classes (issue 24, item 2).
+add_executable(pf_deaths pf_deaths.cpp)
+target_link_libraries(pf_deaths PRIVATE spinpdr::mapmatch spinpdr::io)
+spinpdr_warnings(pf_deaths)
