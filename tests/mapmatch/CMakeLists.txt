@@ -3,6 +3,7 @@ add_executable(test_mapmatch
   test_map_build.cpp
   test_map_file.cpp
   test_particle_filter.cpp
+  test_step_bound.cpp
   test_modes.cpp
   test_particle_stage.cpp
   office_study.cpp

@@ -34,6 +34,7 @@ FilterParams FilterParams::load(const config::Ini& ini) {
   s.get("heading_sigma_deg", p.heading_sigma_deg, 0.0, 90.0);
   s.get("bias_walk_deg", p.bias_walk_deg, 0.0, 90.0);
   s.get("scale_walk", p.scale_walk, 0.0, 1.0);
+  s.get("max_step_m", p.max_step_m, 0.0, 100.0);
   s.get("free_threshold", p.free_threshold, 0.0, 1.0);
   s.get("resample_ess", p.resample_ess, 0.0, 1.0);
   s.get("mag_algorithm", p.mag_algorithm);

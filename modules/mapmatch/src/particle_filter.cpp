@@ -209,6 +209,9 @@ void ParticleFilter::step(const StepInput& in) {
   const double heading_sigma = params_.heading_sigma_deg * core::kDegToRad;
   const double length_sigma = params_.length_sigma;
   const double lo = params_.scale_min, hi = params_.scale_max;
+  // A step no walker makes is the step-length model failing (e.g. an acceleration spike), not
+  // a measurement: the step happened, its length is unknown up to the bound.
+  const bool length_known = !(params_.max_step_m > 0.0 && in.length_m > params_.max_step_m);
   const bool use_mag = in.mag_heading_rad.has_value();
   const double mag =
       use_mag ? *in.mag_heading_rad + params_.heading_offset_deg * core::kDegToRad : 0.0;
@@ -220,7 +223,8 @@ void ParticleFilter::step(const StepInput& in) {
     const double bias = s.bias[i] + bias_walk * z[0];
     const double scale = std::clamp(s.scale[i] + scale_walk * z[1], lo, hi);
     const double dir = in.heading_rad + bias + heading_sigma * z[2];
-    const double len = in.length_m * scale * (1.0 + length_sigma * z[3]);
+    const double len = length_known ? in.length_m * scale * (1.0 + length_sigma * z[3])
+                                    : params_.max_step_m * rng_.uniform();
     // Single precision is plenty for a direction (1e-7 rad) and twice as fast.
     const auto dir_f = static_cast<float>(dir);
     const double nx = s.x[i] + len * std::cos(dir_f), ny = s.y[i] + len * std::sin(dir_f);
@@ -265,8 +269,12 @@ void ParticleFilter::reseed(const StepInput& in) {
                params_.reseed_max_spread_m);
   const Estimate& last = s.estimates.back();
   const double dir = in.heading_rad + last.bias_rad;
-  const double cx = last.x_m + in.length_m * last.scale * std::cos(dir);
-  const double cy = last.y_m + in.length_m * last.scale * std::sin(dir);
+  // A step of unknown length (over max_step_m) moves the centre by its mean, half the bound.
+  const double len = params_.max_step_m > 0.0 && in.length_m > params_.max_step_m
+                         ? 0.5 * params_.max_step_m
+                         : in.length_m * last.scale;
+  const double cx = last.x_m + len * std::cos(dir);
+  const double cy = last.y_m + len * std::sin(dir);
   if (params_.kld) resize(static_cast<std::size_t>(params_.max_particles));
   const std::size_t n = s.x.size();
   for (std::size_t i = 0; i < n; ++i) {

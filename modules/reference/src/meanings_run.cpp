@@ -263,6 +263,9 @@ const Entry kFilter[] = {
     {"particle_filter.heading_sigma_deg", "white heading noise per step"},
     {"particle_filter.bias_walk_deg", "random walk of the heading bias per step"},
     {"particle_filter.scale_walk", "random walk of the step-length scale per step"},
+    {"particle_filter.max_step_m",
+     "longer PDR steps are the step-length model failing: each particle moves a length drawn "
+     "uniformly from 0 to this instead (walkers' steps reach about 1 m); 0: no bound"},
     {"particle_filter.free_threshold",
      "a cell is free when MRPT's probability of free space is above this (0.5: unknown is wall)"},
     {"particle_filter.resample_ess",

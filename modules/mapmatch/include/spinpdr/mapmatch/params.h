@@ -20,6 +20,8 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 ///   bias  += N(0, bias_walk_deg)              scale += N(0, scale_walk), kept in scale_min..max
 ///   dir    = psi + heading_offset + bias + N(0, heading_sigma_deg)
 ///   (x, y) += L * scale * (1 + N(0, length_sigma)) * (cos dir, sin dir)
+/// A step longer than max_step_m has an unknown length: each particle draws it uniformly from
+/// 0 to max_step_m (no scale, no length noise).
 /// A particle whose step segment touches a wall cell gets weight 0 (exact grid traversal,
 /// not the end point only); with `mag_algorithm` each weight is also multiplied by a Gaussian
 /// in the difference between the particle's heading and that algorithm's heading. Resampling
@@ -63,9 +65,14 @@ struct FilterParams {
   double heading_sigma_deg = 1.0;  ///< heading noise per step (white)
   double bias_walk_deg = 0.05;     ///< heading bias random walk per step
   double scale_walk = 0.001;       ///< step-scale random walk per step
-  double free_threshold = 0.5;     ///< a cell is free when MRPT's P(free) is above this
-  double resample_ess = 0.5;       ///< resample when ESS < resample_ess * particles
-  std::string mag_algorithm;       ///< heading algorithm used as magnetometer evidence; empty: none
+  // The longest step a walker makes, about 1 m, with room for a brisk or running step. A PDR
+  // step longer than this is the step-length model failing (an acceleration spike at a sharp
+  // turn gave 6-18 m steps on building_walk.ini; docs/particle-filter.md, issue 24 item 2):
+  // each particle moves by a length drawn uniformly from 0 to this instead. 0: no bound.
+  double max_step_m = 1.5;
+  double free_threshold = 0.5;  ///< a cell is free when MRPT's P(free) is above this
+  double resample_ess = 0.5;    ///< resample when ESS < resample_ess * particles
+  std::string mag_algorithm;    ///< heading algorithm used as magnetometer evidence; empty: none
   double mag_sigma_deg = 20.0;
   double reseed_spread_m = 1.0;
   double reseed_growth = 2.0;
