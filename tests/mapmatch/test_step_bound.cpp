@@ -1,5 +1,5 @@
 // max_step_m: a PDR step no walker makes (the step-length model failing, as on
-// building_walk.ini's sharp turns, where acceleration spikes gave 6-18 m steps) must not
+// building_walk.ini's sharp turns, where acceleration spikes gave 5-18 m steps) must not
 // throw the whole cloud through a wall; without the bound it does (issue 24, item 2).
 #include <gtest/gtest.h>
 
