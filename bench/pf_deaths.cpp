@@ -156,6 +156,17 @@ Deaths shadow_step(const mm::ParticleFilter& pf, const mm::FilterParams& p, cons
   return d;
 }
 
+// One line of the per-step table (the header in main).
+void print_step(std::size_t k, const mrpt::poses::CPose2D& truth, const mm::Estimate& e,
+                const Deaths& d, double clear_blocked_m, double clear_occupied_m, bool reseeded) {
+  std::cout << k << ' ' << truth.x() << ' ' << truth.y() << ' '
+            << std::hypot(e.x_m - truth.x(), e.y_m - truth.y()) << ' ' << e.spread_m << ' '
+            << d.total() << ' ' << d.by_class[kUnknown] << ' ' << d.by_class[kOccupied] << ' '
+            << clear_blocked_m << ' ' << clear_occupied_m << ' ' << e.bias_rad * 180.0 / M_PI << ' '
+            << std::setprecision(3) << e.scale << std::setprecision(2)
+            << (reseeded ? " RESEED" : "") << '\n';
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -204,12 +215,7 @@ int main(int argc, char** argv) {
       reseed_gaps += " " + std::to_string(k) + " (" +
                      (long_steps.empty() ? "-" : std::to_string(k - long_steps.back().first)) + ")";
     if (k % 10 == 0 || reseeded || std::getenv("PF_DEATHS_ALL"))
-      std::cout << k << ' ' << truth.x() << ' ' << truth.y() << ' '
-                << std::hypot(e.x_m - truth.x(), e.y_m - truth.y()) << ' ' << e.spread_m << ' '
-                << d.total() << ' ' << d.by_class[kUnknown] << ' ' << d.by_class[kOccupied] << ' '
-                << cb << ' ' << co << ' ' << e.bias_rad * 180.0 / M_PI << ' '
-                << std::setprecision(3) << e.scale << std::setprecision(2)
-                << (reseeded ? " RESEED" : "") << '\n';
+      print_step(k, truth, e, d, cb, co, reseeded);
   }
   const double steps = static_cast<double>(track.size() - 1), all = died.total();
   std::cout << "particle weight killed per step (shadow): " << std::setprecision(4) << all / steps
