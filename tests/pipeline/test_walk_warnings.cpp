@@ -50,6 +50,23 @@ TEST(StepWarnings, CountAndDistanceWarnOnlyBeyondTwentyPercent) {
   EXPECT_NE(w[1].find("spinpdr fit-steps"), std::string::npos) << w[1];
 }
 
+TEST(StepWarnings, StepsLongerThanAWalkersAreCountedWithTheLongest) {
+  StepFacts f;
+  f.acc_samples = 1000;
+  f.detected = 437;
+  EXPECT_TRUE(step_warnings(f).empty()) << all(step_warnings(f));
+  f.long_steps = 3;
+  f.longest_step_m = 18.14;
+  f.longest_step_after_s = 276.04;
+  const auto w = step_warnings(f);
+  ASSERT_EQ(w.size(), 1u) << all(w);
+  EXPECT_EQ(w[0].rfind("3 of 437 steps are longer than 1.5 m, more than a walker's (the longest "
+                       "18.1 m at 276.0 s)",
+                       0),
+            0u)
+      << w[0];
+}
+
 TEST(FloorWarning, AWalkOverSeveralFloorsSaysWhichAndHowOften) {
   EXPECT_FALSE(floor_warning({}));
   EXPECT_FALSE(floor_warning({{0, 0, 0, 2}, {1, 5, 0, 2}}));

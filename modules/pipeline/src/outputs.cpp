@@ -262,7 +262,16 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
   facts.acc_samples = acc_samples_;
   facts.detected = step_events_.size();
   facts.true_steps = m.steps.true_steps;
-  for (const double l : step_lengths_m_) facts.estimated_distance_m += l;
+  for (std::size_t i = 0; i < step_lengths_m_.size(); ++i) {
+    const double l = step_lengths_m_[i];
+    facts.estimated_distance_m += l;
+    if (l <= kLongestStep_m) continue;
+    ++facts.long_steps;
+    if (l > facts.longest_step_m) {
+      facts.longest_step_m = l;
+      facts.longest_step_after_s = step_events_[i].t_s - t0_s;
+    }
+  }
   if (ref.length_m > 0.0) facts.walked_distance_m = ref.length_m;
   facts.walked_distance_source = ref.length_source;
   for (const auto& w : step_warnings(facts)) warnings.push_back(config_.name + ": " + w);

@@ -58,6 +58,15 @@ std::vector<std::string> step_warnings(const StepFacts& f) {
       << signed_pct(pct) << "): fit [step_length] to this walker with `spinpdr fit-steps`";
     if (std::abs(pct) > kStepWarning_pct) out.push_back(o.str());
   }
+  if (f.long_steps > 0) {
+    std::ostringstream o;
+    o << std::fixed << std::setprecision(1) << f.long_steps << " of " << f.detected
+      << " steps are longer than " << kLongestStep_m << " m, more than a walker's (the longest "
+      << f.longest_step_m << " m at " << f.longest_step_after_s
+      << " s): an acceleration spike (a knock, a bump, a sharp turn at speed) passed for a "
+         "step; the tracks keep them as the step-length model gave them (see steps.csv)";
+    out.push_back(o.str());
+  }
   return out;
 }
 

@@ -18,7 +18,16 @@ struct StepFacts {
   double estimated_distance_m = 0.0;        ///< the step lengths' sum [m]
   std::optional<double> walked_distance_m;  ///< from the truth, waypoints or the INI [m]
   std::string walked_distance_source;       ///< "ground_truth", "waypoints", "true_distance_m"
+  std::size_t long_steps = 0;               ///< steps longer than kLongestStep_m
+  double longest_step_m = 0.0;              ///< [m]
+  double longest_step_after_s = 0.0;        ///< when, after the run's first sample [s]
 };
+
+/// The longest step a walker makes is about 1 m; this leaves room for a brisk one. A longer
+/// step is the step-length model failing on an acceleration spike (a knock, a bump, a sharp
+/// turn at speed): both models read the length from the step's |a| range. The particle
+/// filter's [particle_filter] max_step_m has the same default, for the same reason.
+constexpr double kLongestStep_m = 1.5;
 
 /// Off by more than this share of the truth, a step count or a distance is a setup problem
 /// (a threshold, a step constant for another person or phone), not the noise of a good one:
@@ -26,7 +35,8 @@ struct StepFacts {
 constexpr double kStepWarning_pct = 20.0;
 
 /// One line each: no steps at all; a step count or a distance more than kStepWarning_pct off
-/// its truth, with what to change. Without accelerometer samples, nothing (the run says so).
+/// its truth, with what to change; steps longer than kLongestStep_m. Without accelerometer samples,
+/// nothing (the run says so).
 std::vector<std::string> step_warnings(const StepFacts& facts);
 
 /// When the waypoints lie on more than one floor, or the barometer sees the walk change floor:
