@@ -1,5 +1,6 @@
 #include "spinpdr/pdr/smoothed.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "spinpdr/config/section.h"
@@ -26,16 +27,21 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
   if (samples.empty()) return std::nullopt;
   OffsetLine line;
   CircularMean start;
-  double t_sum = 0.0;
+  double t_sum = 0.0, t_min = HUGE_VAL, t_max = -HUGE_VAL;
   for (const auto& s : samples) {
     start.add(s.offset_rad);
     t_sum += s.t_s;
+    t_min = std::min(t_min, s.t_s);
+    t_max = std::max(t_max, s.t_s);
   }
   line.offset_rad = start.mean_rad();
   // Times about their mean: the normal equations stay well conditioned on UNIX clocks.
   line.t_ref_s = t_sum / static_cast<double>(samples.size());
   // Each pass solves for a correction to the line from the wrapped residuals, so that offsets
-  // on either side of +-pi are one cluster. 30 passes: Huber's IRLS settles within a few.
+  // on either side of +-pi are one cluster. At most 30 passes: Huber's IRLS settles within a
+  // few, and stops once a pass moves the line by under 1e-9 rad anywhere in the span (live
+  // refits once a second over the whole walk so far, so the passes are most of its cost).
+  const double half_span_s = 0.5 * (t_max - t_min) + std::abs(0.5 * (t_max + t_min) - line.t_ref_s);
   for (int pass = 0; pass < 30; ++pass) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, y0 = 0.0, y1 = 0.0;
     for (const auto& s : samples) {
@@ -49,12 +55,16 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
       y1 += w * dt * r;
     }
     const double det = s0 * s2 - s1 * s1;
+    double d_offset = 0.0, d_drift = 0.0;
     if (drift && det > 1e-12 * s0 * s2) {
-      line.offset_rad += (s2 * y0 - s1 * y1) / det;
-      line.drift_radps += (s0 * y1 - s1 * y0) / det;
+      d_offset = (s2 * y0 - s1 * y1) / det;
+      d_drift = (s0 * y1 - s1 * y0) / det;
     } else {
-      line.offset_rad += y0 / s0;
+      d_offset = y0 / s0;
     }
+    line.offset_rad += d_offset;
+    line.drift_radps += d_drift;
+    if (std::abs(d_offset) + std::abs(d_drift) * half_span_s < 1e-9) break;
   }
   line.offset_rad = core::wrap_pi(line.offset_rad);
   return line;
