@@ -112,7 +112,7 @@ class RunFigures {
   // Each reads the run's files and the members below, and changes nothing but `made`: the
   // figures are drawn at the same time.
   void map_figure(Made& made) const;
-  void map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
+  void map_with_focus(Made& made, render::MapFigure& f, const detail::MapFocus& focus,
                       const std::string& grid) const;
   void heading_figure(Made& made) const;
   /// Drawn with the heading figure, from the headings it read.
@@ -262,7 +262,9 @@ std::string exits_caption(std::size_t leaving) {
 
 // The figure a reader looks at to see where they walked: fitted to the truth and the tracks
 // worth looking at, with one track's waypoint errors; every track in a small overview.
-void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::MapFocus& focus,
+// `f` is drawn twice, with the focus and then as the overview, not copied: its tracks and
+// ground truth are the run's largest reads.
+void RunFigures::map_with_focus(Made& made, render::MapFigure& f, const detail::MapFocus& focus,
                                 const std::string& grid) const {
   const std::string names = config::listed(focus.algorithms);
   const bool configured = !options_.render.map_algorithms.empty();
@@ -286,15 +288,14 @@ void RunFigures::map_with_focus(Made& made, render::MapFigure f, const detail::M
           exits_caption(leaving) + " (" + grid + ")",
       image);
   if (all_in) return;
-  render::MapFigure all = f;
-  all.focus.clear();
-  all.waypoint_errors_for = "";
-  all.title = run_.name + ": every track";
+  f.focus.clear();
+  f.waypoint_errors_for = "";
+  f.title = run_.name + ": every track";
   render::RenderOptions small = options_.render;
   small.width_px = std::max(480, options_.render.width_px / 2);
   small.height_px = std::max(320, options_.render.height_px / 2);
   add(made, "fig_map_all.png", "Overview: every algorithm's track (" + grid + ")",
-      render::render_map(all, small));
+      render::render_map(f, small));
 }
 
 std::optional<render::Series> RunFigures::truth_heading() const {

@@ -72,12 +72,20 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
 }
 
 // The stride that leaves at most max_rows of a file's data lines (a cheap first pass).
-std::size_t stride_for(const std::string& path, std::size_t max_rows) {
+std::size_t data_rows(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw core::IoError(path, "cannot be opened");
   std::size_t rows = 0;
   for (std::string line; std::getline(in, line);) rows += is_data(line);
+  return rows;
+}
+
+std::size_t stride_of(std::size_t rows, std::size_t max_rows) {
   return std::max<std::size_t>(1, (rows + max_rows - 1) / std::max<std::size_t>(1, max_rows));
+}
+
+std::size_t stride_for(const std::string& path, std::size_t max_rows) {
+  return stride_of(data_rows(path), max_rows);
 }
 
 }  // namespace
@@ -92,8 +100,9 @@ std::vector<std::vector<double>> read_columns_thinned(const std::string& path, s
 }
 
 core::Track read_track_thinned(const std::string& path, std::size_t max_poses) {
-  const std::size_t stride = stride_for(path, max_poses);
+  const std::size_t rows = data_rows(path), stride = stride_of(rows, max_poses);
   core::Track out;
+  out.reserve(rows / stride + 2);  // no doubling of a large vector while it fills
   io::TrackReader reader(path);
   std::size_t n = 0;
   bool last_kept = true;
