@@ -45,12 +45,11 @@ void LiveHeading::reset() {
 void LiveHeading::update(const BodySample& sample) {
   State& st = state_;
   st.t_s = sample.t_s;
-  const bool kept = st.field.update(sample, line_params_.max_rate_hz);
+  st.field.update(sample, line_params_.max_rate_hz);
   if (grid_) {  // only the snap needs each step's heading
     st.gyro_sum_rad += st.field.fused.gyro_psi_rad();
     ++st.gyro_n;
   }
-  if (kept && sample.t_s < walk_start_s_) st.first_walking = st.field.offsets.size();
   if (!st.field.offsets.empty() && sample.t_s - st.last_fit_t_s >= params_.refit_s)
     fit_line(sample.t_s);
 }
@@ -58,14 +57,11 @@ void LiveHeading::update(const BodySample& sample) {
 void LiveHeading::fit_line(double t_s) {
   State& st = state_;
   st.last_fit_t_s = t_s;
-  // The walk's field once there is some, else the standing spot's (smoothed's choice too).
-  const auto first = st.first_walking < st.field.offsets.size()
-                         ? st.field.offsets.begin() + static_cast<std::ptrdiff_t>(st.first_walking)
-                         : st.field.offsets.begin();
-  const std::vector<OffsetSample> chosen(first, st.field.offsets.end());
-  const bool drift =
-      line_params_.drift && chosen.back().t_s - chosen.front().t_s >= params_.drift_after_s;
-  if (const auto line = fit_offset_line(chosen, line_params_.huber_deg * core::kDegToRad, drift)) {
+  const OffsetSample* first = st.field.first_fitted(walk_start_s_);
+  const OffsetSample* last = st.field.offsets.data() + st.field.offsets.size();
+  const bool drift = line_params_.drift && (last - 1)->t_s - first->t_s >= params_.drift_after_s;
+  if (const auto line =
+          fit_offset_line(first, last, line_params_.huber_deg * core::kDegToRad, drift)) {
     st.line = *line;
     ++st.line_fits;
   }

@@ -22,13 +22,14 @@ SmoothedParams SmoothedParams::load(const config::Ini& ini) {
   return p;
 }
 
-std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
+std::optional<OffsetLine> fit_offset_line(const OffsetSample* first, const OffsetSample* last,
                                           double huber_rad, bool drift) {
-  if (samples.empty()) return std::nullopt;
+  if (first == last) return std::nullopt;
   OffsetLine line;
   CircularMean start;
   double t_sum = 0.0, t_min = HUGE_VAL, t_max = -HUGE_VAL;
-  for (const auto& s : samples) {
+  for (const OffsetSample* p = first; p != last; ++p) {
+    const OffsetSample& s = *p;
     start.add(s.offset_rad);
     t_sum += s.t_s;
     t_min = std::min(t_min, s.t_s);
@@ -36,15 +37,16 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
   }
   line.offset_rad = start.mean_rad();
   // Times about their mean: the normal equations stay well conditioned on UNIX clocks.
-  line.t_ref_s = t_sum / static_cast<double>(samples.size());
+  line.t_ref_s = t_sum / static_cast<double>(last - first);
   // Each pass solves for a correction to the line from the wrapped residuals, so that offsets
   // on either side of +-pi are one cluster. At most 30 passes: Huber's IRLS settles within a
   // few, and stops once a pass moves the line by under 1e-9 rad anywhere in the span (live
   // refits once a second over the whole walk so far, so the passes are most of its cost).
-  const double half_span_s = 0.5 * (t_max - t_min) + std::abs(0.5 * (t_max + t_min) - line.t_ref_s);
+  const double reach_s = std::max(t_max - line.t_ref_s, line.t_ref_s - t_min);
   for (int pass = 0; pass < 30; ++pass) {
     double s0 = 0.0, s1 = 0.0, s2 = 0.0, y0 = 0.0, y1 = 0.0;
-    for (const auto& s : samples) {
+    for (const OffsetSample* p = first; p != last; ++p) {
+      const OffsetSample& s = *p;
       const double r = core::wrap_pi(s.offset_rad - line.at(s.t_s));
       const double w = std::abs(r) <= huber_rad ? 1.0 : huber_rad / std::abs(r);
       const double dt = s.t_s - line.t_ref_s;
@@ -64,7 +66,7 @@ std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& sampl
     }
     line.offset_rad += d_offset;
     line.drift_radps += d_drift;
-    if (std::abs(d_offset) + std::abs(d_drift) * half_span_s < 1e-9) break;
+    if (std::abs(d_offset) + std::abs(d_drift) * reach_s < 1e-9) break;
   }
   line.offset_rad = core::wrap_pi(line.offset_rad);
   return line;
@@ -84,18 +86,23 @@ void SmoothedHeading::reset() {
   state_ = State(prototype_);
 }
 
-bool FieldOffsets::update(const BodySample& sample, double max_rate_hz) {
+void FieldOffsets::update(const BodySample& sample, double max_rate_hz) {
   if (sample.t_s >= hold_bias_from_s) fused.hold_bias();
   fused.update(sample);
-  if (fused.magnetic_samples() == fused_mag_samples) return false;
+  if (fused.magnetic_samples() == fused_mag_samples) return;
   fused_mag_samples = fused.magnetic_samples();
   const double psi = fused.last_magnetic_rad();
   if (!start_rad) start_rad = psi;
   // 0.999: samples a period apart are often a rounding under it.
-  if (sample.t_s - last_kept_t_s < 0.999 / max_rate_hz) return false;
+  if (sample.t_s - last_kept_t_s < 0.999 / max_rate_hz) return;
   last_kept_t_s = sample.t_s;
   offsets.push_back({sample.t_s, core::wrap_pi(psi - *gyro_heading_rad())});
-  return true;
+}
+
+const OffsetSample* FieldOffsets::first_fitted(double walk_start_s) const {
+  const auto it = std::lower_bound(offsets.begin(), offsets.end(), walk_start_s,
+                                   [](const OffsetSample& s, double t_s) { return s.t_s < t_s; });
+  return offsets.data() + (it == offsets.end() ? 0 : it - offsets.begin());
 }
 
 std::optional<double> FieldOffsets::gyro_heading_rad() const {
@@ -112,11 +119,10 @@ std::optional<double> SmoothedHeading::heading_rad() const {
 }
 
 void SmoothedHeading::finish(double walk_start_s) {
-  std::vector<OffsetSample> walking;
-  for (const auto& s : state_.field.offsets)
-    if (s.t_s >= walk_start_s) walking.push_back(s);
-  state_.line = fit_offset_line(walking.empty() ? state_.field.offsets : walking,
-                                params_.huber_deg * core::kDegToRad, params_.drift);
+  const auto& offsets = state_.field.offsets;
+  state_.line =
+      fit_offset_line(state_.field.first_fitted(walk_start_s), offsets.data() + offsets.size(),
+                      params_.huber_deg * core::kDegToRad, params_.drift);
 }
 
 double SmoothedHeading::correction_rad(double t_s) const {

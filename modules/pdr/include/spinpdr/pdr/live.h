@@ -67,7 +67,6 @@ class LiveHeading : public HeadingEstimator {
   struct State {
     explicit State(FieldOffsets f) : field(std::move(f)) {}
     FieldOffsets field;
-    std::size_t first_walking = 0;  ///< index of the first offset at or after walk_start_s
     OffsetLine line;
     std::uint64_t line_fits = 0;
     double last_fit_t_s = -HUGE_VAL;

@@ -54,8 +54,12 @@ struct OffsetLine {
 /// reweighted least squares with Huber weights at huber_rad, started from their circular mean.
 /// Without `drift`, or when all samples share one time, the drift stays 0. nullopt for no
 /// samples.
-std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
+std::optional<OffsetLine> fit_offset_line(const OffsetSample* first, const OffsetSample* last,
                                           double huber_rad, bool drift);
+inline std::optional<OffsetLine> fit_offset_line(const std::vector<OffsetSample>& samples,
+                                                 double huber_rad, bool drift) {
+  return fit_offset_line(samples.data(), samples.data() + samples.size(), huber_rad, drift);
+}
 
 /// What smoothed and live fit their line to: fused's gyro heading, started at the first
 /// magnetic heading, and the magnetic headings minus it, kept at most max_rate_hz.
@@ -68,10 +72,15 @@ struct FieldOffsets {
   static double hold_from_s(const SmoothedParams& p, double walk_start_s) {
     return p.learn_bias_while_walking ? HUGE_VAL : walk_start_s;
   }
-  /// Feeds the sample to fused; true when it kept an offset.
-  bool update(const BodySample& sample, double max_rate_hz);
+  /// Feeds the sample to fused, and keeps its magnetic heading's offset, if any, at most
+  /// max_rate_hz.
+  void update(const BodySample& sample, double max_rate_hz);
   /// The gyro heading since the first magnetic heading; nullopt before it.
   std::optional<double> gyro_heading_rad() const;
+  /// What the line is fitted to: the offsets from the first at or after walk_start_s (the
+  /// walk's field), or all of them when none comes after it (the standing spot's). Offsets
+  /// are kept in time order.
+  const OffsetSample* first_fitted(double walk_start_s) const;
 
   FusedHeading fused;  ///< for its gyro heading and its magnetic headings
   double hold_bias_from_s;
