@@ -66,19 +66,22 @@ std::optional<double> grid_vote(const std::vector<StepHeading>& steps,
 
 }  // namespace
 
+double off_grid_rad(double psi_rad, double grid_rad, int directions) {
+  return std::remainder(psi_rad - grid_rad, 2.0 * M_PI / directions);
+}
+
 std::optional<double> fit_grid(const std::vector<StepHeading>& steps,
                                const std::vector<bool>& chosen, const GridParams& p) {
-  const double n = p.directions, spacing = 2.0 * M_PI / n,
-               limit = p.max_error_deg * core::kDegToRad;
-  auto grid = grid_vote(steps, chosen, n);
+  const double limit = p.max_error_deg * core::kDegToRad;
+  auto grid = grid_vote(steps, chosen, p.directions);
   if (!grid) return grid;
   // Stretches off the grid vote too, and pull it: the vote is taken again over the steps
   // near the grid only, until it settles (a few passes; 10 at most).
   for (int pass = 0; pass < 10; ++pass) {
     std::vector<bool> near(steps.size());
     for (std::size_t i = 0; i < steps.size(); ++i)
-      near[i] = chosen[i] && std::abs(std::remainder(steps[i].psi_rad - *grid, spacing)) <= limit;
-    const auto again = grid_vote(steps, near, n);
+      near[i] = chosen[i] && std::abs(off_grid_rad(steps[i].psi_rad, *grid, p.directions)) <= limit;
+    const auto again = grid_vote(steps, near, p.directions);
     if (!again) break;
     const bool settled = std::abs(core::wrap_pi(*again - *grid)) < 1e-9;
     grid = again;
@@ -91,17 +94,17 @@ GridSnap snap_to_grid(const std::vector<StepHeading>& steps, const GridParams& p
   GridSnap snap;
   const auto straight = straight_steps(steps, p);
   for (const bool s : straight) snap.straight_steps += s;
-  const double spacing = 2.0 * M_PI / p.directions, limit = p.max_error_deg * core::kDegToRad;
+  const double limit = p.max_error_deg * core::kDegToRad;
   snap.grid_rad = fit_grid(steps, straight, p);
   if (!snap.grid_rad) return snap;
   for (std::size_t i = 0; i < steps.size(); ++i) {
-    if (!straight[i] ||
-        std::abs(std::remainder(steps[i].psi_rad - *snap.grid_rad, spacing)) > limit)
-      continue;
+    if (!straight[i]) continue;
+    const double off = off_grid_rad(steps[i].psi_rad, *snap.grid_rad, p.directions);
+    if (std::abs(off) > limit) continue;
     // Two steps at one time (rounding) would make a zero-length interval: keep the first.
     if (!snap.t_s.empty() && steps[i].t_s <= snap.t_s.back()) continue;
     snap.t_s.push_back(steps[i].t_s);
-    snap.correction_rad.push_back(-std::remainder(steps[i].psi_rad - *snap.grid_rad, spacing));
+    snap.correction_rad.push_back(-off);
   }
   return snap;
 }

@@ -59,8 +59,7 @@ void HeuristicHeading::end_block(double t_s) {
       std::abs(core::wrap_pi(mean - *previous)) > params_.straight_threshold_deg * core::kDegToRad)
     return;  // turning, or the first block: no correction
   if (!st.grid_rad) st.grid_rad = mean;
-  const double spacing = 2.0 * M_PI / params_.directions;
-  const double error = std::remainder(mean - *st.grid_rad, spacing);
+  const double error = off_grid_rad(mean, *st.grid_rad, params_.directions);
   if (std::abs(error) > params_.max_error_deg * core::kDegToRad) return;
   st.correction_rad += params_.gain * error;
   st.drift_rate_radps += params_.rate_gain * error / params_.block_s;

@@ -97,8 +97,7 @@ void LiveHeading::on_step(double t_s, double length_m) {
   for (auto& v : votes) v.psi_rad = *base_rad(v.psi_rad, v.t_s);
   st.grid_rad = fit_grid(votes, std::vector<bool>(votes.size(), true), *grid_);
   if (!st.grid_rad) return;
-  const double spacing = 2.0 * M_PI / grid_->directions;
-  const double off = std::remainder(*base - *st.grid_rad, spacing);
+  const double off = off_grid_rad(*base, *st.grid_rad, grid_->directions);
   if (std::abs(off) > grid_->max_error_deg * core::kDegToRad) return;
   st.snap_rad = -off;
   ++st.snapped;

@@ -31,6 +31,10 @@ struct GridParams {
 /// file and line. [heuristic] and [gridded] both have it.
 void get_directions(config::Section& s, int& directions);
 
+/// How far psi_rad is from the nearest of the `directions` directions of a grid at grid_rad:
+/// signed, within half their spacing.
+double off_grid_rad(double psi_rad, double grid_rad, int directions);
+
 /// The heading corrections that snap a walk's straight steps to the grid.
 struct GridSnap {
   /// The grid's orientation (one of its directions, CCW from east) in (-pi/n, pi/n]; nullopt
