@@ -71,7 +71,7 @@ std::vector<std::vector<double>> read_table(const std::string& path, std::size_t
   return cols;
 }
 
-// The stride that leaves at most max_rows of a file's data lines (a cheap first pass).
+// How many data lines a file has (a cheap first pass).
 std::size_t data_rows(const std::string& path) {
   std::ifstream in(path);
   if (!in) throw core::IoError(path, "cannot be opened");
@@ -80,6 +80,7 @@ std::size_t data_rows(const std::string& path) {
   return rows;
 }
 
+// The stride that leaves at most max_rows of `rows` data lines.
 std::size_t stride_of(std::size_t rows, std::size_t max_rows) {
   return std::max<std::size_t>(1, (rows + max_rows - 1) / std::max<std::size_t>(1, max_rows));
 }
