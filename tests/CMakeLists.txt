@@ -115,7 +115,8 @@ add_executable(test_sim
   sim/test_sim_steps.cpp
   sim/test_sim_outputs.cpp
   sim/test_sim_floorplan.cpp
-  sim/test_sim_scenario.cpp)
+  sim/test_sim_scenario.cpp
+  sim/test_sim_turns.cpp)
 target_link_libraries(test_sim PRIVATE spinpdr::sim spinpdr::study spinpdr_test_support
                                GTest::gtest_main)
 target_compile_definitions(test_sim PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -91,5 +91,24 @@ TEST(SmoothPath, MaxCornerRadiiFitAndLargerOnesDoNot) {
   EXPECT_THROW(SmoothPath(v, {1.5 * r[0], 1.5 * r[1]}), std::invalid_argument);
 }
 
+TEST(SmoothPath, MaxCurvatureIsTheCornersPeakOrItsSlopeAtTheIntervalsEnds) {
+  // A quarter turn of radius 2: curvature (pi / 2) w'(u) / pi with w' = 30 u^2 (1 - u)^2,
+  // peaking at 1.875 / 2 mid-corner.
+  const SmoothPath p({V(0, 0), V(10, 0), V(10, 10)}, {2.0});
+  const double start = 10.0 - 2.0 * corner_setback_per_radius(M_PI / 2), len = M_PI;
+  EXPECT_NEAR(p.max_curvature_1pm(0.0, p.length_m()), 1.875 / 2.0, 1e-12);
+  EXPECT_EQ(p.max_curvature_1pm(0.0, start), 0.0);
+  for (double u : {0.1, 0.3, 0.45}) {
+    const double k = 30.0 * u * u * (1 - u) * (1 - u) / 2.0;
+    EXPECT_NEAR(p.max_curvature_1pm(1.0, start + u * len), k, 1e-12) << u;
+    EXPECT_NEAR(p.max_curvature_1pm(start + (1.0 - u) * len, p.length_m()), k, 1e-12) << u;
+    // Against the curvature at() gives, sampled finely.
+    double sampled = std::abs(p.at(start + u * len).kappa_1pm);
+    for (double s = start; s < start + u * len; s += 1e-4)
+      sampled = std::max(sampled, std::abs(p.at(s).kappa_1pm));
+    EXPECT_NEAR(p.max_curvature_1pm(start, start + u * len), sampled, 1e-6) << u;
+  }
+}
+
 }  // namespace
 }  // namespace spinpdr::sim

@@ -104,6 +104,9 @@ const Entry kScenario[] = {
      "the step)"},
     {"walker.roll_sway_deg", "side-to-side rocking of the torso, once per stride"},
     {"walker.lean_deg", "constant forward lean of the torso, also when standing"},
+    {"walker.max_turn_rate_dps",
+     "the fastest the torso turns while walking: sharper curves are walked in shorter (and "
+     "more) steps, down to turning on the spot; 0: no bound"},
     {"spin.turns", "full turns in place before walking; 0: no spin"},
     {"spin.direction", "ccw (heading increasing) or cw"},
     {"spin.turn_period_s", "time per turn at the sustained rate"},

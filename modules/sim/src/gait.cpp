@@ -27,20 +27,72 @@ double draw(Rng& rng, double mean, double sd, double lo, double hi) {
   return std::clamp(mean + sd * rng.normal(), lo, hi);
 }
 
+// Torso travel per step: the foot steps times `scale`, halves at the two ends, each cut to the
+// bound where it starts (flagged in `cut` if given).
+std::vector<double> bounded_torso(const std::vector<double>& foot, double scale,
+                                  const StepBound& bound, std::vector<bool>* cut = nullptr) {
+  std::vector<double> torso(foot.size());
+  if (cut) cut->assign(foot.size(), false);
+  double s = 0.0;
+  for (std::size_t k = 0; k < foot.size(); ++k) {
+    const double half = k == 0 || k + 1 == foot.size() ? 0.5 : 1.0;
+    const double most = bound(s);
+    torso[k] = std::min(half * scale * foot[k], most);
+    if (cut && torso[k] == most) (*cut)[k] = true;
+    s += torso[k];
+  }
+  return torso;
+}
+
+double total(const std::vector<double>& v) {
+  double sum = 0.0;
+  for (double d : v) sum += d;
+  return sum;
+}
+
+// The scale at which the bounded steps add up to the distance. Step k ends at
+// min(s_k + scale l_k, s_k + bound(s_k)), non-decreasing in s_k and in the scale when
+// s + bound(s) is (a StepBound's contract), so the total is monotone and bisection finds it.
+double bounded_scale(const std::vector<double>& foot, double distance_m, const StepBound& bound) {
+  double lo = 0.0, hi = 4.0;
+  if (total(bounded_torso(foot, hi, bound)) < distance_m) return hi;
+  for (int k = 0; k < 50; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (total(bounded_torso(foot, mid, bound)) < distance_m ? lo : hi) = mid;
+  }
+  return 0.5 * (lo + hi);
+}
+
+bool within(const std::vector<double>& torso, const StepBound& bound) {
+  double s = 0.0;
+  for (double d : torso) {
+    if (d > bound(s) + 1e-9) return false;  // the last step ends at the path's end, rounded
+    s += d;
+  }
+  return true;
+}
+
 }  // namespace
 
-Gait::Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng& rng)
+double Gait::draw_foot_m(Rng& rng) const {
+  return draw(rng, p_.step_length_m, p_.step_length_sd_m, 0.5 * p_.step_length_m,
+              1.5 * p_.step_length_m);
+}
+
+double Gait::draw_period_s(Rng& rng) const {
+  return draw(rng, p_.step_period_s, p_.step_period_sd_s, 0.7 * p_.step_period_s,
+              1.3 * p_.step_period_s);
+}
+
+Gait::Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng& rng,
+           const StepBound& bound)
     : p_(params), t_start_s_(t_start_s), distance_m_(distance_m) {
   if (!(distance_m > 0.0)) throw std::invalid_argument("the walk needs a positive distance");
   // n full steps between a starting and a closing half step: n + 1 heel strikes.
   const int n = std::max(1, static_cast<int>(std::lround(distance_m / p_.step_length_m)));
   std::vector<double> foot(n + 1), period(n + 2);
-  for (auto& l : foot)
-    l = draw(rng, p_.step_length_m, p_.step_length_sd_m, 0.5 * p_.step_length_m,
-             1.5 * p_.step_length_m);
-  for (auto& T : period)
-    T = draw(rng, p_.step_period_s, p_.step_period_sd_s, 0.7 * p_.step_period_s,
-             1.3 * p_.step_period_s);
+  for (auto& l : foot) l = draw_foot_m(rng);
+  for (auto& T : period) T = draw_period_s(rng);
   period.front() *= kStartStopFactor;
   period[n] *= kStartStopFactor;
   period.back() = p_.step_period_s;  // the settling after the last heel strike
@@ -50,15 +102,38 @@ Gait::Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng&
   std::vector<double> torso = foot;
   torso.front() *= 0.5;
   torso.back() *= 0.5;
-  double sum = 0.0;
-  for (double d : torso) sum += d;
+  const double sum = total(torso);
   for (auto& d : torso) d *= distance_m / sum;
   for (auto& l : foot) l *= distance_m / sum;
-  build(torso, foot, period);
+  std::vector<bool> cut(torso.size(), false);
+  if (bound && !within(torso, bound)) {
+    fit_to_bound(bound, distance_m / sum, rng, foot, period, torso, cut);
+  }
+  build(torso, foot, period, cut);
+}
+
+void Gait::fit_to_bound(const StepBound& bound, double unit, Rng& rng, std::vector<double>& foot,
+                        std::vector<double>& period, std::vector<double>& torso,
+                        std::vector<bool>& cut) const {
+  // Cut steps leave distance to cover: more steps, one before the closing one at a time,
+  // while they bring the others' scale nearer 1.
+  double scale = bounded_scale(foot, distance_m_, bound);
+  for (;;) {
+    auto more = foot;
+    more.insert(more.end() - 1, draw_foot_m(rng) * unit);
+    const double s2 = bounded_scale(more, distance_m_, bound);
+    if (std::abs(s2 - 1.0) >= std::abs(scale - 1.0)) break;
+    foot = std::move(more);
+    period.insert(period.end() - 2, draw_period_s(rng));
+    scale = s2;
+  }
+  torso = bounded_torso(foot, scale, bound, &cut);
+  for (std::size_t k = 0; k < foot.size(); ++k)
+    foot[k] = torso[k] * (k == 0 || k + 1 == foot.size() ? 2.0 : 1.0);
 }
 
 void Gait::build(const std::vector<double>& torso, const std::vector<double>& foot,
-                 const std::vector<double>& period) {
+                 const std::vector<double>& period, const std::vector<bool>& cut) {
   const int n = static_cast<int>(torso.size());  // heel strikes
   // Step rates at the knots: 2 / (T_k + T_k+1) inside; at the two ends the rate that keeps
   // the mean over the end interval at 1 / T.
@@ -80,7 +155,12 @@ void Gait::build(const std::vector<double>& torso, const std::vector<double>& fo
     x_of_t.push_back({t, static_cast<double>(k), rate_at(k), 0.0});
     if (k > n) break;
     s += torso[k - 1];
-    const double slope = k < n ? 0.5 * (torso[k - 1] + torso[k]) : 0.0;
+    // Into and out of a step cut short for a sharp turn the walker's pace is the shorter
+    // step's: the mean of the two would carry a long step's speed into a short one, where
+    // s(x) overshoots (walks backwards) and the torso pivots at full speed.
+    const bool slow = k < n && (cut[k - 1] || cut[k]);
+    const double slope =
+        k < n ? (slow ? std::min(torso[k - 1], torso[k]) : 0.5 * (torso[k - 1] + torso[k])) : 0.0;
     s_of_x.push_back({static_cast<double>(k), k < n ? s : distance_m_, slope, 0.0});
     for (double c : {k - 0.5, k + 0.1}) {
       centres.push_back(c);

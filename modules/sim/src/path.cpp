@@ -143,11 +143,15 @@ SmoothPath::SmoothPath(const std::vector<Eigen::Vector2d>& vertices,
   length_m_ = s;
 }
 
-PathPoint SmoothPath::at(double s_m) const {
-  const double s = std::clamp(s_m, 0.0, length_m_);
+const SmoothPath::Piece& SmoothPath::piece_at(double s) const {
   auto it = std::upper_bound(pieces_.begin(), pieces_.end(), s,
                              [](double v, const Piece& p) { return v < p.s0_m; });
-  const Piece& p = *(it == pieces_.begin() ? it : std::prev(it));
+  return *(it == pieces_.begin() ? it : std::prev(it));
+}
+
+PathPoint SmoothPath::at(double s_m) const {
+  const double s = std::clamp(s_m, 0.0, length_m_);
+  const Piece& p = piece_at(s);
   const double ds = std::min(s - p.s0_m, p.length_m);
   PathPoint out;
   if (p.turn_rad == 0.0) {
@@ -161,6 +165,23 @@ PathPoint SmoothPath::at(double s_m) const {
   out.dkappa_1pm2 = p.turn_rad * w.dd / (p.length_m * p.length_m);
   out.p_m = p.p0_m + corner_displacement(p.psi0_rad, p.turn_rad, p.length_m, ds);
   return out;
+}
+
+double SmoothPath::max_curvature_1pm(double s0_m, double s1_m) const {
+  const double a = std::clamp(s0_m, 0.0, length_m_), b = std::clamp(s1_m, a, length_m_);
+  // A corner's |curvature| is |turn| w'(u) / length with w' = 30 u^2 (1 - u)^2, which rises to
+  // its peak at u = 1/2 and falls: its largest value on an interval is at the peak if the
+  // interval holds it, else at the nearer end.
+  const auto w1 = [](double u) { return 30.0 * u * u * (1.0 - u) * (1.0 - u); };
+  double most = 0.0;
+  for (auto it = &piece_at(a); it != pieces_.data() + pieces_.size() && it->s0_m <= b; ++it) {
+    if (it->turn_rad == 0.0) continue;
+    const double u0 = std::clamp((a - it->s0_m) / it->length_m, 0.0, 1.0);
+    const double u1 = std::clamp((b - it->s0_m) / it->length_m, 0.0, 1.0);
+    const double w = u0 <= 0.5 && u1 >= 0.5 ? w1(0.5) : std::max(w1(u0), w1(u1));
+    most = std::max(most, std::abs(it->turn_rad) * w / it->length_m);
+  }
+  return most;
 }
 
 }  // namespace spinpdr::sim

@@ -102,6 +102,7 @@ void load_walker(const Ini& ini, WalkerParams& p) {
   s.get("pitch_sway_deg", p.pitch_sway_deg, 0.0, 15.0);
   s.get("roll_sway_deg", p.roll_sway_deg, 0.0, 15.0);
   s.get("lean_deg", p.lean_deg, -20.0, 30.0);
+  s.get("max_turn_rate_dps", p.max_turn_rate_dps, 0.0, 1000.0);
   s.finish();
 }
 

@@ -39,6 +39,21 @@ Eigen::Matrix3d sensor_to_torso(const SensorParams& sensor) {
   return yaw * torso_from_sensor;
 }
 
+double longest_step_m(const SmoothPath& path, double s_m, double budget_rad) {
+  constexpr double kCap_m = 3.0;  // longer than any drawn step (1.5 x the mean, at most 1.5 m)
+  // The product grows with the length, so bisection finds the longest that fits.
+  const auto fits = [&](double l) {
+    return l * path.max_curvature_1pm(s_m, s_m + l) <= budget_rad;
+  };
+  if (fits(kCap_m)) return kCap_m;
+  double lo = 0.0, hi = kCap_m;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (fits(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
 Walker::Walker(SmoothPath path, const WalkerParams& walker, const SpinParams& spin,
                const SensorParams& sensor, const TimelineParams& timeline, Rng& gait_rng)
     : path_(std::move(path)),
@@ -49,8 +64,13 @@ Walker::Walker(SmoothPath path, const WalkerParams& walker, const SpinParams& sp
       sensor_to_torso_(sensor_to_torso(sensor)) {
   const int n = std::max(1, timeline.walking_bouts);
   double t = spin_.end_s() + timeline.stand_after_spin_s;
+  const double budget_rad = walker.max_turn_rate_dps * core::kDegToRad * walker.step_period_s;
   for (int k = 0; k < n; ++k) {
-    bouts_.emplace_back(walker, t, path_.length_m() / n, gait_rng);
+    const double s0 = k * path_.length_m() / n;
+    StepBound bound;
+    if (budget_rad > 0.0)
+      bound = [&, s0](double s) { return longest_step_m(path_, s0 + s, budget_rad); };
+    bouts_.emplace_back(walker, t, path_.length_m() / n, gait_rng, bound);
     t = bouts_.back().end_s() + timeline.stand_between_bouts_s;
   }
   pivot_height_m_ = sensor.height_m - sensor.lever_arm_m.z();

@@ -1,4 +1,5 @@
 #pragma once
+#include <functional>
 #include <vector>
 
 #include "spinpdr/sim/jet.h"
@@ -30,7 +31,14 @@ struct WalkerParams {
   double pitch_sway_deg = 2.0;    ///< forward-back rocking, once per step (mean step)
   double roll_sway_deg = 2.0;     ///< side-to-side rocking, once per stride
   double lean_deg = 8.0;          ///< constant forward lean of the torso (also standing)
+  /// The fastest the torso turns while walking [deg/s]: where the path curves too sharply for
+  /// this at the walking pace, the walker takes shorter steps, down to turning on the spot.
+  /// 0: no bound (every step as long as drawn, whatever the curve).
+  double max_turn_rate_dps = 180.0;
 };
+
+/// The longest torso step that may start at a distance along the walk [m -> m]; empty: any.
+using StepBound = std::function<double(double s_m)>;
 
 /// One step of the simulated walk.
 struct GaitStep {
@@ -56,13 +64,16 @@ struct GaitMotion {
 /// a foot step, and half a step while the trailing foot closes up at the end, so the first and
 /// the last step lengths (torso travel, what the steps file holds) are halves; their |a|
 /// peaks are those of the full foot step. All lengths are scaled so that the torso's steps add
-/// up to the distance exactly. The torso starts moving at x = 0 and stops at the last heel
-/// strike; the bounce and sway fade in over the first step (full at the first heel strike) and
-/// come to rest within one period after the last.
+/// up to the distance exactly. With a StepBound, a step that would be longer than the bound
+/// where it starts is cut to the bound, the others are scaled alike to add up to the distance
+/// and steps are added while that brings the scale nearer 1. The torso starts moving at x = 0 and
+/// stops at the last heel strike; the bounce and sway fade in over the first step (full at the
+/// first heel strike) and come to rest within one period after the last.
 class Gait {
  public:
   Gait() = default;
-  Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng& rng);
+  Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng& rng,
+       const StepBound& bound = {});
 
   GaitMotion at(double t_s) const;
   const std::vector<GaitStep>& steps() const { return steps_; }
@@ -72,8 +83,13 @@ class Gait {
   double distance_m() const { return distance_m_; }
 
  private:
+  double draw_foot_m(Rng& rng) const;
+  double draw_period_s(Rng& rng) const;
+  void fit_to_bound(const StepBound& bound, double unit, Rng& rng, std::vector<double>& foot,
+                    std::vector<double>& period, std::vector<double>& torso,
+                    std::vector<bool>& cut) const;
   void build(const std::vector<double>& torso, const std::vector<double>& foot,
-             const std::vector<double>& period);
+             const std::vector<double>& period, const std::vector<bool>& cut);
   ScalarJet forward_envelope(double x) const;
   GaitMotion oscillation(double x) const;  // jets in x, up to the last heel strike
 

@@ -34,6 +34,8 @@ class SmoothPath {
   /// (unwrapped) along the path.
   PathPoint at(double s_m) const;
   const std::vector<Eigen::Vector2d>& vertices() const { return vertices_; }
+  /// The largest |curvature| between arc lengths s0 and s1 (clamped to the path) [1/m].
+  double max_curvature_1pm(double s0_m, double s1_m) const;
 
  private:
   struct Piece {
@@ -44,6 +46,8 @@ class SmoothPath {
     double turn_rad = 0.0;                           ///< 0 for a straight piece
     Eigen::Vector2d dir = Eigen::Vector2d::UnitX();  ///< of a straight piece, exactly
   };
+  const Piece& piece_at(double s_m) const;  // s_m within [0, length_m()]
+
   std::vector<Eigen::Vector2d> vertices_;
   std::vector<Piece> pieces_;
   double length_m_ = 0.0;

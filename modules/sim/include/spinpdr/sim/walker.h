@@ -33,6 +33,12 @@ Eigen::Vector3d signed_axis(const std::string& name);
 /// std::invalid_argument when the two axes are not perpendicular.
 Eigen::Matrix3d sensor_to_torso(const SensorParams& sensor);
 
+/// The longest step from arc length s in which a walker at one step a mean period turns no
+/// faster than the budget (the turn rate x the period) allows: the step's length x the
+/// sharpest curvature in it is at most budget_rad; at most 3 m. s + the result never decreases
+/// with s, as a StepBound needs (a shorter stretch ahead holds no sharper curve).
+double longest_step_m(const SmoothPath& path, double s_m, double budget_rad);
+
 /// Standing times around the spin and the walk ([scenario]).
 struct TimelineParams {
   double start_time_s = 1700000000.0;  ///< UNIX time of the first sample
