@@ -14,6 +14,8 @@
 // A second table: the filter's own converged_step against the truth's, steps it called itself
 // converged while over 5 m off, and a third run per seed, the uniform start with KLD-sampling,
 // against the fixed count (particles after convergence, process CPU time, smoothed ATE).
+#include <unistd.h>
+
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -53,7 +55,9 @@ int main(int argc, char** argv) {
   }
   o.seeds.resize(static_cast<std::size_t>(seeds));
   std::iota(o.seeds.begin(), o.seeds.end(), 1);
-  const auto dir = keep.empty() ? std::filesystem::temp_directory_path() / "spinpdr_pf_study"
+  // One folder per process: two studies at once must not delete each other's runs.
+  const auto dir = keep.empty() ? std::filesystem::temp_directory_path() /
+                                      ("spinpdr-pf-study-" + std::to_string(::getpid()))
                                 : std::filesystem::path(keep);
   if (keep.empty()) std::filesystem::remove_all(dir);
   const auto runs = spinpdr::mapmatch::run_office_study(o, dir.string());
