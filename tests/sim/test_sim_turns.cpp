@@ -5,6 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <stdexcept>
+#include <string>
 
 #include "sim_test_util.h"
 #include "spinpdr/sim/gait.h"
@@ -89,6 +91,17 @@ TEST(TurnBound, AGentleRouteIsWalkedExactlyAsWithoutTheBound) {
   for (std::size_t k = 0; k < free.steps().size(); ++k) {
     EXPECT_EQ(free.steps()[k].length_m, bounded.steps()[k].length_m);
     EXPECT_EQ(free.steps()[k].t_s, bounded.steps()[k].t_s);
+  }
+}
+
+TEST(TurnBound, ARouteTooSharpToWalkIsAnErrorNotAWalkThatStopsShort) {
+  // A bound of a tenth of a millimetre a step would need 100000 steps for 10 m.
+  Rng rng(1, RandomStream::kGait);
+  try {
+    const Gait g(WalkerParams{}, 0.0, 10.0, rng, [](double) { return 1e-4; });
+    FAIL() << "walked " << g.steps().size() << " steps";
+  } catch (const std::runtime_error& e) {
+    EXPECT_NE(std::string(e.what()).find("max_turn_rate_dps"), std::string::npos) << e.what();
   }
 }
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
+#include <string>
 
 #include "spinpdr/core/angles.h"
 
@@ -50,12 +52,14 @@ double total(const std::vector<double>& v) {
   return sum;
 }
 
-// The scale at which the bounded steps add up to the distance. Step k ends at
-// min(s_k + scale l_k, s_k + bound(s_k)), non-decreasing in s_k and in the scale when
-// s + bound(s) is (a StepBound's contract), so the total is monotone and bisection finds it.
+// The scale at which the bounded steps add up to the distance; infinity if even 4 does not
+// reach it. Step k ends at min(s_k + scale l_k, s_k + bound(s_k)), non-decreasing in s_k and
+// in the scale when s + bound(s) is (a StepBound's contract), so the total is monotone and
+// bisection finds it.
 double bounded_scale(const std::vector<double>& foot, double distance_m, const StepBound& bound) {
   double lo = 0.0, hi = 4.0;
-  if (total(bounded_torso(foot, hi, bound)) < distance_m) return hi;
+  if (total(bounded_torso(foot, hi, bound)) < distance_m)
+    return std::numeric_limits<double>::infinity();
   for (int k = 0; k < 50; ++k) {
     const double mid = 0.5 * (lo + hi);
     (total(bounded_torso(foot, mid, bound)) < distance_m ? lo : hi) = mid;
@@ -115,14 +119,29 @@ Gait::Gait(const WalkerParams& params, double t_start_s, double distance_m, Rng&
 void Gait::fit_to_bound(const StepBound& bound, double unit, Rng& rng, std::vector<double>& foot,
                         std::vector<double>& period, std::vector<double>& torso,
                         std::vector<bool>& cut) const {
-  // Cut steps leave distance to cover: more steps, one before the closing one at a time,
-  // while they bring the others' scale nearer 1.
+  // Cut steps leave distance to cover. More steps, before the closing one: first as many as
+  // the shortfall at the drawn lengths holds, then one at a time while each brings the
+  // others' scale nearer 1.
+  const std::size_t most = 20 * foot.size() + 1000;
+  const auto add = [&](std::vector<double>& f) {
+    if (f.size() >= most)
+      throw std::runtime_error(
+          "the route turns too sharply to walk at [walker] "
+          "max_turn_rate_dps: over " +
+          std::to_string(most) + " steps");
+    f.insert(f.end() - 1, draw_foot_m(rng) * unit);
+  };
+  const double short_m = distance_m_ - total(bounded_torso(foot, 1.0, bound));
+  for (int k = 0; k < std::floor(short_m / (unit * p_.step_length_m)); ++k) {
+    add(foot);
+    period.insert(period.end() - 2, draw_period_s(rng));
+  }
   double scale = bounded_scale(foot, distance_m_, bound);
   for (;;) {
     auto more = foot;
-    more.insert(more.end() - 1, draw_foot_m(rng) * unit);
+    add(more);
     const double s2 = bounded_scale(more, distance_m_, bound);
-    if (std::abs(s2 - 1.0) >= std::abs(scale - 1.0)) break;
+    if (std::isfinite(scale) && std::abs(s2 - 1.0) >= std::abs(scale - 1.0)) break;
     foot = std::move(more);
     period.insert(period.end() - 2, draw_period_s(rng));
     scale = s2;
