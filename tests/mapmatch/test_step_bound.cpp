@@ -1,6 +1,7 @@
 // max_step_m: a PDR step no walker makes (the step-length model failing, as on
-// building_walk.ini's sharp turns, where acceleration spikes gave 5-18 m steps) must not
-// throw the whole cloud through a wall; without the bound it does (issue 24, item 2).
+// building_walk.ini's sharp turns while the simulated walker took them at full speed, where
+// acceleration spikes gave 5-18 m steps) must not throw the whole cloud through a wall;
+// without the bound it does (issue 24, item 2).
 #include <gtest/gtest.h>
 
 #include <cmath>

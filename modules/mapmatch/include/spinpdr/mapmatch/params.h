@@ -67,8 +67,9 @@ struct FilterParams {
   double scale_walk = 0.001;       ///< step-scale random walk per step
   // The longest step a walker makes, about 1 m, with room for a brisk or running step. A PDR
   // step longer than this is the step-length model failing (an acceleration spike at a sharp
-  // turn gave 5-18 m steps on building_walk.ini; docs/particle-filter.md, issue 24 item 2):
-  // each particle moves by a length drawn uniformly from 0 to this instead. 0: no bound.
+  // turn gave 5-18 m steps on building_walk.ini while the simulated walker took its turns at
+  // full speed; docs/particle-filter.md, issue 24 item 2): each particle moves by a length
+  // drawn uniformly from 0 to this instead. 0: no bound.
   double max_step_m = 1.5;
   double free_threshold = 0.5;  ///< a cell is free when MRPT's P(free) is above this
   double resample_ess = 0.5;    ///< resample when ESS < resample_ess * particles
