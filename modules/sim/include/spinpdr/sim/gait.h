@@ -38,6 +38,7 @@ struct WalkerParams {
 };
 
 /// The longest torso step that may start at a distance along the walk [m -> m]; empty: any.
+/// s + bound(s) must not decrease with s (a Gait bisects on the steps' total).
 using StepBound = std::function<double(double s_m)>;
 
 /// One step of the simulated walk.
@@ -66,9 +67,10 @@ struct GaitMotion {
 /// peaks are those of the full foot step. All lengths are scaled so that the torso's steps add
 /// up to the distance exactly. With a StepBound, a step that would be longer than the bound
 /// where it starts is cut to the bound, the others are scaled alike to add up to the distance
-/// and steps are added while that brings the scale nearer 1. The torso starts moving at x = 0 and
-/// stops at the last heel strike; the bounce and sway fade in over the first step (full at the
-/// first heel strike) and come to rest within one period after the last.
+/// and steps are added while that brings the scale nearer 1; the pace into and out of a cut
+/// step is the shorter step's (std::runtime_error if over 20 times the steps are needed). The torso
+/// starts moving at x = 0 and stops at the last heel strike; the bounce and sway fade in over the
+/// first step (full at the first heel strike) and come to rest within one period after the last.
 class Gait {
  public:
   Gait() = default;
