@@ -5,3 +5,5 @@ spinpdr_bench(pf_study SOURCE_DIR LIBS spinpdr::study
 target_include_directories(pf_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/mapmatch)
 # Where the filter's particles die on one walk, by the map's cell classes (issue 24, item 2).
 spinpdr_bench(pf_deaths LIBS spinpdr::mapmatch spinpdr::io)
+# The filter's two heaviest modes on one run against the truth: where a true mode was lost.
+spinpdr_bench(pf_modes LIBS spinpdr::eval spinpdr::io)
