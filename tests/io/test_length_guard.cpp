@@ -120,6 +120,19 @@ TEST(LengthGuard, StopsAtASensoryFrameClaimingBillionsOfEntries) {
   expect_refused(path, bytes, "CSensoryFrame declares 1073741824 entries");
 }
 
+// Found by fuzz_rawlog (out of memory): a top-level CImage, which MRPT knows but a rawlog does
+// not hold, whose damaged string length asked for 4 GB. The fuzzer's 35 bytes.
+TEST(LengthGuard, RefusesATopLevelObjectThatNoRawlogHolds) {
+  test::TempDir dir;
+  const std::string bytes(
+      "\x92mrpt::img'::CImage\x09\x09\xfe\xff\xff\xff\xff\xff\xfe\x10\x09"
+      "\x00\x00\x00\x00\x1a",
+      35);
+  expect_refused(dir.file("image.rawlog"), bytes,
+                 "its first object cannot be read: an object of class 'mrpt::img'::CImage', "
+                 "which a rawlog does not hold");
+}
+
 }  // namespace
 }  // namespace spinpdr::io
 

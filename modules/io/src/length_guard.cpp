@@ -2,6 +2,7 @@
 
 #include <mrpt/io/CMemoryStream.h>
 #include <mrpt/obs/CActionCollection.h>
+#include <mrpt/obs/CObservation.h>
 #include <mrpt/obs/CObservationIMU.h>
 #include <mrpt/obs/CSensoryFrame.h>
 #include <mrpt/poses/CPose3D.h>
@@ -176,7 +177,9 @@ std::string check_container(std::string_view ahead, const std::string& canonical
 }
 
 // A class name MRPT does not know (a damaged name) makes it read on through bytes of the
-// wrong meaning, lengths included: found by fuzz_rawlog as a 2 GB string allocation.
+// wrong meaning, lengths included: found by fuzz_rawlog as a 2 GB string allocation. So does a
+// class that a rawlog never holds at its top level, whose lengths the guard does not know:
+// found by fuzz_rawlog as a 4 GB string, "mrpt::img'::CImage" (MRPT resolves it to CImage).
 std::string check_class_name(std::string_view ahead) {
   if (ahead.empty()) return {};
   const auto first = static_cast<std::uint8_t>(ahead[0]);
@@ -184,8 +187,16 @@ std::string check_class_name(std::string_view ahead) {
   const std::size_t n = first & 0x7F;
   if (ahead.size() < 1 + n) return {};
   const std::string_view name = ahead.substr(1, n);
-  if (name == "nullptr" || find_class(name) != nullptr) return {};
-  return "an object of unknown class '" + config::shown_text(name) + "' (a damaged object)";
+  if (name == "nullptr") return {};
+  const auto* cls = find_class(name);
+  if (!cls)
+    return "an object of unknown class '" + config::shown_text(name) + "' (a damaged object)";
+  // What CRawlog holds: observations, sensory frames and action collections.
+  if (cls->derivedFrom(CLASS_ID(mrpt::obs::CObservation)) ||
+      cls == CLASS_ID(mrpt::obs::CSensoryFrame) || cls == CLASS_ID(mrpt::obs::CActionCollection))
+    return {};
+  return "an object of class '" + config::shown_text(name) +
+         "', which a rawlog does not hold (a damaged or foreign file)";
 }
 
 }  // namespace

@@ -16,8 +16,9 @@ std::size_t length_guard_peek_bytes();
 /// the next top-level object) and returns why the object cannot be genuine, or empty: a sensor
 /// label longer than 4096 bytes, more than 64 IMU fields (old versions), more than 65536
 /// entries in a frame, a CObservationIMU whose sensor pose is not a CPose3D, a top-level class
-/// name that MRPT does not know. Objects of other
-/// classes or layouts are left to MRPT.
+/// name that MRPT does not know or whose class a rawlog does not hold (not an observation, a
+/// sensory frame or an action collection). Objects of other classes or layouts are left to
+/// MRPT.
 std::string check_length_fields(std::string_view ahead);
 
 }  // namespace spinpdr::io::detail
