@@ -97,6 +97,12 @@ Row bench(const std::string& name, spinpdr::mapmatch::FilterParams p,
 
 int main(int argc, char** argv) {
   int particles = 5000, repeat = 5;
+  const auto usage = [] {
+    std::cerr << "usage: pf_bench [--particles N] [--repeat R]\n";
+    return 2;
+  };
+  // Options come in pairs: a lone one (--help) is a mistake, not a run with the defaults.
+  if ((argc - 1) % 2 != 0) return usage();
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--particles")
@@ -104,8 +110,7 @@ int main(int argc, char** argv) {
     else if (a == "--repeat")
       repeat = std::atoi(argv[i + 1]);
     else {
-      std::cerr << "usage: pf_bench [--particles N] [--repeat R]\n";
-      return 2;
+      return usage();
     }
   }
   const std::string map_path = "/usr/share/mrpt/datasets/2006-MalagaCampus.gridmap.gz";

@@ -1,5 +1,5 @@
 // pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N]
-//          [--set key=value]... [--noise defaults] [--keep DIR]
+//          [--algorithm NAME] [--set key=value]... [--noise defaults] [--keep DIR]
 //
 // The issue-8 study: config_ini/scenarios/office_floorplan.ini (the real Malaga campus map)
 // simulated for seeds 1..N (default 10), each run through the pipeline with 5 degrees of
@@ -8,6 +8,8 @@
 // goals met. tests/mapmatch/test_office_floorplan.cpp holds a smaller version to the goals.
 // --scenario runs another walk on a map the same way (building_floorplan.ini: the Malaga
 // computer science building of share/maps; building_walk.ini: its rooms and wings).
+// --algorithm filters that heading algorithm's track instead of the paper's (spincal), e.g.
+// smoothed (offline) or live (causal) in a building whose steel turns the raw field.
 // --noise defaults leaves out the study's start spread, error spreads and process noise (the
 // filter's defaults, as a new user would run it).
 // --keep DIR runs in DIR and leaves the simulations and run folders there for a look.
@@ -24,11 +26,20 @@
 
 #include "office_study.h"
 
-int main(int argc, char** argv) {
+int main(int argc, char** argv) try {
   spinpdr::mapmatch::OfficeStudyOptions o;
   o.kld = true;
   int seeds = 10;
   std::string keep;
+  const auto usage = [] {
+    std::cerr
+        << "usage: pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N] "
+           "[--algorithm NAME] [--set particle_filter_key=value]... [--noise defaults] [--keep "
+           "DIR]\n";
+    return 2;
+  };
+  // Options come in pairs: a lone one (--help) is a mistake, not a run with the defaults.
+  if ((argc - 1) % 2 != 0) return usage();
   for (int i = 1; i + 1 < argc; i += 2) {
     const std::string a = argv[i];
     if (a == "--seeds")
@@ -39,6 +50,8 @@ int main(int argc, char** argv) {
       o.particles_uniform = std::atoi(argv[i + 1]);
     else if (a == "--scenario")
       o.scenario = argv[i + 1];
+    else if (a == "--algorithm")
+      o.algorithm = argv[i + 1];
     else if (a == "--keep")
       keep = argv[i + 1];
     else if (a == "--noise" && std::string(argv[i + 1]) == "defaults")
@@ -47,10 +60,7 @@ int main(int argc, char** argv) {
       const std::string kv = argv[i + 1];
       o.filter_keys.emplace_back(kv.substr(0, kv.find('=')), kv.substr(kv.find('=') + 1));
     } else {
-      std::cerr
-          << "usage: pf_study [--scenario INI] [--seeds N] [--particles N] [--uniform-particles N] "
-             "[--set particle_filter_key=value]... [--noise defaults] [--keep DIR]\n";
-      return 2;
+      return usage();
     }
   }
   o.seeds.resize(static_cast<std::size_t>(seeds));
@@ -64,13 +74,20 @@ int main(int argc, char** argv) {
   std::cout << "scenario: " << std::filesystem::path(o.scenario).filename().string()
             << ", particles: " << o.particles_pose << " (known start), " << o.particles_uniform
             << " (uniform start)";
+  if (o.algorithm != "spincal") std::cout << ", heading " << o.algorithm;
   if (!o.study_noise) std::cout << ", the filter's default spreads and noise";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
-  std::cout << "\nThe filter's own judgement (track_spincal_pf.confidence.txt, converged_step) "
-               "against the truth's, and the uniform start with KLD-sampling (max_particles = "
+  std::cout << "\nThe filter's own judgement (track_" << o.algorithm
+            << "_pf.confidence.txt, converged_step) against the truth's, and the uniform start "
+               "with KLD-sampling (max_particles = "
             << o.particles_uniform << ") against the fixed count:\n\n"
             << spinpdr::mapmatch::confidence_table(runs, o.particles_uniform);
   if (keep.empty()) std::filesystem::remove_all(dir);
   return 0;
+} catch (const std::exception& e) {
+  // A bad scenario or key: one line, not an abort (the working folder, when temporary, is left
+  // in the system's temp folder under its process id).
+  std::cerr << "pf_study: error: " << e.what() << "\n";
+  return 1;
 }

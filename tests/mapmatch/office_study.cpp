@@ -39,11 +39,12 @@ pipeline::RunConfig run_config(const study::SimReport& sim, const sim::Scenario&
   set("input", "rawlog", sim.files.rawlog);
   set("input", "ground_truth", sim.files.ground_truth);
   set("input", "true_steps", sim.files.steps);
-  set("heading", "algorithms", "spincal");
+  set("heading", "algorithms", o.algorithm);
   set("perturb", "heading_bias_deg", std::to_string(o.heading_bias_deg));
   set("perturb", "step_scale", std::to_string(o.step_scale));
   set("particle_filter", "enabled", "true");
   set("particle_filter", "map", sc.route.map_path);
+  set("particle_filter", "algorithms", o.algorithm);
   set("particle_filter", "particles",
       std::to_string(uniform ? o.particles_uniform : o.particles_pose));
   set("particle_filter", "seed", std::to_string(sc.seed));
@@ -122,14 +123,15 @@ double process_cpu_s() {
 }
 
 // The filter's own view of a run (its confidence sidecar and converged_step) against the truth.
-OwnJudgement judge(const std::string& out_dir, const nlohmann::ordered_json& metrics,
-                   const core::Track& truth, double false_m, double cpu_s) {
+OwnJudgement judge(const std::string& out_dir, const std::string& algorithm,
+                   const nlohmann::ordered_json& metrics, const core::Track& truth, double false_m,
+                   double cpu_s) {
   OwnJudgement j;
   j.cpu_s = cpu_s;
-  const auto& c = metrics["algorithms"]["spincal_pf"]["converged_step"];
+  const auto& c = metrics["algorithms"][algorithm + "_pf"]["converged_step"];
   j.converged_step = c.is_number() ? c.get<long>() : -1;
-  const auto mean = io::read_track(out_dir + "/track_spincal_pf.txt");
-  std::ifstream in(out_dir + "/track_spincal_pf.confidence.txt");
+  const auto mean = io::read_track(out_dir + "/track_" + algorithm + "_pf.txt");
+  std::ifstream in(out_dir + "/track_" + algorithm + "_pf.confidence.txt");
   std::string line;
   std::size_t k = 0;
   while (std::getline(in, line)) {
@@ -160,14 +162,16 @@ std::string step_or_never(long step) {
 
 }  // namespace
 
-double OfficeSeed::ate(const std::string& a) const {
+double OfficeSeed::ate(const std::string& suffix) const {
   const auto& m = pose_run["algorithms"];
+  const std::string a = algorithm + suffix;
   return m.contains(a) && m[a]["ate_rmse_m"].is_number() ? m[a]["ate_rmse_m"].get<double>()
                                                          : std::numeric_limits<double>::quiet_NaN();
 }
 
-long OfficeSeed::wall_crossings(const std::string& a) const {
+long OfficeSeed::wall_crossings(const std::string& suffix) const {
   const auto& m = pose_run["algorithms"];
+  const std::string a = algorithm + suffix;
   return m.contains(a) && m[a].contains("wall_crossings") ? m[a]["wall_crossings"].get<long>() : -1;
 }
 
@@ -181,22 +185,26 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     const auto sim = study::write_simulation(sc, prefix, {1, "IMU"});
     OfficeSeed r;
     r.seed = seed;
+    r.algorithm = o.algorithm;
+    const std::string track = "/track_" + o.algorithm + "_pf";
     const auto truth = io::read_track(sim.files.ground_truth);
     double c0 = process_cpu_s();
     const auto pose = pipeline::run(run_config(sim, sc, o, false), work_dir + "/pose");
     r.pose_run = eval::to_json(pose.metrics);
-    r.pose_own = judge(pose.out_dir, r.pose_run, truth, o.false_m, process_cpu_s() - c0);
-    r.pose_smooth = io::read_track(pose.out_dir + "/track_spincal_pf_smooth.txt");
-    r.pose_settled_step = convergence_step(io::read_track(pose.out_dir + "/track_spincal_pf.txt"),
-                                           truth, o.converged_m);
+    r.pose_own =
+        judge(pose.out_dir, o.algorithm, r.pose_run, truth, o.false_m, process_cpu_s() - c0);
+    r.pose_smooth = io::read_track(pose.out_dir + track + "_smooth.txt");
+    r.pose_settled_step =
+        convergence_step(io::read_track(pose.out_dir + track + ".txt"), truth, o.converged_m);
     c0 = process_cpu_s();
     const auto uniform = pipeline::run(run_config(sim, sc, o, true), work_dir + "/uniform");
     r.uniform_run = eval::to_json(uniform.metrics);
-    r.uniform_own = judge(uniform.out_dir, r.uniform_run, truth, o.false_m, process_cpu_s() - c0);
-    const auto mean = io::read_track(uniform.out_dir + "/track_spincal_pf.txt");
+    r.uniform_own =
+        judge(uniform.out_dir, o.algorithm, r.uniform_run, truth, o.false_m, process_cpu_s() - c0);
+    const auto mean = io::read_track(uniform.out_dir + track + ".txt");
     r.steps = mean.size() - 1;
     r.converged_step = convergence_step(mean, truth, o.converged_m);
-    const auto snapshots = uniform.out_dir + "/particles_spincal.txt";
+    const auto snapshots = uniform.out_dir + "/particles_" + o.algorithm + ".txt";
     std::tie(r.early_step, r.early_weight_near) =
         weight_near_truth(snapshots, r.steps, 21, 60, truth, o.converged_m);
     r.final_weight_near =
@@ -205,9 +213,10 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
       c0 = process_cpu_s();
       const auto kld = pipeline::run(run_config(sim, sc, o, true, true), work_dir + "/kld");
       r.kld_run = eval::to_json(kld.metrics);
-      r.kld_own = judge(kld.out_dir, r.kld_run, truth, o.false_m, process_cpu_s() - c0);
-      r.kld_converged_step = convergence_step(io::read_track(kld.out_dir + "/track_spincal_pf.txt"),
-                                              truth, o.converged_m);
+      r.kld_own =
+          judge(kld.out_dir, o.algorithm, r.kld_run, truth, o.false_m, process_cpu_s() - c0);
+      r.kld_converged_step =
+          convergence_step(io::read_track(kld.out_dir + track + ".txt"), truth, o.converged_m);
       // The same run without the filter: what of the runs' time is PDR.
       c0 = process_cpu_s();
       pipeline::run(run_config(sim, sc, o, true, false, false), work_dir + "/pdr");
@@ -229,7 +238,7 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
   long smooth_walls = 0;
   std::vector<long> steps;  // the uniform start's converged step, never as the largest
   for (const auto& s : seeds) {
-    const double pdr = s.ate("spincal"), smooth = s.ate("spincal_pf_smooth");
+    const double pdr = s.ate(), smooth = s.ate("_pf_smooth");
     const long conv = s.converged_step;
     converged += conv >= 0 && conv <= 60;
     by80 += conv >= 0 && conv <= 80;
@@ -238,12 +247,12 @@ std::string office_table(const std::vector<OfficeSeed>& seeds) {
     ratio_ok += smooth <= 0.25 * pdr;
     third_ok += smooth <= pdr / 3.0;
     ate_ok += smooth <= 0.5;
-    smooth_walls += s.wall_crossings("spincal_pf_smooth");
+    smooth_walls += s.wall_crossings("_pf_smooth");
     o << "| " << s.seed << " | " << s.steps << " | " << fixed(pdr, 2) << " | "
-      << fixed(s.ate("spincal_pf"), 2) << " | " << fixed(smooth, 2) << " | "
-      << fixed(smooth / pdr, 3) << " | " << s.wall_crossings("spincal") << " | "
-      << s.wall_crossings("spincal_pf") << " | " << s.wall_crossings("spincal_pf_smooth") << " | "
-      << s.pose_run["algorithms"]["spincal_pf"]["reseeds"].get<long>() << " | "
+      << fixed(s.ate("_pf"), 2) << " | " << fixed(smooth, 2) << " | " << fixed(smooth / pdr, 3)
+      << " | " << s.wall_crossings() << " | " << s.wall_crossings("_pf") << " | "
+      << s.wall_crossings("_pf_smooth") << " | "
+      << s.pose_run["algorithms"][s.algorithm + "_pf"]["reseeds"].get<long>() << " | "
       << step_or_never(s.pose_settled_step) << " | " << fixed(100.0 * s.early_weight_near, 1)
       << " % at " << s.early_step << " | " << step_or_never(conv) << " | "
       << fixed(100.0 * s.final_weight_near, 1) << " % |\n";
@@ -336,8 +345,8 @@ std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_parti
     // The filter's share: the run's time less the same run's without the filter.
     const double ratio = (s.kld_own.cpu_s - s.pdr_cpu_s) / (s.uniform_own.cpu_s - s.pdr_cpu_s);
     ratios.push_back(ratio);
-    const double ate_fixed = ate_of(s.uniform_run, "spincal_pf_smooth");
-    const double ate_kld = ate_of(s.kld_run, "spincal_pf_smooth");
+    const double ate_fixed = ate_of(s.uniform_run, s.algorithm + "_pf_smooth");
+    const double ate_kld = ate_of(s.kld_run, s.algorithm + "_pf_smooth");
     kld_as_good += ate_kld <= ate_fixed;
     o << "| " << s.seed << " | " << dash_if_negative(s.pose_settled_step) << " | "
       << dash_if_negative(s.pose_own.converged_step) << " | " << s.pose_own.false_steps << " | "

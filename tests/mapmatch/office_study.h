@@ -18,6 +18,8 @@ struct OfficeStudyOptions {
   std::string scenario =
       std::string(SPINPDR_SOURCE_DIR) + "/config_ini/scenarios/office_floorplan.ini";
   std::vector<std::uint64_t> seeds;
+  /// The heading algorithm whose track the filter constrains (the paper's by default).
+  std::string algorithm = "spincal";
   int particles_pose = 2000;      ///< known start
   int particles_uniform = 20000;  ///< global localisation
   double heading_bias_deg = 5.0;  ///< [perturb]
@@ -33,8 +35,8 @@ struct OfficeStudyOptions {
   bool kld = false;
 };
 
-/// What the filter said of itself in one run (track_spincal_pf.confidence.txt), against the
-/// truth.
+/// What the filter said of itself in one run (track_<algorithm>_pf.confidence.txt), against
+/// the truth.
 struct OwnJudgement {
   long converged_step = -1;            ///< metrics.json converged_step; -1: null
   long false_steps = 0;                ///< steps it called converged with its mean over false_m off
@@ -44,6 +46,7 @@ struct OwnJudgement {
 
 struct OfficeSeed {
   std::uint64_t seed = 0;
+  std::string algorithm;               ///< OfficeStudyOptions::algorithm
   nlohmann::ordered_json pose_run;     ///< metrics.json with the known start
   nlohmann::ordered_json uniform_run;  ///< metrics.json with the uniform start
   core::Track pose_smooth;             ///< the smoothed track of the known-start run
@@ -66,11 +69,13 @@ struct OfficeSeed {
   nlohmann::ordered_json kld_run;  ///< metrics.json of the uniform start with KLD-sampling
   long kld_converged_step = -1;    ///< as converged_step, for that run
   double pdr_cpu_s = 0.0;          ///< the run without the filter (with kld)
-  double ate(const std::string& algorithm) const;  ///< pose run, ate_rmse_m (NaN if absent)
-  long wall_crossings(const std::string& algorithm) const;
+  /// Of the pose run, for algorithm + suffix ("", "_pf", "_pf_smooth"): ate_rmse_m (NaN if
+  /// absent) and wall_crossings (-1 if absent).
+  double ate(const std::string& suffix = "") const;
+  long wall_crossings(const std::string& suffix = "") const;
 };
 
-/// Simulates every seed into work_dir and runs it twice through the pipeline (spincal
+/// Simulates every seed into work_dir and runs it twice through the pipeline (options.algorithm's
 /// heading, [perturb] as given, the filter with a known start and with a uniform one).
 std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& options,
                                          const std::string& work_dir);

@@ -1,6 +1,7 @@
 // The issue-8 study on the real Malaga campus map (config_ini/scenarios/office_floorplan.ini),
 // with 5 degrees of heading bias and 8 % long steps injected. A smaller version of
-// bench/pf_study (which prints the 10-seed table in docs/particle-filter.md): 3 seeds, fewer particles.
+// bench/pf_study (which prints the 10-seed table in docs/particle-filter.md): 3 seeds, fewer
+// particles.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -38,15 +39,15 @@ TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
   const auto map = make_bitmap(load_map(kMap), 0.5);
   int converged = 0;
   for (const auto& r : runs) {
-    const double pdr = r.ate("spincal"), smooth = r.ate("spincal_pf_smooth");
+    const double pdr = r.ate(), smooth = r.ate("_pf_smooth");
     EXPECT_LE(smooth, 0.25 * pdr) << "seed " << r.seed;  // the issue's goals
     EXPECT_LE(smooth, 0.5) << "seed " << r.seed;
     // Checked here against the map, independently of the metric the pipeline reports.
     ASSERT_GT(r.pose_smooth.size(), 100u);
     EXPECT_EQ(count_wall_crossings(map, r.pose_smooth), 0u) << "seed " << r.seed;
-    EXPECT_EQ(r.wall_crossings("spincal_pf_smooth"), 0) << "seed " << r.seed;
+    EXPECT_EQ(r.wall_crossings("_pf_smooth"), 0) << "seed " << r.seed;
     // The unconstrained track does walk through walls: the goal is not met trivially.
-    EXPECT_GT(r.wall_crossings("spincal"), 0) << "seed " << r.seed;
+    EXPECT_GT(r.wall_crossings(), 0) << "seed " << r.seed;
     EXPECT_GE(r.pose_settled_step, 0) << "seed " << r.seed;
     if (r.converged_step >= 0) {
       ++converged;
@@ -79,10 +80,10 @@ TEST(BuildingFloorplan, TheFilterKeepsAWalkOnTheLaserBuiltMapOffItsWalls) {
   const auto& r = runs.front();
   const auto map = make_bitmap(
       load_map(std::string(SPINPDR_SOURCE_DIR) + "/share/maps/malaga-cs-fac-building.yaml"), 0.5);
-  EXPECT_LT(r.ate("spincal_pf_smooth"), r.ate("spincal"));
+  EXPECT_LT(r.ate("_pf_smooth"), r.ate());
   ASSERT_GT(r.pose_smooth.size(), 300u);
   EXPECT_EQ(count_wall_crossings(map, r.pose_smooth), 0u);
-  EXPECT_GT(r.wall_crossings("spincal"), 0);
+  EXPECT_GT(r.wall_crossings(), 0);
   EXPECT_GE(r.converged_step, 0);
 }
 
