@@ -87,5 +87,37 @@ TEST(BuildingFloorplan, TheFilterKeepsAWalkOnTheLaserBuiltMapOffItsWalls) {
   EXPECT_GE(r.converged_step, 0);
 }
 
+// building_walk's route through the same building with steel beside the path
+// (building_walk_steel.ini), on its own seed 3, with the filter's defaults. The raw field's
+// heading (spincal, the paper's) drifts the PDR metres there, which is what the scenario is
+// for; fed smoothed's heading, which the steel turns far less, the filter keeps the walk off
+// the walls with a known start and finds it from a uniform start without ever calling itself
+// converged while more than 5 m off (the 10-seed tables, spincal's among them, are in
+// docs/particle-filter.md, "A building with steel").
+TEST(BuildingWalkSteel, TheFilterOnSmoothedsHeadingFindsTheWalkWithoutFalseConvergence) {
+  const std::string building = "/usr/share/mrpt/datasets/malaga-cs-fac-building.simplemap.gz";
+  if (!std::filesystem::exists(building))
+    GTEST_SKIP() << building << " missing (Debian mrpt-common)";
+  test::TempDir dir;
+  OfficeStudyOptions o;
+  o.scenario = std::string(SPINPDR_SOURCE_DIR) + "/config_ini/scenarios/building_walk_steel.ini";
+  o.seeds = {3};
+  o.study_noise = false;
+  o.algorithm = "spincal";
+  const auto raw = run_office_study(o, (dir.path() / "spincal").string());
+  o.algorithm = "smoothed";
+  const auto runs = run_office_study(o, (dir.path() / "smoothed").string());
+  ASSERT_EQ(raw.size(), 1u);
+  ASSERT_EQ(runs.size(), 1u);
+  std::cout << office_table(raw) << office_table(runs);
+  EXPECT_GT(raw.front().ate(), 2.0);  // metres of drift, where building_walk.ini has 1.4 m
+  const auto& r = runs.front();
+  EXPECT_LT(r.ate("_pf_smooth"), r.ate());
+  EXPECT_EQ(r.wall_crossings("_pf_smooth"), 0);
+  EXPECT_GT(r.wall_crossings(), 0);
+  EXPECT_GE(r.converged_step, 0);
+  EXPECT_EQ(r.uniform_own.false_steps, 0);
+}
+
 }  // namespace
 }  // namespace spinpdr::mapmatch
