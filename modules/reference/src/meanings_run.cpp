@@ -242,7 +242,7 @@ const Entry kFilter[] = {
      "enabled"},
     {"particle_filter.algorithms",
      "heading algorithms whose tracks are filtered, each in [heading] algorithms; empty: the "
-     "[heading] reference"},
+     "[heading] reference. Near steel, smoothed or fused: the field's own headings turn with it"},
     {"particle_filter.particles", "number of particles"},
     {"particle_filter.seed", "seed of the filter's random numbers"},
     {"particle_filter.init",
