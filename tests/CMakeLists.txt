@@ -73,7 +73,8 @@ add_executable(test_pipeline pipeline/test_run.cpp pipeline/test_real_steps.cpp
                              pipeline/test_sim_study.cpp pipeline/test_step_fit.cpp
   pipeline/test_real_ipin.cpp pipeline/test_sample_checks.cpp pipeline/test_truth_heading.cpp
   pipeline/test_streaming.cpp pipeline/test_prefetch.cpp pipeline/test_closed_walk.cpp
-  pipeline/test_walk_warnings.cpp pipeline/test_start_stop.cpp pipeline/test_floors.cpp)
+  pipeline/test_walk_warnings.cpp pipeline/test_start_stop.cpp pipeline/test_floors.cpp
+  pipeline/test_field_check.cpp)
 target_link_libraries(test_pipeline PRIVATE spinpdr::pipeline spinpdr::study spinpdr_test_support
                                             GTest::gtest_main)
 target_compile_definitions(test_pipeline PRIVATE SPINPDR_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -8,6 +8,7 @@ spinpdr_add_module(pipeline
     src/closed_walk.cpp
     src/batch_lane.cpp
     src/diagnostics.cpp
+    src/field_check.cpp
     src/first_pass.cpp
     src/floors.cpp
     src/lane.cpp

@@ -65,9 +65,10 @@ TEST(ParticleStage, WritesTracksSnapshotsAndMetrics) {
     EXPECT_EQ(a[name]["wall_crossings"], 0) << name;
     EXPECT_TRUE(a[name]["ate_rmse_m"].is_number()) << name;
   }
-  // The same metric keys as the unconstrained tracks (plus the filter's own).
+  // The same metric keys as the unconstrained tracks (plus the filter's own), but for the
+  // estimator's own: its frame and its counts.
   for (const auto& [key, value] : a["spincal"].items())
-    if (key != "aligned_to") {
+    if (key != "aligned_to" && key != "diagnostics") {
       EXPECT_TRUE(a["spincal_pf"].contains(key)) << key;
     }
   EXPECT_EQ(a["spincal_pf"]["reseeds"], 0);

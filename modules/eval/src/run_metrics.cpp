@@ -75,7 +75,10 @@ const std::vector<SchemaRow>& algorithm_schema() {
       {"error", "-", "why it could not run (only with status `error`)"},
       {"aligned_to", "-", "gyro-only methods: whose frame they start in (null: none)"},
       {"standing_steps_dropped", "-", "batch methods: steps found while standing, left out"},
-      {"diagnostics", "-", "the estimator's own counts (e.g. fused's gate decisions)"},
+      {"diagnostics", "-",
+       "the estimator's own counts (e.g. fused's gate decisions); for spincal, magnetic and "
+       "spincal3d also `walk_field_samples` and `walk_field_turn_ok_pct`: the walk's share of "
+       "fields that turned with the gyro"},
       {"wall_crossings", "-", "with a particle filter: the track's steps through walls"},
       {"reseeds", "-", "particle-filter tracks: times the cloud died and was re-seeded"},
       {"converged_step", "-",

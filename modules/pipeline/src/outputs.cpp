@@ -69,6 +69,19 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
     }
     slots_.push_back(std::move(slot));
   }
+  const pdr::HeadingEstimator* fused = nullptr;
+  bool follows_field = false;
+  for (auto& s : slots_) {
+    if (!s.lane) continue;
+    follows_field = follows_field || info(s.id).follows_field;
+    if (s.id == Algorithm::fused) fused = &s.lane->estimator();
+  }
+  if (follows_field) {
+    // fused's turn gate, from its own lane when it runs.
+    auto own = fused ? nullptr : make_estimator(Algorithm::fused, config, calibrations).estimator;
+    if (fused || own)
+      field_check_ = std::make_unique<FieldTurnCheck>(fused, std::move(own), walk_start_s_);
+  }
 }
 
 RunWriter::~RunWriter() = default;
@@ -86,6 +99,7 @@ void RunWriter::add(const pdr::BodySample& s) {
     step = detector_.update(s.t_s, s.acc_mps2.norm());
   }
   diagnostics_.add(s, detector_);
+  if (field_check_) field_check_->add(s);
   for (Lane* l : lanes_) l->estimator().update(s);
   SampleView v;
   v.t_s = s.t_s;
@@ -218,6 +232,26 @@ void RunWriter::write_steps_csv() const {
   io::write_file_atomically(out_dir_ + "/steps.csv", csv.str());
 }
 
+void RunWriter::check_field(eval::RunMetrics& m, std::vector<std::string>& warnings) const {
+  const auto share = field_check_ ? field_check_->walk_share() : std::nullopt;
+  if (!share) return;
+  std::vector<std::string> follows, filtered;
+  for (auto& [algorithm, metrics] : m.algorithms) {
+    const auto id = std::find_if(slots_.begin(), slots_.end(),
+                                 [&](const Slot& s) { return name(s.id) == algorithm; });
+    if (id == slots_.end() || !info(id->id).follows_field || !metrics.ok) continue;
+    follows.push_back(algorithm);
+    metrics.diagnostics.emplace_back("walk_field_samples", static_cast<double>(share->samples));
+    metrics.diagnostics.emplace_back("walk_field_turn_ok_pct", share->turn_ok_pct);
+  }
+  if (config_.particle_filter.enabled)
+    filtered = config_.particle_filter.algorithms.empty()
+                   ? std::vector<std::string>{name(config_.heading.reference)}
+                   : config_.particle_filter.algorithms;
+  if (const auto w = field_turn_warning(*share, follows, filtered))
+    warnings.push_back(config_.name + ": " + *w);
+}
+
 eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnings) {
   release(step_delay_->flush());  // the recording ends the last bout
   const TrackReference ref = make_reference();
@@ -234,6 +268,7 @@ eval::RunMetrics RunWriter::finish(double t0_s, std::vector<std::string>& warnin
     else if (s.lane->kept_track())
       tracks.emplace_back(name(s.id), s.lane->kept_track());
   }
+  check_field(m, warnings);
   m.particle = run_particle_stage(config_, out_dir_, tracks, ref, m.algorithms, warnings);
   if (acc_samples_ == 0)
     warnings.push_back(config_.input.rawlog + ": no accelerometer samples: no steps detected");

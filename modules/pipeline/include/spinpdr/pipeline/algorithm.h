@@ -39,6 +39,9 @@ struct AlgorithmInfo {
   /// `causal`, `delay_s` = 0): every streaming estimator. The batch methods need the whole
   /// walk; `truth` is read from a file.
   bool causal;
+  /// Its heading at a sample is the field's at that sample, with no gyro to hold it: steel
+  /// beside the path turns it as far as it turns the field (field_check.h).
+  bool follows_field;
 };
 
 /// Every algorithm, in the order of the enum.

@@ -13,6 +13,7 @@
 #include "spinpdr/pipeline/algorithm.h"
 #include "spinpdr/pipeline/calibration.h"
 #include "spinpdr/pipeline/diagnostics.h"
+#include "spinpdr/pipeline/field_check.h"
 #include "spinpdr/pipeline/particle_stage.h"
 #include "spinpdr/pipeline/run_config.h"
 #include "spinpdr/pipeline/truth_stream.h"
@@ -60,12 +61,17 @@ class RunWriter {
   void align_relative_lanes();
   eval::AlgorithmMetrics slot_metrics(Slot& s, const LaneContext& context);
   eval::StepMetrics steps_metrics() const;
+  /// With an algorithm that follows the field: the walk's share of fields that turned with the
+  /// gyro in its diagnostics (walk_field_samples, walk_field_turn_ok_pct), and
+  /// field_turn_warning's line.
+  void check_field(eval::RunMetrics& m, std::vector<std::string>& warnings) const;
 
   const RunConfig& config_;
   std::string out_dir_;
   const Calibrations& calibrations_;
   pdr::StepDetector detector_;
-  RunDiagnostics diagnostics_;  ///< step_signal.txt, spin_field.txt for the report
+  RunDiagnostics diagnostics_;                   ///< step_signal.txt, spin_field.txt for the report
+  std::unique_ptr<FieldTurnCheck> field_check_;  ///< when an algorithm follows the field
   std::vector<Slot> slots_;
   std::vector<Lane*> lanes_;   ///< the slots' lanes, in order
   Lane* reference_ = nullptr;  ///< [heading] reference's lane, when it runs
@@ -73,7 +79,7 @@ class RunWriter {
   std::vector<double> step_lengths_m_;     ///< final (edge steps bounded), as released
   std::unique_ptr<StepDelay> step_delay_;  ///< walking steps until their lengths are final
   std::uint64_t samples_ = 0, spin_steps_ = 0, acc_samples_ = 0;
-  double last_t_s_ = 0.0;  ///< the last sample's time [s]
+  double last_t_s_ = 0.0;         ///< the last sample's time [s]
   std::uint64_t row_stride_ = 1;  ///< heading and attitude rows every this many samples
   double walk_start_s_ = 0.0;     ///< UNIX time, from the first pass
   bool aligned_ = false;
