@@ -16,12 +16,6 @@ namespace {
 
 const std::string kSource = SPINPDR_SOURCE_DIR;
 
-std::string all(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l + "\n";
-  return s;
-}
-
 double diagnostic(const eval::RunMetrics& m, const std::string& algorithm, const std::string& key) {
   const auto* a = eval::find(m.algorithms, algorithm);
   if (!a) return -1.0;
@@ -69,9 +63,10 @@ TEST(FieldTurnWarning, AWalkPastSteelIsSaidAndAWalkWithoutIsNot) {
   const auto sim = study::write_simulation(sc, dir.file("steel"));
   const auto steel =
       run_on(dir, "config_ini/sim/indoor_disturbed.ini", sim.files.rawlog, "spincal");
-  const std::string w = all(steel.metrics.warnings);
+  const std::string w = test::joined_lines(steel.metrics.warnings);
   EXPECT_NE(w.find("while walking, the field turned with the gyro on"), std::string::npos) << w;
-  EXPECT_EQ(all(steel.warnings), w);  // what the CLI prints is what metrics.json keeps
+  EXPECT_EQ(test::joined_lines(steel.warnings),
+            w);  // what the CLI prints is what metrics.json keeps
   const double share = diagnostic(steel.metrics, "spincal", "walk_field_turn_ok_pct");
   EXPECT_GE(share, 0.0);
   EXPECT_LT(share, kFieldTurnWarning_pct);
@@ -83,13 +78,15 @@ TEST(FieldTurnWarning, AWalkPastSteelIsSaidAndAWalkWithoutIsNot) {
   // Without an algorithm that follows the field: no count and no warning.
   const auto no_field =
       run_on(dir, "config_ini/sim/indoor_disturbed.ini", sim.files.rawlog, "fused");
-  EXPECT_EQ(all(no_field.metrics.warnings).find("turned with the gyro"), std::string::npos);
+  EXPECT_EQ(test::joined_lines(no_field.metrics.warnings).find("turned with the gyro"),
+            std::string::npos);
   EXPECT_LT(diagnostic(no_field.metrics, "fused", "walk_field_turn_ok_pct"), 0.0);
 
   const auto clean = run_on(dir, "config_ini/paper_chest.ini",
                             kSource + "/rawlogs/paper_loop150.rawlog", "spincal");
-  EXPECT_EQ(all(clean.metrics.warnings).find("turned with the gyro"), std::string::npos)
-      << all(clean.metrics.warnings);
+  EXPECT_EQ(test::joined_lines(clean.metrics.warnings).find("turned with the gyro"),
+            std::string::npos)
+      << test::joined_lines(clean.metrics.warnings);
   EXPECT_GT(diagnostic(clean.metrics, "spincal", "walk_field_turn_ok_pct"), 90.0);
 }
 

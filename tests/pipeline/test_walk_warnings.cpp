@@ -13,12 +13,6 @@ namespace {
 
 const std::string kSource = SPINPDR_SOURCE_DIR;
 
-std::string all(const std::vector<std::string>& lines) {
-  std::string s;
-  for (const auto& l : lines) s += l + "\n";
-  return s;
-}
-
 TEST(StepWarnings, NoStepsIsSaidWithWhatToCheck) {
   StepFacts f;
   f.acc_samples = 1000;
@@ -38,11 +32,12 @@ TEST(StepWarnings, CountAndDistanceWarnOnlyBeyondTwentyPercent) {
   f.estimated_distance_m = 120.0;
   f.walked_distance_m = 100.0;
   f.walked_distance_source = "ground_truth";
-  EXPECT_TRUE(step_warnings(f).empty()) << all(step_warnings(f));  // 20 % is not beyond
+  EXPECT_TRUE(step_warnings(f).empty())
+      << test::joined_lines(step_warnings(f));  // 20 % is not beyond
   f.detected = 79;
   f.estimated_distance_m = 121.0;
   const auto w = step_warnings(f);
-  ASSERT_EQ(w.size(), 2u) << all(w);
+  ASSERT_EQ(w.size(), 2u) << test::joined_lines(w);
   EXPECT_NE(w[0].find("79 steps detected against 100 true steps (-21 %)"), std::string::npos)
       << w[0];
   EXPECT_NE(w[1].find("121.0 m against 100.0 m walked (ground_truth, +21 %)"), std::string::npos)
@@ -54,12 +49,12 @@ TEST(StepWarnings, StepsLongerThanAWalkersAreCountedWithTheLongest) {
   StepFacts f;
   f.acc_samples = 1000;
   f.detected = 437;
-  EXPECT_TRUE(step_warnings(f).empty()) << all(step_warnings(f));
+  EXPECT_TRUE(step_warnings(f).empty()) << test::joined_lines(step_warnings(f));
   f.long_steps = 3;
   f.longest_step_m = 18.14;
   f.longest_step_after_s = 276.04;
   const auto w = step_warnings(f);
-  ASSERT_EQ(w.size(), 1u) << all(w);
+  ASSERT_EQ(w.size(), 1u) << test::joined_lines(w);
   EXPECT_EQ(w[0].rfind("3 of 437 steps are longer than 1.5 m, more than a walker's (the longest "
                        "18.1 m at 276.0 s)",
                        0),
@@ -87,18 +82,18 @@ TEST(RunWarnings, WrongUpAxisIsNamedWithTheLineToWrite) {
                                     "/rawlogs/xsens_k_calibration_test1.rawlog\n"
                                     "[sensor]\nup_axis = +y\nforward_axis = +z\n"
                                     "[heading]\nalgorithms = magnetic\n");
-  const std::string w = all(out.metrics.warnings);
+  const std::string w = test::joined_lines(out.metrics.warnings);
   EXPECT_NE(w.find("gravity lies along +x"), std::string::npos) << w;
   EXPECT_NE(w.find("write up_axis = +x in [sensor]"), std::string::npos) << w;
-  EXPECT_EQ(all(out.warnings), w);  // what the CLI prints is what metrics.json keeps
+  EXPECT_EQ(test::joined_lines(out.warnings), w);  // what the CLI prints is what metrics.json keeps
 
   // The right axes: no word about them.
   const auto right = run_ini(dir, "[input]\nrawlog = " + kSource +
                                       "/rawlogs/xsens_k_calibration_test1.rawlog\n"
                                       "[sensor]\nup_axis = +x\nforward_axis = +z\n"
                                       "[heading]\nalgorithms = magnetic\n");
-  EXPECT_EQ(all(right.metrics.warnings).find("gravity"), std::string::npos)
-      << all(right.metrics.warnings);
+  EXPECT_EQ(test::joined_lines(right.metrics.warnings).find("gravity"), std::string::npos)
+      << test::joined_lines(right.metrics.warnings);
 }
 
 TEST(RunWarnings, ARunWithoutStepsSaysSo) {
@@ -110,8 +105,8 @@ TEST(RunWarnings, ARunWithoutStepsSaysSo) {
                                     "[step_detection]\nmin_peak_mps2 = 40\n"
                                     "[heading]\nalgorithms = magnetic\n");
   EXPECT_EQ(out.metrics.steps.detected, 0u);
-  EXPECT_NE(all(out.metrics.warnings).find("no steps detected"), std::string::npos)
-      << all(out.metrics.warnings);
+  EXPECT_NE(test::joined_lines(out.metrics.warnings).find("no steps detected"), std::string::npos)
+      << test::joined_lines(out.metrics.warnings);
 }
 
 TEST(RunWarnings, APoorSpinFitIsSaidAndTheFitStillUsed) {
@@ -123,13 +118,14 @@ TEST(RunWarnings, APoorSpinFitIsSaidAndTheFitStillUsed) {
                            "[sensor]\nup_axis = +x\nforward_axis = +z\n"
                            "[heading]\nalgorithms = spincal\n";
   const auto strict = run_ini(dir, body + "[spin_calibration]\nmax_residual_pct = 5\n");
-  const std::string w = all(strict.metrics.warnings);
+  const std::string w = test::joined_lines(strict.metrics.warnings);
   EXPECT_NE(w.find("the spin's ellipse fit is poor (residual 3.8 % of the radius; rejected "
                    "above 5.0 %)"),
             std::string::npos)
       << w;
   EXPECT_EQ(eval::find(strict.metrics.algorithms, "spincal")->calibration, "spin");
-  EXPECT_EQ(all(run_ini(dir, body).metrics.warnings).find("poor"), std::string::npos);
+  EXPECT_EQ(test::joined_lines(run_ini(dir, body).metrics.warnings).find("poor"),
+            std::string::npos);
 }
 
 }  // namespace

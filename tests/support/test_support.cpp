@@ -63,6 +63,12 @@ std::string read_bytes(const std::string& path) {
   return ss.str();
 }
 
+std::string joined_lines(const std::vector<std::string>& lines) {
+  std::string s;
+  for (const auto& l : lines) s += l + "\n";
+  return s;
+}
+
 std::string run_command(const std::string& cmd, int& status) {
   std::string out;
   std::unique_ptr<FILE, int (*)(FILE*)> p(popen(cmd.c_str(), "r"), pclose);

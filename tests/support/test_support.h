@@ -32,6 +32,9 @@ core::ImuSample as_stored(const core::ImuSample& s);
 void write_bytes(const std::string& path, const std::string& bytes);
 std::string read_bytes(const std::string& path);
 
+/// The lines, each ended by a newline: a run's warnings as one string to search and print.
+std::string joined_lines(const std::vector<std::string>& lines);
+
 /// Runs a shell command and returns what it printed on stdout; `status` gets pclose's status.
 std::string run_command(const std::string& cmd, int& status);
 
