@@ -65,8 +65,8 @@ TEST(FieldTurnWarning, AWalkPastSteelIsSaidAndAWalkWithoutIsNot) {
       run_on(dir, "config_ini/sim/indoor_disturbed.ini", sim.files.rawlog, "spincal");
   const std::string w = test::joined_lines(steel.metrics.warnings);
   EXPECT_NE(w.find("while walking, the field turned with the gyro on"), std::string::npos) << w;
-  EXPECT_EQ(test::joined_lines(steel.warnings),
-            w);  // what the CLI prints is what metrics.json keeps
+  // What the CLI prints is what metrics.json keeps.
+  EXPECT_EQ(test::joined_lines(steel.warnings), w);
   const double share = diagnostic(steel.metrics, "spincal", "walk_field_turn_ok_pct");
   EXPECT_GE(share, 0.0);
   EXPECT_LT(share, kFieldTurnWarning_pct);

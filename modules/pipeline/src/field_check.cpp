@@ -7,20 +7,12 @@
 
 namespace spinpdr::pipeline {
 
-FieldTurnCheck::FieldTurnCheck(const pdr::HeadingEstimator* fused,
-                               std::unique_ptr<pdr::HeadingEstimator> own, double walk_start_s)
+FieldTurnCheck::FieldTurnCheck(const pdr::FusedHeading* fused,
+                               std::unique_ptr<pdr::FusedHeading> own, double walk_start_s)
     : fused_(own ? own.get() : fused), own_(std::move(own)), walk_start_s_(walk_start_s) {}
 
 FieldTurnCheck::Counts FieldTurnCheck::counts() const {
-  Counts c;
-  if (!fused_) return c;
-  double pct = 0.0;
-  for (const auto& [key, value] : fused_->diagnostics()) {
-    if (key == "mag_samples") c.samples = value;
-    if (key == "mag_turn_ok_pct") pct = value;
-  }
-  c.turn_ok = pct / 100.0 * c.samples;
-  return c;
+  return fused_ ? Counts{fused_->magnetic_samples(), fused_->turn_ok_samples()} : Counts{};
 }
 
 void FieldTurnCheck::add(const pdr::BodySample& sample) {
@@ -33,10 +25,10 @@ void FieldTurnCheck::add(const pdr::BodySample& sample) {
 std::optional<FieldTurnShare> FieldTurnCheck::walk_share() const {
   if (!fused_) return std::nullopt;
   const Counts end = counts(), start = at_walk_start_.value_or(end);
-  const double n = end.samples - start.samples;
-  if (!(n >= 1.0)) return std::nullopt;
-  return FieldTurnShare{static_cast<std::uint64_t>(n + 0.5),
-                        100.0 * (end.turn_ok - start.turn_ok) / n};
+  const std::uint64_t n = end.samples - start.samples;
+  if (n == 0) return std::nullopt;
+  return FieldTurnShare{
+      n, 100.0 * static_cast<double>(end.turn_ok - start.turn_ok) / static_cast<double>(n)};
 }
 
 std::optional<std::string> field_turn_warning(const FieldTurnShare& share,

@@ -69,16 +69,24 @@ RunWriter::RunWriter(const RunConfig& config, std::string out_dir, const Calibra
     }
     slots_.push_back(std::move(slot));
   }
-  const pdr::HeadingEstimator* fused = nullptr;
+  const pdr::FusedHeading* fused = nullptr;
   bool follows_field = false;
   for (auto& s : slots_) {
     if (!s.lane) continue;
     follows_field = follows_field || info(s.id).follows_field;
-    if (s.id == Algorithm::fused) fused = &s.lane->estimator();
+    if (s.id == Algorithm::fused)
+      fused = dynamic_cast<const pdr::FusedHeading*>(&s.lane->estimator());
   }
   if (follows_field) {
     // fused's turn gate, from its own lane when it runs.
-    auto own = fused ? nullptr : make_estimator(Algorithm::fused, config, calibrations).estimator;
+    std::unique_ptr<pdr::FusedHeading> own;
+    if (!fused) {
+      auto built = make_estimator(Algorithm::fused, config, calibrations).estimator;
+      if (auto* f = dynamic_cast<pdr::FusedHeading*>(built.get())) {
+        built.release();
+        own.reset(f);
+      }
+    }
     if (fused || own)
       field_check_ = std::make_unique<FieldTurnCheck>(fused, std::move(own), walk_start_s_);
   }

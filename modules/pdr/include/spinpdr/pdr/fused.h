@@ -138,6 +138,9 @@ class FusedHeading : public HeadingEstimator {
   /// How many magnetometer samples gave a heading, and the last of those headings [rad].
   std::uint64_t magnetic_samples() const { return state_.mag_samples; }
   double last_magnetic_rad() const { return state_.last_magnetic_rad; }
+  /// How many of those passed the turn gate (their turn within max_turn_mismatch_deg of the
+  /// gyro's over turn_window_s).
+  std::uint64_t turn_ok_samples() const { return state_.mag_turn_ok; }
   /// mag_samples, mag_undisturbed_pct (passed the norm and dip gate), mag_turn_ok_pct (passed
   /// the turn gate), mag_used_pct (corrected the heading), still_s (time spent learning the gyro
   /// bias) and the bias learnt [deg/s].

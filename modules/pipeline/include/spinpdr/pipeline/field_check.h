@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "spinpdr/pdr/heading.h"
+#include "spinpdr/pdr/fused.h"
 
 namespace spinpdr::pipeline {
 
@@ -26,13 +26,12 @@ struct FieldTurnShare {
   double turn_ok_pct = 0.0;
 };
 
-/// Counts fused's turn gate over the walk (from walk_start_s on), from fused's own
-/// diagnostics (mag_samples, mag_turn_ok_pct). `fused` is the run's fused estimator when it
-/// runs (not owned; its lane feeds it), else null, and `own` one built for the check alone,
-/// which add() feeds.
+/// Counts fused's turn gate over the walk (from walk_start_s on). `fused` is the run's fused
+/// estimator when it runs (not owned; its lane feeds it), else null, and `own` one built for
+/// the check alone, which add() feeds.
 class FieldTurnCheck {
  public:
-  FieldTurnCheck(const pdr::HeadingEstimator* fused, std::unique_ptr<pdr::HeadingEstimator> own,
+  FieldTurnCheck(const pdr::FusedHeading* fused, std::unique_ptr<pdr::FusedHeading> own,
                  double walk_start_s);
   /// Every sample of the second pass, before the lanes take it.
   void add(const pdr::BodySample& sample);
@@ -41,12 +40,12 @@ class FieldTurnCheck {
 
  private:
   struct Counts {
-    double samples = 0.0, turn_ok = 0.0;
+    std::uint64_t samples = 0, turn_ok = 0;
   };
   Counts counts() const;
 
-  const pdr::HeadingEstimator* fused_;
-  std::unique_ptr<pdr::HeadingEstimator> own_;
+  const pdr::FusedHeading* fused_;
+  std::unique_ptr<pdr::FusedHeading> own_;
   double walk_start_s_;
   std::optional<Counts> at_walk_start_;
 };
