@@ -74,7 +74,8 @@ int main(int argc, char** argv) try {
   std::cout << "scenario: " << std::filesystem::path(o.scenario).filename().string()
             << ", particles: " << o.particles_pose << " (known start), " << o.particles_uniform
             << " (uniform start)";
-  if (o.algorithm != "spincal") std::cout << ", heading " << o.algorithm;
+  if (o.algorithm != spinpdr::mapmatch::OfficeStudyOptions{}.algorithm)
+    std::cout << ", heading " << o.algorithm;
   if (!o.study_noise) std::cout << ", the filter's default spreads and noise";
   for (const auto& [k, v] : o.filter_keys) std::cout << ", " << k << " = " << v;
   std::cout << "\n\n" << spinpdr::mapmatch::office_table(runs);
