@@ -100,6 +100,24 @@ TEST(ParticleFilter, KeepsABiasedTrackInTheCorridorAndLearnsTheErrors) {
   EXPECT_TRUE(pf.reseeds().empty());
 }
 
+// A map turned half round against the PDR's frame (heading_offset_deg = 180): the particles'
+// biases lie on both sides of +-180 degrees, and their mean is still the one near 180.
+TEST(ParticleFilter, LearnsTheBiasOfAMapTurnedHalfRound) {
+  const auto map = l_corridor();
+  auto walk = corridor_walk(6.0, 1.08);
+  for (auto& s : walk.steps) s.heading_rad -= M_PI;  // the PDR frame, the map's minus 180 deg
+  auto p = params(1000, 3);
+  p.heading_offset_deg = 180.0;
+  ParticleFilter pf(p, map);
+  pf.reset_at(0.0, 0.5, 0.8, walk.steps.front().heading_rad);
+  for (const auto& s : walk.steps) pf.step(s);
+  const auto& est = pf.estimates();
+  EXPECT_LT(distance(est.back(), walk.truth.back()), 0.6);
+  EXPECT_NEAR(std::cos(est.front().bias_rad), -1.0, 0.01);
+  EXPECT_NEAR(std::remainder(est.back().bias_rad - M_PI, 2.0 * M_PI) / kDeg, -6.0, 3.0);
+  EXPECT_TRUE(pf.reseeds().empty());
+}
+
 TEST(ParticleFilter, TheSmoothedTrackNeverCrossesAWall) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(6.0, 1.08);

@@ -325,9 +325,10 @@ void ParticleFilter::push_estimate(double t_s) {
   const auto& s = state_;
   Estimate e;
   e.t_s = t_s;
-  // Headings and biases are means of small offsets from the step's PDR heading (or from
-  // zero), unwrapped against it: a circular mean without a sine and cosine per particle.
-  const double ref = s.last_psi_rad;
+  // Headings and biases are means of small offsets from the step's PDR heading (or from the
+  // map's heading offset), unwrapped against it: a circular mean without a sine and cosine per
+  // particle. Against zero, a map turned half round would average its biases of +-179 deg to 0.
+  const double ref = s.last_psi_rad, offset = params_.heading_offset_deg * core::kDegToRad;
   double sw = 0.0, dphi = 0.0, bias = 0.0, scale = 0.0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     const double w = s.w[i];
@@ -335,13 +336,13 @@ void ParticleFilter::push_estimate(double t_s) {
     e.x_m += w * s.x[i];
     e.y_m += w * s.y[i];
     dphi += w * wrap_near(s.phi[i] - ref);
-    bias += w * wrap_near(s.bias[i]);
+    bias += w * wrap_near(s.bias[i] - offset);
     scale += w * s.scale[i];
   }
   e.x_m /= sw;
   e.y_m /= sw;
   e.phi_rad = wrap(ref + dphi / sw);
-  e.bias_rad = bias / sw;
+  e.bias_rad = wrap(offset + bias / sw);
   e.scale = scale / sw;
   double var = 0.0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
