@@ -98,6 +98,18 @@ TEST(ParticleFilter, KeepsABiasedTrackInTheCorridorAndLearnsTheErrors) {
   EXPECT_NEAR(est.back().bias_rad / kDeg, -6.0, 3.0);
   EXPECT_NEAR(est.back().scale, 1.0 / 1.08, 0.05);
   EXPECT_TRUE(pf.reseeds().empty());
+  // In [perturb]'s terms: the PDR's steps 8 % long, its heading 6 degrees off.
+  const auto e = pdr_errors(est.back(), 0.0);
+  EXPECT_NEAR(e.step_scale, 1.08, 0.06);
+  EXPECT_NEAR(e.heading_bias_deg, 6.0, 3.0);
+  // The cloud's spreads start at the priors' (1000 draws: within about 5 %) and narrow as the
+  // walls rule hypotheses out.
+  EXPECT_NEAR(est.front().scale_sd, 0.12, 0.01);
+  EXPECT_NEAR(est.front().bias_sd_rad / kDeg, 8.0, 0.6);
+  EXPECT_LT(est.back().scale_sd, 0.5 * est.front().scale_sd);
+  EXPECT_LT(est.back().bias_sd_rad, 0.5 * est.front().bias_sd_rad);
+  EXPECT_GT(e.step_scale_sd, 0.0);
+  EXPECT_GT(e.heading_bias_sd_deg, 0.0);
 }
 
 // A map turned half round against the PDR's frame (heading_offset_deg = 180): the particles'
@@ -114,7 +126,10 @@ TEST(ParticleFilter, LearnsTheBiasOfAMapTurnedHalfRound) {
   const auto& est = pf.estimates();
   EXPECT_LT(distance(est.back(), walk.truth.back()), 0.6);
   EXPECT_NEAR(std::cos(est.front().bias_rad), -1.0, 0.01);
-  EXPECT_NEAR(std::remainder(est.back().bias_rad - M_PI, 2.0 * M_PI) / kDeg, -6.0, 3.0);
+  EXPECT_NEAR(est.front().bias_sd_rad / kDeg, 8.0, 0.6);
+  const auto e = pdr_errors(est.back(), 180.0);
+  EXPECT_NEAR(e.heading_bias_deg, 6.0, 3.0);
+  EXPECT_LT(e.heading_bias_sd_deg, 4.0);
   EXPECT_TRUE(pf.reseeds().empty());
 }
 
@@ -281,6 +296,39 @@ OccupancyBitmap open_room() {
 
 // A uniform start fills the map's histogram: all max_particles stay while the walk is
 // ambiguous; after the turn has settled it, the count falls to a small share.
+// The priors say how wrong PDR may be (scale_spread 0.1, bias_spread_deg 5 by default): within
+// twice that a converged cloud is the walk's calibration; beyond, the warning names both causes.
+TEST(PriorConflict, WarnsOnlyBeyondTwiceThePriorsSpread) {
+  FilterParams p;
+  Estimate e;
+  e.scale = 1.0 / 1.08;  // 8 % long steps, -3 deg: well within the priors
+  e.bias_rad = -3.0 * kDeg;
+  EXPECT_FALSE(prior_conflict(e, p));
+  e.scale = 0.74;  // the PDR's steps 35 % too long
+  const auto scale = prior_conflict(e, p);
+  ASSERT_TRUE(scale);
+  EXPECT_NE(scale->find("PDR's steps 35.1 % too long (pdr_step_scale 1.351), beyond twice "
+                        "scale_spread (0.1)"),
+            std::string::npos)
+      << *scale;
+  EXPECT_NE(scale->find("wrong place"), std::string::npos) << *scale;
+  EXPECT_EQ(scale->find("PDR's heading"), std::string::npos) << *scale;
+  e.scale = 1.25;  // 20 % too short: beyond 2 x 0.1 from 1 on the filter's side
+  ASSERT_TRUE(prior_conflict(e, p));
+  EXPECT_NE(prior_conflict(e, p)->find("20.0 % too short"), std::string::npos);
+  // The heading against the map's offset: 90 deg turned, 15 deg more in the cloud.
+  e.scale = 1.0;
+  p.heading_offset_deg = 90.0;
+  e.bias_rad = 105.0 * kDeg;
+  const auto heading = prior_conflict(e, p);
+  ASSERT_TRUE(heading);
+  EXPECT_NE(heading->find("PDR's heading -15.0 deg off"), std::string::npos) << *heading;
+  e.bias_rad = 99.0 * kDeg;
+  EXPECT_FALSE(prior_conflict(e, p));
+  p.bias_spread_deg = 4.0;  // the bound is the prior's: 2 x 4 < 9
+  EXPECT_TRUE(prior_conflict(e, p));
+}
+
 TEST(KldSampling, TheCountFallsOnceTheCloudHasConverged) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(0.0, 1.0);

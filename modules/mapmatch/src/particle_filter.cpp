@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstdlib>
+#include <iomanip>
 #include <new>
+#include <sstream>
 
 #include "spinpdr/core/angles.h"
 
@@ -344,14 +346,47 @@ void ParticleFilter::push_estimate(double t_s) {
   e.phi_rad = wrap(ref + dphi / sw);
   e.bias_rad = wrap(offset + bias / sw);
   e.scale = scale / sw;
-  double var = 0.0;
+  double var = 0.0, var_bias = 0.0, var_scale = 0.0;
   for (std::size_t i = 0; i < s.x.size(); ++i) {
     const double dx = s.x[i] - e.x_m, dy = s.y[i] - e.y_m;
+    const double db = wrap_near(s.bias[i] - e.bias_rad), ds = s.scale[i] - e.scale;
     var += s.w[i] * (dx * dx + dy * dy);
+    var_bias += s.w[i] * db * db;
+    var_scale += s.w[i] * ds * ds;
   }
   e.spread_m = std::sqrt(var / sw);
+  e.bias_sd_rad = std::sqrt(var_bias / sw);
+  e.scale_sd = std::sqrt(var_scale / sw);
   e.particles = s.x.size();
   state_.estimates.push_back(e);
+}
+
+PdrErrors pdr_errors(const Estimate& e, double heading_offset_deg) {
+  PdrErrors r;
+  r.step_scale = 1.0 / e.scale;
+  r.step_scale_sd = e.scale_sd / (e.scale * e.scale);
+  r.heading_bias_deg = -wrap(e.bias_rad - heading_offset_deg * core::kDegToRad) / core::kDegToRad;
+  r.heading_bias_sd_deg = e.bias_sd_rad / core::kDegToRad;
+  return r;
+}
+
+std::optional<std::string> prior_conflict(const Estimate& e, const FilterParams& p) {
+  const auto pdr = pdr_errors(e, p.heading_offset_deg);
+  std::ostringstream o;
+  o << std::fixed << std::setprecision(1);
+  if (std::abs(e.scale - 1.0) > 2.0 * p.scale_spread)
+    o << "PDR's steps " << std::abs(100.0 * (pdr.step_scale - 1.0))
+      << (pdr.step_scale > 1.0 ? " % too long" : " % too short") << " (pdr_step_scale "
+      << std::setprecision(3) << pdr.step_scale << "), beyond twice scale_spread ("
+      << std::defaultfloat << p.scale_spread << std::fixed << ")";
+  if (std::abs(pdr.heading_bias_deg) > 2.0 * p.bias_spread_deg)
+    o << (o.tellp() > 0 ? " and " : "") << std::setprecision(1) << "PDR's heading "
+      << pdr.heading_bias_deg << " deg off the map's (pdr_heading_bias_deg), beyond twice "
+      << "bias_spread_deg (" << std::defaultfloat << p.bias_spread_deg << ")";
+  if (o.tellp() == 0) return std::nullopt;
+  return "the cloud converged on " + o.str() +
+         ": either that is the walk's error (a wrong [step_length] constant, a map rotated by "
+         "more than heading_offset_deg says) or the filter settled on the wrong place";
 }
 
 void ParticleFilter::resample_if_needed() {

@@ -2,6 +2,7 @@
 #include <cstdint>
 #include <memory>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "spinpdr/core/track.h"
@@ -23,9 +24,27 @@ struct Estimate {
   double t_s = 0.0;
   double x_m = 0.0, y_m = 0.0, phi_rad = 0.0;
   double spread_m = 0.0;  ///< weighted RMS distance of the particles from the mean
+  /// The particles' heading bias (map minus PDR heading, heading_offset_deg included) and step
+  /// scale (map over PDR length): weighted means and standard deviations.
   double bias_rad = 0.0, scale = 1.0;
+  double bias_sd_rad = 0.0, scale_sd = 0.0;
   std::size_t particles = 0;  ///< the cloud's size (with KLD-sampling it changes)
 };
+
+/// The PDR's errors as one estimate of the filter sees them, in [perturb]'s terms: its step
+/// lengths over the map's (1 / scale) and its heading minus the map's, heading_offset_deg left
+/// out (-bias), each with the cloud's standard deviation (the scale's to first order).
+struct PdrErrors {
+  double step_scale = 1.0, step_scale_sd = 0.0;
+  double heading_bias_deg = 0.0, heading_bias_sd_deg = 0.0;
+};
+PdrErrors pdr_errors(const Estimate& e, double heading_offset_deg);
+
+/// Why a converged cloud's errors are suspect, or nothing: a step scale more than twice
+/// scale_spread from 1, or a heading bias more than twice bias_spread_deg from
+/// heading_offset_deg. The filter's priors say how wrong PDR may be; a cloud that needs more
+/// either found a wrong k or map rotation, or settled on the wrong place.
+std::optional<std::string> prior_conflict(const Estimate& e, const FilterParams& p);
 
 /// The live cloud, without copies: n particles' positions and normalised weights.
 struct CloudView {
