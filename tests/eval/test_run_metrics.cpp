@@ -38,6 +38,10 @@ AlgorithmMetrics full() {
   m.wall_crossings = 0;
   m.reseeds = 2;
   m.converged_step = 40;
+  m.pdr_step_scale = 1.08;
+  m.pdr_step_scale_sd = 0.015;
+  m.pdr_heading_bias_deg = 4.5;
+  m.pdr_heading_bias_sd_deg = 0.8;
   return m;
 }
 

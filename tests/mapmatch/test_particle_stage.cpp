@@ -3,6 +3,7 @@
 #include "spinpdr/pipeline/particle_stage.h"
 
 #include <gtest/gtest.h>
+#include <cmath>
 
 #include <filesystem>
 #include <fstream>
@@ -120,11 +121,17 @@ TEST(ParticleStage, WritesTheFiltersOwnConfidence) {
     // Tokens, not >> double: the second mode's columns may be nan.
     std::istringstream f(line);
     std::vector<std::string> tok{std::istream_iterator<std::string>(f), {}};
-    ASSERT_EQ(tok.size(), 13u) << line;
+    ASSERT_EQ(tok.size(), 17u) << line;
     const auto step = std::stoul(tok[1]), particles = std::stoul(tok[2]),
                modes = std::stoul(tok[3]);
     const double w = std::stod(tok[4]);
     const int converged = std::stoi(tok[12]);
+    // The PDR's errors as the cloud sees them: finite, with spreads, at every step (the start's
+    // are the priors').
+    for (std::size_t c = 13; c < 17; ++c) EXPECT_TRUE(std::isfinite(std::stod(tok[c]))) << line;
+    EXPECT_GT(std::stod(tok[13]), 0.0) << line;
+    EXPECT_GT(std::stod(tok[14]), 0.0) << line;
+    EXPECT_GT(std::stod(tok[16]), 0.0) << line;
     EXPECT_EQ(step, expected_step++);
     EXPECT_EQ(particles, 300u);
     EXPECT_GE(modes, 1u);
@@ -139,6 +146,12 @@ TEST(ParticleStage, WritesTheFiltersOwnConfidence) {
   for (const char* name : {"spincal_pf", "spincal_pf_smooth"}) {
     ASSERT_TRUE(a[name].contains("converged_step")) << name;
     EXPECT_TRUE(a[name]["converged_step"].is_null()) << name;
+    // Not converged at the end: no figure that looks like a calibration.
+    for (const char* key : {"pdr_step_scale", "pdr_step_scale_sd", "pdr_heading_bias_deg",
+                            "pdr_heading_bias_sd_deg"}) {
+      ASSERT_TRUE(a[name].contains(key)) << name << " " << key;
+      EXPECT_TRUE(a[name][key].is_null()) << name << " " << key;
+    }
   }
   EXPECT_FALSE(a["spincal"].contains("converged_step"));
 }

@@ -86,6 +86,14 @@ const std::vector<SchemaRow>& algorithm_schema() {
        "judges it converged to the end (at least 20 steps): its main mode holds "
        "`converged_weight` of the weight and the cloud's spread is at most `converged_spread_m` "
        "([particle_filter]); null: never"},
+      {"pdr_step_scale", "-",
+       "particle-filter tracks: the PDR's step lengths over those the map allows, as the cloud "
+       "at the last step sees them (compare [perturb] step_scale); null unless converged there"},
+      {"pdr_step_scale_sd", "-", "the cloud's standard deviation of it"},
+      {"pdr_heading_bias_deg", "deg",
+       "particle-filter tracks: the PDR heading minus the map's, the same way (compare [perturb] "
+       "heading_bias_deg; `heading_offset_deg` left out); null unless converged there"},
+      {"pdr_heading_bias_sd_deg", "deg", "the cloud's standard deviation of it"},
   };
   return rows;
 }
@@ -186,7 +194,13 @@ Json to_json(const AlgorithmMetrics& m) {
   for (const auto& [key, value] : m.diagnostics) j["diagnostics"][key] = value;
   if (m.wall_crossings) j["wall_crossings"] = *m.wall_crossings;
   if (m.reseeds) j["reseeds"] = *m.reseeds;
-  if (m.reseeds) j["converged_step"] = or_null(m.converged_step);
+  if (m.reseeds) {
+    j["converged_step"] = or_null(m.converged_step);
+    j["pdr_step_scale"] = or_null(m.pdr_step_scale);
+    j["pdr_step_scale_sd"] = or_null(m.pdr_step_scale_sd);
+    j["pdr_heading_bias_deg"] = or_null(m.pdr_heading_bias_deg);
+    j["pdr_heading_bias_sd_deg"] = or_null(m.pdr_heading_bias_sd_deg);
+  }
   return j;
 }
 
@@ -230,6 +244,10 @@ AlgorithmMetrics algorithm_metrics_from_json(const nlohmann::json& j, const std:
   m.wall_crossings = nullable<std::size_t>(j, "wall_crossings", where);
   m.reseeds = nullable<std::size_t>(j, "reseeds", where);
   m.converged_step = nullable<std::size_t>(j, "converged_step", where);
+  m.pdr_step_scale = nullable<double>(j, "pdr_step_scale", where);
+  m.pdr_step_scale_sd = nullable<double>(j, "pdr_step_scale_sd", where);
+  m.pdr_heading_bias_deg = nullable<double>(j, "pdr_heading_bias_deg", where);
+  m.pdr_heading_bias_sd_deg = nullable<double>(j, "pdr_heading_bias_sd_deg", where);
   return m;
 }
 

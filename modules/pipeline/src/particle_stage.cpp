@@ -51,27 +51,44 @@ struct FilterResult {
   core::Track mean, smooth;
   std::size_t reseeds = 0;
   std::vector<mapmatch::Confidence> confidence;  ///< per step, the start first
+  std::vector<mapmatch::Estimate> estimates;     ///< the same steps' estimates
 };
 
 // The sidecar of track_<algo>_pf.txt: the filter's own confidence, a line per step.
-std::string confidence_text(const std::vector<mapmatch::Confidence>& steps,
-                            const std::string& header) {
+std::string confidence_text(const FilterResult& r, const std::string& header,
+                            double heading_offset_deg) {
   std::ostringstream o;
   o << "# " << header << "\n"
     << "# the filter's own confidence: main and second mode (8-connected 1 m cells; second: nan "
        "when there is none), the whole cloud's spread, converged = main_weight >= "
-       "converged_weight and spread_m <= converged_spread_m\n"
+       "converged_weight and spread_m <= converged_spread_m; then the PDR's errors as the cloud "
+       "sees them (as [perturb] step_scale and heading_bias_deg) with its standard deviations\n"
     << "# t_s step particles modes main_weight main_x_m main_y_m main_spread_m second_weight "
-       "second_x_m second_y_m spread_m converged\n";
+       "second_x_m second_y_m spread_m converged pdr_step_scale pdr_step_scale_sd "
+       "pdr_heading_bias_deg pdr_heading_bias_sd_deg\n";
   const auto nan = std::numeric_limits<double>::quiet_NaN();
-  for (const auto& c : steps) {
+  for (std::size_t k = 0; k < r.confidence.size(); ++k) {
+    const auto& c = r.confidence[k];
     const mapmatch::Mode second = c.second.value_or(mapmatch::Mode{nan, nan, nan, nan});
+    const auto e = mapmatch::pdr_errors(r.estimates[k], heading_offset_deg);
     o << std::setprecision(17) << c.t_s << std::setprecision(6) << ' ' << c.step << ' '
       << c.particles << ' ' << c.modes << ' ' << c.main.weight << ' ' << c.main.x_m << ' '
       << c.main.y_m << ' ' << c.main.spread_m << ' ' << second.weight << ' ' << second.x_m << ' '
-      << second.y_m << ' ' << c.spread_m << ' ' << (c.converged ? 1 : 0) << '\n';
+      << second.y_m << ' ' << c.spread_m << ' ' << (c.converged ? 1 : 0) << ' ' << e.step_scale
+      << ' ' << e.step_scale_sd << ' ' << e.heading_bias_deg << ' ' << e.heading_bias_sd_deg
+      << '\n';
   }
   return o.str();
+}
+
+// The converged cloud's view of the PDR's errors, into both filter tracks' metrics.
+void set_pdr_errors(eval::AlgorithmMetrics& m, const FilterResult& r, double heading_offset_deg) {
+  if (r.confidence.empty() || !r.confidence.back().converged) return;
+  const auto e = mapmatch::pdr_errors(r.estimates.back(), heading_offset_deg);
+  m.pdr_step_scale = e.step_scale;
+  m.pdr_step_scale_sd = e.step_scale_sd;
+  m.pdr_heading_bias_deg = e.heading_bias_deg;
+  m.pdr_heading_bias_sd_deg = e.heading_bias_sd_deg;
 }
 
 // Runs the filter on one algorithm's steps and writes its particle snapshots.
@@ -109,6 +126,7 @@ FilterResult filter_track(const RunConfig& config, const mapmatch::OccupancyBitm
   r.mean = pf.mean_track();
   r.smooth = pf.smoothed();
   r.reseeds = pf.reseeds().size();
+  r.estimates = pf.estimates();
   return r;
 }
 
@@ -188,8 +206,11 @@ nlohmann::ordered_json run_particle_stage(
                       smooth_name = name + eval::kMapSmoothSuffix;
     io::write_track(out_dir + "/track_" + mean_name + ".txt", r.mean, header + " (weighted mean)");
     io::write_file_atomically(out_dir + "/track_" + mean_name + ".confidence.txt",
-                              confidence_text(r.confidence, header));
+                              confidence_text(r, header, p.heading_offset_deg));
     const auto converged = mapmatch::converged_step(r.confidence);
+    if (!r.confidence.empty() && r.confidence.back().converged)
+      if (const auto why = mapmatch::prior_conflict(r.estimates.back(), p))
+        warnings.push_back(config.name + ": particle filter on " + name + ": " + *why);
     io::write_track(out_dir + "/track_" + smooth_name + ".txt", r.smooth,
                     header + " (ancestry smoother)");
     for (const auto& [key, t] :
@@ -198,6 +219,7 @@ nlohmann::ordered_json run_particle_stage(
       m.wall_crossings = mapmatch::count_wall_crossings(map, *t);
       m.reseeds = r.reseeds;
       m.converged_step = converged;
+      set_pdr_errors(m, r, p.heading_offset_deg);
       algorithms.emplace_back(key, std::move(m));
     }
     if (!start && !r.smooth.empty()) start = r.smooth.front().pose;

@@ -42,6 +42,12 @@ struct AlgorithmMetrics {
   /// Particle-filter tracks (written with reseeds): the step from which the filter itself
   /// judges it converged; null: never.
   std::optional<std::size_t> converged_step;
+  /// Particle-filter tracks: the PDR's errors as the converged cloud sees them (null unless
+  /// the filter judges itself converged at the last step): its step lengths over the map's, and
+  /// its heading minus the map's [deg] (as [perturb] step_scale and heading_bias_deg), each
+  /// with the cloud's standard deviation.
+  std::optional<double> pdr_step_scale, pdr_step_scale_sd;
+  std::optional<double> pdr_heading_bias_deg, pdr_heading_bias_sd_deg;
   /// Whether its heading at a sample depends only on the samples up to it (it could run live);
   /// false for the batch methods, which need the whole walk, and the particle stage's tracks.
   bool causal = false;
