@@ -16,6 +16,8 @@
 // A second table: the filter's own converged_step against the truth's, steps it called itself
 // converged while over 5 m off, and a third run per seed, the uniform start with KLD-sampling,
 // against the fixed count (particles after convergence, process CPU time, smoothed ATE).
+// A third table: the PDR's step scale and heading bias as the converged filter learnt them
+// (metrics.json pdr_step_scale, pdr_heading_bias_deg) against those of its input track.
 #include <unistd.h>
 
 #include <cstdlib>
@@ -84,6 +86,10 @@ int main(int argc, char** argv) try {
                "with KLD-sampling (max_particles = "
             << o.particles_uniform << ") against the fixed count:\n\n"
             << spinpdr::mapmatch::confidence_table(runs, o.particles_uniform);
+  std::cout << "\nThe PDR's errors as the filter learnt them (metrics.json pdr_step_scale, "
+               "pdr_heading_bias_deg, ± the cloud's standard deviation; null unless converged at "
+               "the end) against the truth's:\n\n"
+            << spinpdr::mapmatch::calibration_table(runs);
   if (keep.empty()) std::filesystem::remove_all(dir);
   return 0;
 } catch (const std::exception& e) {

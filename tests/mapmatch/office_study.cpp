@@ -160,6 +160,19 @@ std::string step_or_never(long step) {
   return step < 0 ? std::string("never") : std::to_string(step);
 }
 
+// The errors of the heading track `track` against the truth, in [perturb]'s terms (OfficeSeed).
+std::pair<double, double> track_errors(const core::Track& track, const core::Track& truth,
+                                       double true_distance_m) {
+  double s = 0.0, c = 0.0;
+  for (std::size_t k = 1; k < track.size(); ++k)
+    if (const auto t = eval::interpolate(truth, track[k].t_s)) {
+      const double e = track[k].pose.phi() - t->phi();
+      s += std::sin(e);
+      c += std::cos(e);
+    }
+  return {eval::path_length_m(track) / true_distance_m, std::atan2(s, c) * 180.0 / M_PI};
+}
+
 }  // namespace
 
 double OfficeSeed::ate(const std::string& suffix) const {
@@ -194,6 +207,9 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& o, const std:
     r.pose_own =
         judge(pose.out_dir, o.algorithm, r.pose_run, truth, o.false_m, process_cpu_s() - c0);
     r.pose_smooth = io::read_track(pose.out_dir + track + "_smooth.txt");
+    std::tie(r.truth_step_scale, r.truth_heading_bias_deg) =
+        track_errors(io::read_track(pose.out_dir + "/track_" + o.algorithm + ".txt"), truth,
+                     eval::path_length_m(truth));
     r.pose_settled_step =
         convergence_step(io::read_track(pose.out_dir + track + ".txt"), truth, o.converged_m);
     c0 = process_cpu_s();
@@ -370,6 +386,56 @@ std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_parti
     << kld_converged << " converged runs; filter CPU time KLD/fixed (run less PDR only): median "
     << fixed(median(ratios), 2) << "; smoothed ATE KLD <= fixed: " << kld_as_good << "/" << n
     << "\n";
+  return o.str();
+}
+
+namespace {
+
+// "value ± sd" of a filter's estimate in run's metrics.json; "-" where it has none.
+std::string estimate(const nlohmann::ordered_json& run, const std::string& a, const char* key,
+                     const std::string& sd_key, int digits) {
+  const auto& m = run["algorithms"][a];
+  if (!m.contains(key) || !m[key].is_number()) return "-";
+  return fixed(m[key].get<double>(), digits) + " ± " + fixed(m[sd_key].get<double>(), digits);
+}
+
+// Whether a run's estimate of `key` lies within two of its standard deviations of `truth`:
+// 1, 0, or -1 without an estimate.
+int within_2sd(const nlohmann::ordered_json& run, const std::string& a, const char* key,
+               const std::string& sd_key, double truth) {
+  const auto& m = run["algorithms"][a];
+  if (!m.contains(key) || !m[key].is_number()) return -1;
+  return std::abs(m[key].get<double>() - truth) <= 2.0 * m[sd_key].get<double>() ? 1 : 0;
+}
+
+}  // namespace
+
+std::string calibration_table(const std::vector<OfficeSeed>& seeds) {
+  std::ostringstream o;
+  o << "| seed | PDR step scale (truth) | known start: filter | uniform: filter | PDR heading "
+       "bias (truth) [deg] | known start: filter | uniform: filter |\n"
+    << "|---|---|---|---|---|---|---|\n";
+  int scale_in = 0, bias_in = 0, estimates = 0;
+  const char* scale = "pdr_step_scale";
+  const char* bias = "pdr_heading_bias_deg";
+  for (const auto& s : seeds) {
+    const std::string a = s.algorithm + "_pf";
+    o << "| " << s.seed << " | " << fixed(s.truth_step_scale, 3) << " | "
+      << estimate(s.pose_run, a, scale, "pdr_step_scale_sd", 3) << " | "
+      << estimate(s.uniform_run, a, scale, "pdr_step_scale_sd", 3) << " | "
+      << fixed(s.truth_heading_bias_deg, 1) << " | "
+      << estimate(s.pose_run, a, bias, "pdr_heading_bias_sd_deg", 1) << " | "
+      << estimate(s.uniform_run, a, bias, "pdr_heading_bias_sd_deg", 1) << " |\n";
+    for (const auto* run : {&s.pose_run, &s.uniform_run}) {
+      const int in_scale = within_2sd(*run, a, scale, "pdr_step_scale_sd", s.truth_step_scale);
+      if (in_scale < 0) continue;
+      ++estimates;
+      scale_in += in_scale;
+      bias_in += within_2sd(*run, a, bias, "pdr_heading_bias_sd_deg", s.truth_heading_bias_deg);
+    }
+  }
+  o << "\nwithin two standard deviations of the truth (runs converged at the end): step scale "
+    << scale_in << "/" << estimates << ", heading bias " << bias_in << "/" << estimates << "\n";
   return o.str();
 }
 

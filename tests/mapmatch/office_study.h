@@ -69,6 +69,11 @@ struct OfficeSeed {
   nlohmann::ordered_json kld_run;  ///< metrics.json of the uniform start with KLD-sampling
   long kld_converged_step = -1;    ///< as converged_step, for that run
   double pdr_cpu_s = 0.0;          ///< the run without the filter (with kld)
+  /// The errors of the track the filter was given, from it and the truth, in [perturb]'s terms:
+  /// its distance over the true one, and the circular mean of its step headings minus the
+  /// truth's [deg] (what the filter's pdr_step_scale and pdr_heading_bias_deg estimate).
+  double truth_step_scale = std::numeric_limits<double>::quiet_NaN();
+  double truth_heading_bias_deg = std::numeric_limits<double>::quiet_NaN();
   /// Of the pose run, for algorithm + suffix ("", "_pf", "_pf_smooth"): ate_rmse_m (NaN if
   /// absent) and wall_crossings (-1 if absent).
   double ate(const std::string& suffix = "") const;
@@ -83,6 +88,11 @@ std::vector<OfficeSeed> run_office_study(const OfficeStudyOptions& options,
 /// The per-seed Markdown table and a summary line per goal.
 std::string office_table(const std::vector<OfficeSeed>& seeds);
 /// The filter's own convergence against the truth's, and KLD-sampling against the fixed count.
+/// The PDR's errors that the filter learnt (metrics.json pdr_step_scale, pdr_heading_bias_deg
+/// and their spreads, known and uniform start) against the truth's, and how many fall within
+/// two of the filter's own standard deviations.
+std::string calibration_table(const std::vector<OfficeSeed>& seeds);
+
 std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_particles);
 
 }  // namespace spinpdr::mapmatch

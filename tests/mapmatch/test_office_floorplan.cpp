@@ -49,6 +49,20 @@ TEST(OfficeFloorplan, TheFilterFollowsTheCorridorsOfTheRealMap) {
     // The unconstrained track does walk through walls: the goal is not met trivially.
     EXPECT_GT(r.wall_crossings(), 0) << "seed " << r.seed;
     EXPECT_GE(r.pose_settled_step, 0) << "seed " << r.seed;
+    // The converged known-start cloud learnt the PDR's errors: its step scale (the truth's
+    // 1.077, of which 1.08 injected) and heading bias (2.2 deg: 5 injected, less spincal's own)
+    // within two of its own standard deviations, which are small enough to tell (a scale of 1,
+    // nothing learnt, would be 4 of them off).
+    const auto& pf = r.pose_run["algorithms"]["spincal_pf"];
+    ASSERT_TRUE(pf["pdr_step_scale"].is_number()) << "seed " << r.seed;
+    EXPECT_NEAR(pf["pdr_step_scale"].get<double>(), r.truth_step_scale,
+                2.0 * pf["pdr_step_scale_sd"].get<double>())
+        << "seed " << r.seed;
+    EXPECT_LT(pf["pdr_step_scale_sd"].get<double>(), 0.03) << "seed " << r.seed;
+    EXPECT_NEAR(pf["pdr_heading_bias_deg"].get<double>(), r.truth_heading_bias_deg,
+                2.0 * pf["pdr_heading_bias_sd_deg"].get<double>())
+        << "seed " << r.seed;
+    EXPECT_LT(pf["pdr_heading_bias_sd_deg"].get<double>(), 2.0) << "seed " << r.seed;
     if (r.converged_step >= 0) {
       ++converged;
       EXPECT_GE(r.converged_step, r.pose_settled_step) << "seed " << r.seed;
