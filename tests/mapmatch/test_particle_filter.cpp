@@ -294,41 +294,57 @@ OccupancyBitmap open_room() {
   return m;
 }
 
-// A uniform start fills the map's histogram: all max_particles stay while the walk is
-// ambiguous; after the turn has settled it, the count falls to a small share.
 // The priors say how wrong PDR may be (scale_spread 0.1, bias_spread_deg 5 by default): within
-// twice that a converged cloud is the walk's calibration; beyond, the warning names both causes.
-TEST(PriorConflict, WarnsOnlyBeyondTwiceThePriorsSpread) {
+// twice that a converged cloud is the walk's calibration; beyond, the cloud does not call itself
+// converged (and the run says why).
+TEST(PriorConflict, OnlyBeyondTwiceThePriorsSpread) {
   FilterParams p;
   Estimate e;
   e.scale = 1.0 / 1.08;  // 8 % long steps, -3 deg: well within the priors
   e.bias_rad = -3.0 * kDeg;
-  EXPECT_FALSE(prior_conflict(e, p));
+  EXPECT_FALSE(prior_conflict(e, p, 0));
+  EXPECT_TRUE(within_priors(e, p, 0));
   e.scale = 0.74;  // the PDR's steps 35 % too long
-  const auto scale = prior_conflict(e, p);
+  const auto scale = prior_conflict(e, p, 0);
   ASSERT_TRUE(scale);
-  EXPECT_NE(scale->find("PDR's steps 35.1 % too long (pdr_step_scale 1.351), beyond twice "
-                        "scale_spread (0.1)"),
+  EXPECT_FALSE(within_priors(e, p, 0));
+  EXPECT_NE(scale->find("PDR's steps 35.1 % too long (pdr_step_scale 1.351), beyond twice the "
+                        "prior's deviation after 0 steps (scale_spread, scale_walk: 0.100)"),
             std::string::npos)
       << *scale;
-  EXPECT_NE(scale->find("wrong place"), std::string::npos) << *scale;
   EXPECT_EQ(scale->find("PDR's heading"), std::string::npos) << *scale;
   e.scale = 1.25;  // 20 % too short: beyond 2 x 0.1 from 1 on the filter's side
-  ASSERT_TRUE(prior_conflict(e, p));
-  EXPECT_NE(prior_conflict(e, p)->find("20.0 % too short"), std::string::npos);
+  ASSERT_TRUE(prior_conflict(e, p, 0));
+  EXPECT_NE(prior_conflict(e, p, 0)->find("20.0 % too short"), std::string::npos);
   // The heading against the map's offset: 90 deg turned, 15 deg more in the cloud.
   e.scale = 1.0;
   p.heading_offset_deg = 90.0;
   e.bias_rad = 105.0 * kDeg;
-  const auto heading = prior_conflict(e, p);
+  const auto heading = prior_conflict(e, p, 0);
   ASSERT_TRUE(heading);
   EXPECT_NE(heading->find("PDR's heading -15.0 deg off"), std::string::npos) << *heading;
+  EXPECT_FALSE(within_priors(e, p, 0));
   e.bias_rad = 99.0 * kDeg;
-  EXPECT_FALSE(prior_conflict(e, p));
+  EXPECT_FALSE(prior_conflict(e, p, 0));
+  EXPECT_TRUE(within_priors(e, p, 0));
   p.bias_spread_deg = 4.0;  // the bound is the prior's: 2 x 4 < 9
-  EXPECT_TRUE(prior_conflict(e, p));
+  EXPECT_TRUE(prior_conflict(e, p, 0));
+  EXPECT_FALSE(within_priors(e, p, 0));
+  // The random walk widens the prior step by step: with 0.3 deg a step, sqrt(4^2 + 100 x 0.09)
+  // = 5 deg after 100 steps and 7.2 after 400, so 11 deg is beyond twice the first, within the
+  // second.
+  p.bias_walk_deg = 0.3;
+  e.bias_rad = 101.0 * kDeg;
+  EXPECT_FALSE(within_priors(e, p, 100));
+  EXPECT_TRUE(within_priors(e, p, 400));
+  // Priors of nothing (no spread, no walk): a cloud at their centre is within them.
+  FilterParams none;
+  none.bias_spread_deg = none.bias_walk_deg = none.scale_spread = none.scale_walk = 0.0;
+  EXPECT_TRUE(within_priors(Estimate{}, none, 400));
 }
 
+// A uniform start fills the map's histogram: all max_particles stay while the walk is
+// ambiguous; after the turn has settled it, the count falls to a small share.
 TEST(KldSampling, TheCountFallsOnceTheCloudHasConverged) {
   const auto map = l_corridor();
   const auto walk = corridor_walk(0.0, 1.0);

@@ -84,8 +84,9 @@ const std::vector<SchemaRow>& algorithm_schema() {
       {"converged_step", "-",
        "particle-filter tracks: the step from which the filter itself, without the truth, "
        "judges it converged to the end (at least 20 steps): its main mode holds "
-       "`converged_weight` of the weight and the cloud's spread is at most `converged_spread_m` "
-       "([particle_filter]); null: never"},
+       "`converged_weight` of the weight, the cloud's spread is at most `converged_spread_m` "
+       "([particle_filter]), and the PDR's errors it learnt are within twice its priors' spreads "
+       "(`scale_spread`, `bias_spread_deg`); null: never"},
       {"pdr_step_scale", "-",
        "particle-filter tracks: the PDR's step lengths over those the map allows, as the cloud "
        "at the last step sees them (compare [perturb] step_scale); null unless converged there"},

@@ -10,8 +10,7 @@ ModeFinder::ModeFinder(const OccupancyBitmap& map, const FilterParams& params)
       y0_m_(map.y_min_m),
       width_(std::max(1, static_cast<int>(std::ceil(map.width * map.resolution_m / kCell_m)))),
       height_(std::max(1, static_cast<int>(std::ceil(map.height * map.resolution_m / kCell_m)))),
-      converged_weight_(params.converged_weight),
-      converged_spread_m_(params.converged_spread_m),
+      params_(params),
       weight_(static_cast<std::size_t>(width_) * static_cast<std::size_t>(height_), 0.0),
       label_(weight_.size(), -1) {}
 
@@ -126,8 +125,11 @@ Confidence ModeFinder::find(const ParticleFilter& pf) {
     for (auto& m : top) m.weight /= total;
   out.main = top[0];
   if (second >= 0) out.second = top[1];
-  out.converged =
-      first >= 0 && out.main.weight >= converged_weight_ && out.spread_m <= converged_spread_m_;
+  out.settled = first >= 0 && out.main.weight >= params_.converged_weight &&
+                out.spread_m <= params_.converged_spread_m;
+  out.plausible =
+      !pf.estimates().empty() && within_priors(pf.estimates().back(), params_, pf.steps());
+  out.converged = out.settled && out.plausible;
   for (const auto cell : filled_) {
     weight_[cell] = 0.0;
     label_[cell] = -1;

@@ -61,8 +61,9 @@ std::string confidence_text(const FilterResult& r, const std::string& header,
   o << "# " << header << "\n"
     << "# the filter's own confidence: main and second mode (8-connected 1 m cells; second: nan "
        "when there is none), the whole cloud's spread, converged = main_weight >= "
-       "converged_weight and spread_m <= converged_spread_m; then the PDR's errors as the cloud "
-       "sees them (as [perturb] step_scale and heading_bias_deg) with its standard deviations\n"
+       "converged_weight and spread_m <= converged_spread_m and the PDR's errors within twice "
+       "the priors' spreads; then those errors as the cloud sees them (as [perturb] step_scale "
+       "and heading_bias_deg) with its standard deviations\n"
     << "# t_s step particles modes main_weight main_x_m main_y_m main_spread_m second_weight "
        "second_x_m second_y_m spread_m converged pdr_step_scale pdr_step_scale_sd "
        "pdr_heading_bias_deg pdr_heading_bias_sd_deg\n";
@@ -208,9 +209,15 @@ nlohmann::ordered_json run_particle_stage(
     io::write_file_atomically(out_dir + "/track_" + mean_name + ".confidence.txt",
                               confidence_text(r, header, p.heading_offset_deg));
     const auto converged = mapmatch::converged_step(r.confidence);
-    if (!r.confidence.empty() && r.confidence.back().converged)
-      if (const auto why = mapmatch::prior_conflict(r.estimates.back(), p))
-        warnings.push_back(config.name + ": particle filter on " + name + ": " + *why);
+    if (!r.confidence.empty() && r.confidence.back().settled && !r.confidence.back().plausible)
+      warnings.push_back(
+          config.name + ": particle filter on " + name +
+          ": the cloud settled in one place, but on " +
+          mapmatch::prior_conflict(r.estimates.back(), p, r.estimates.size() - 1)
+              .value_or("errors beyond its priors") +
+          ": not called converged. Either that is the walk's error (a wrong [step_length] "
+          "constant, a map rotated by more than heading_offset_deg says) or the filter settled "
+          "on the wrong place");
     io::write_track(out_dir + "/track_" + smooth_name + ".txt", r.smooth,
                     header + " (ancestry smoother)");
     for (const auto& [key, t] :

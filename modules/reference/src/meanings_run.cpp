@@ -256,9 +256,11 @@ const Entry kFilter[] = {
     {"particle_filter.heading_offset_deg",
      "map frame heading minus the PDR (ENU) heading, for a map not drawn east-up"},
     {"particle_filter.bias_spread_deg",
-     "standard deviation of the particles' initial heading bias"},
+     "standard deviation of the particles' initial heading bias; a cloud needing more than twice "
+     "this is not called converged"},
     {"particle_filter.scale_spread",
-     "standard deviation of the particles' initial step-length scale around 1"},
+     "standard deviation of the particles' initial step-length scale around 1; a cloud needing "
+     "more than twice this is not called converged"},
     {"particle_filter.scale_min", "lower bound of a particle's step-length scale"},
     {"particle_filter.scale_max", "upper bound of a particle's step-length scale"},
     {"particle_filter.length_sigma", "relative step-length noise per step"},
@@ -302,10 +304,10 @@ const Entry kFilter[] = {
     {"particle_filter.kld_bin_deg", "KLD-sampling: heading size of a histogram bin"},
     {"particle_filter.converged_weight",
      "the filter calls itself converged when its main mode holds at least this share of the "
-     "weight (and spread_m is within converged_spread_m)"},
+     "weight (and spread_m is within converged_spread_m, its errors within the priors)"},
     {"particle_filter.converged_spread_m",
      "the filter calls itself converged when its cloud's weighted RMS distance from the mean is "
-     "at most this (and its main mode holds converged_weight)"},
+     "at most this (and its main mode holds converged_weight, its errors within the priors)"},
     {"perturb.heading_bias_deg",
      "added to every heading, for robustness studies: unconstrained tracks and filter input alike"},
     {"perturb.step_scale",

@@ -25,8 +25,12 @@ struct Confidence {
   Mode main;                   ///< the heaviest mode
   std::optional<Mode> second;  ///< the next heaviest, when there is one
   std::size_t modes = 0;
-  double spread_m = 0.0;   ///< the whole cloud's weighted RMS distance from its mean
-  bool converged = false;  ///< main.weight >= converged_weight, spread_m <= converged_spread_m
+  double spread_m = 0.0;  ///< the whole cloud's weighted RMS distance from its mean
+  bool settled = false;   ///< main.weight >= converged_weight, spread_m <= converged_spread_m
+  /// The cloud's PDR errors are within_priors: a cloud that settled on errors its priors make
+  /// unlikely may have settled on the wrong place, and does not call itself converged.
+  bool plausible = false;
+  bool converged = false;  ///< settled and plausible
 };
 
 /// Splits clouds into modes: particles in 8-connected cells of 1 m (a corridor's width, so
@@ -47,7 +51,7 @@ class ModeFinder {
 
   double x0_m_, y0_m_;
   int width_, height_;
-  double converged_weight_, converged_spread_m_;
+  FilterParams params_;                ///< converged_weight, converged_spread_m and the priors
   std::vector<double> weight_;         ///< per cell, 0 outside the cloud
   std::vector<std::int32_t> label_;    ///< per cell: component, -1 unlabelled
   std::vector<std::uint32_t> filled_;  ///< cells with weight, in order of filling

@@ -41,7 +41,9 @@ const std::string& to_string(FilterStart start);  ///< "pose" | "uniform"
 ///
 /// Confidence: the filter judges itself converged at a step when its main mode (particles in
 /// 8-connected 1 m cells) holds at least converged_weight of the weight and the whole cloud's
-/// spread (weighted RMS distance from the mean) is at most converged_spread_m.
+/// spread (weighted RMS distance from the mean) is at most converged_spread_m, and its heading
+/// bias and step scale are within twice bias_spread_deg and scale_spread of the priors' centres
+/// (within_priors: a cloud that needs more may have settled on the wrong place).
 struct FilterParams {
   bool enabled = false;
   std::string map;                      ///< occupancy grid (see load_map); required when enabled

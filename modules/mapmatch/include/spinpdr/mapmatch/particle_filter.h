@@ -40,11 +40,15 @@ struct PdrErrors {
 };
 PdrErrors pdr_errors(const Estimate& e, double heading_offset_deg);
 
-/// Why a converged cloud's errors are suspect, or nothing: a step scale more than twice
-/// scale_spread from 1, or a heading bias more than twice bias_spread_deg from
-/// heading_offset_deg. The filter's priors say how wrong PDR may be; a cloud that needs more
-/// either found a wrong k or map rotation, or settled on the wrong place.
-std::optional<std::string> prior_conflict(const Estimate& e, const FilterParams& p);
+/// Whether a cloud's errors after `steps` steps are within twice the priors' deviations then:
+/// a step scale within 2 sqrt(scale_spread^2 + steps scale_walk^2) of 1, and a heading bias
+/// within 2 sqrt(bias_spread_deg^2 + steps bias_walk_deg^2) of heading_offset_deg. The priors
+/// say how wrong PDR may be; a cloud that needs more either found a wrong k or map rotation, or
+/// settled on the wrong place.
+bool within_priors(const Estimate& e, const FilterParams& p, std::size_t steps);
+/// Why a cloud is not within_priors, or nothing: its errors against the bounds.
+std::optional<std::string> prior_conflict(const Estimate& e, const FilterParams& p,
+                                          std::size_t steps);
 
 /// The live cloud, without copies: n particles' positions and normalised weights.
 struct CloudView {
