@@ -156,6 +156,41 @@ TEST(ParticleStage, WritesTheFiltersOwnConfidence) {
   EXPECT_FALSE(a["spincal"].contains("converged_step"));
 }
 
+// A cloud that settles on errors beyond its priors is not called converged, and the run says
+// why. Made certain here without walls: priors of nothing (no spread, no random walk) at a scale
+// of 1, with scale_min at 1.3, so that every particle's scale is clamped to 1.3; the open floor
+// is one mode, and converged_spread_m 1000 lets the cloud settle. Without the clamp the same
+// cloud is converged and reads the PDR's steps as they are.
+TEST(ParticleStage, ACloudSettledBeyondItsPriorsIsNotConvergedAndSaysWhy) {
+  test::TempDir dir;
+  const auto map = write_room(dir);
+  const std::string filter = "[particle_filter]\nenabled = true\nmap = " + map +
+                             "\nparticles = 300\nstart_x_m = 0\nstart_y_m = 0\n"
+                             "converged_spread_m = 1000\nscale_spread = 0\nscale_walk = 0\n"
+                             "bias_spread_deg = 0\nbias_walk_deg = 0\n";
+  const auto plain = run(RunConfig::load(demo_ini(filter)), dir.file("plain"));
+  const auto p = eval::to_json(plain.metrics)["algorithms"]["spincal_pf"];
+  EXPECT_TRUE(p["converged_step"].is_number());
+  ASSERT_TRUE(p["pdr_step_scale"].is_number());
+  EXPECT_NEAR(p["pdr_step_scale"].get<double>(), 1.0, 1e-9);
+  EXPECT_EQ(test::joined_lines(plain.warnings).find("not called converged"), std::string::npos);
+
+  const auto clamped =
+      run(RunConfig::load(demo_ini(filter + "scale_min = 1.3\n")), dir.file("clamped"));
+  const auto c = eval::to_json(clamped.metrics)["algorithms"];
+  for (const char* name : {"spincal_pf", "spincal_pf_smooth"}) {
+    EXPECT_TRUE(c[name]["converged_step"].is_null()) << name;
+    EXPECT_TRUE(c[name]["pdr_step_scale"].is_null()) << name;
+  }
+  const auto w = test::joined_lines(clamped.warnings);
+  EXPECT_NE(w.find("particle filter on spincal: the cloud settled in one place, but on PDR's "
+                   "steps 23.1 % too short (pdr_step_scale 0.769)"),
+            std::string::npos)
+      << w;
+  EXPECT_NE(w.find("not called converged"), std::string::npos) << w;
+  EXPECT_NE(w.find("wrong place"), std::string::npos) << w;
+}
+
 TEST(ParticleStage, PerturbScalesAndTurnsTheUnconstrainedTrack) {
   test::TempDir dir;
   const auto plain = eval::to_json(run(RunConfig::load(demo_ini("")), dir.file("a")).metrics);
