@@ -68,27 +68,18 @@ TEST(ModeFinder, ATightCloudIsOneConvergedMode) {
   EXPECT_FALSE(ModeFinder(map, p).find(pf).converged);
   // A finder is reused step after step: the second call sees the same cloud.
   EXPECT_EQ(finder.find(pf).modes, 1u);
-}
-
-// A tight cloud whose errors its priors make unlikely has settled but is not converged: here
-// the finder's priors put the map 30 deg from where the cloud's biases are (0 +- 5 deg), more
-// than twice bias_spread_deg.
-TEST(ModeFinder, ATightCloudOnImplausibleErrorsHasSettledButIsNotConverged) {
-  const auto map = two_rooms();
-  auto p = params();
-  p.start_spread_m = 0.3;
-  ParticleFilter pf(p, map);
-  pf.reset_at(0.0, 5.0, 5.0, 0.0);
-  const auto plausible = ModeFinder(map, p).find(pf);
-  EXPECT_TRUE(plausible.settled);
-  EXPECT_TRUE(plausible.plausible);
-  EXPECT_TRUE(plausible.converged);
-  p.heading_offset_deg = 30.0;
-  const auto c = ModeFinder(map, p).find(pf);
+  // Errors its priors make unlikely: settled, but not converged. The finder's priors put the
+  // map 30 deg from where the cloud's biases are (0 +- 5 deg), beyond twice bias_spread_deg;
+  // with priors wide enough for it (30 < 2 x 16) it is converged again.
   EXPECT_TRUE(c.settled);
-  EXPECT_FALSE(c.plausible);
-  EXPECT_FALSE(c.converged);
-  p.bias_spread_deg = 16.0;  // priors wide enough for it: 30 < 2 x 16
+  EXPECT_TRUE(c.plausible);
+  p.converged_spread_m = params().converged_spread_m;
+  p.heading_offset_deg = 30.0;
+  const auto implausible = ModeFinder(map, p).find(pf);
+  EXPECT_TRUE(implausible.settled);
+  EXPECT_FALSE(implausible.plausible);
+  EXPECT_FALSE(implausible.converged);
+  p.bias_spread_deg = 16.0;
   EXPECT_TRUE(ModeFinder(map, p).find(pf).converged);
 }
 
