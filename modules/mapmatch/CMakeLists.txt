@@ -5,6 +5,7 @@ spinpdr_add_module(mapmatch
     src/map_file.cpp
     src/params.cpp
     src/particle_filter.cpp
+    src/pdr_errors.cpp
     src/modes.cpp
     src/kld_sampling.cpp
   PUBLIC_DEPS

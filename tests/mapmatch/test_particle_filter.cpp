@@ -8,6 +8,8 @@
 #include <cmath>
 #include <numeric>
 
+#include "spinpdr/mapmatch/pdr_errors.h"
+
 namespace spinpdr::mapmatch {
 namespace {
 

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "spinpdr/mapmatch/pdr_errors.h"
+
 namespace spinpdr::mapmatch {
 
 ModeFinder::ModeFinder(const OccupancyBitmap& map, const FilterParams& params)

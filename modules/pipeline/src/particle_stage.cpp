@@ -12,6 +12,7 @@
 #include "spinpdr/mapmatch/map_file.h"
 #include "spinpdr/mapmatch/modes.h"
 #include "spinpdr/mapmatch/particle_filter.h"
+#include "spinpdr/mapmatch/pdr_errors.h"
 
 namespace spinpdr::pipeline {
 namespace {
