@@ -9,6 +9,7 @@
 #include <iomanip>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <tuple>
 #include <utility>
@@ -391,21 +392,22 @@ std::string confidence_table(const std::vector<OfficeSeed>& seeds, int max_parti
 
 namespace {
 
-// "value ± sd" of a filter's estimate in run's metrics.json; "-" where it has none.
-std::string estimate(const nlohmann::ordered_json& run, const std::string& a, const char* key,
-                     const std::string& sd_key, int digits) {
+// One error a filter learnt, from a run's metrics.json: the value and the cloud's standard
+// deviation, or nothing where the filter was not converged at the end.
+struct Learnt {
+  double value = 0.0, sd = 0.0;
+  bool within_2sd_of(double truth) const { return std::abs(value - truth) <= 2.0 * sd; }
+};
+
+std::optional<Learnt> learnt(const nlohmann::ordered_json& run, const std::string& a,
+                             const char* key, const char* sd_key) {
   const auto& m = run["algorithms"][a];
-  if (!m.contains(key) || !m[key].is_number()) return "-";
-  return fixed(m[key].get<double>(), digits) + " ± " + fixed(m[sd_key].get<double>(), digits);
+  if (!m.contains(key) || !m[key].is_number()) return std::nullopt;
+  return Learnt{m[key].get<double>(), m[sd_key].get<double>()};
 }
 
-// Whether a run's estimate of `key` lies within two of its standard deviations of `truth`:
-// 1, 0, or -1 without an estimate.
-int within_2sd(const nlohmann::ordered_json& run, const std::string& a, const char* key,
-               const std::string& sd_key, double truth) {
-  const auto& m = run["algorithms"][a];
-  if (!m.contains(key) || !m[key].is_number()) return -1;
-  return std::abs(m[key].get<double>() - truth) <= 2.0 * m[sd_key].get<double>() ? 1 : 0;
+std::string shown(const std::optional<Learnt>& l, int digits) {
+  return l ? fixed(l->value, digits) + " ± " + fixed(l->sd, digits) : std::string("-");
 }
 
 }  // namespace
@@ -416,22 +418,24 @@ std::string calibration_table(const std::vector<OfficeSeed>& seeds) {
        "bias (truth) [deg] | known start: filter | uniform: filter |\n"
     << "|---|---|---|---|---|---|---|\n";
   int scale_in = 0, bias_in = 0, estimates = 0;
-  const char* scale = "pdr_step_scale";
-  const char* bias = "pdr_heading_bias_deg";
   for (const auto& s : seeds) {
     const std::string a = s.algorithm + "_pf";
+    const auto scale = [&](const nlohmann::ordered_json& run) {
+      return learnt(run, a, "pdr_step_scale", "pdr_step_scale_sd");
+    };
+    const auto bias = [&](const nlohmann::ordered_json& run) {
+      return learnt(run, a, "pdr_heading_bias_deg", "pdr_heading_bias_sd_deg");
+    };
     o << "| " << s.seed << " | " << fixed(s.truth_step_scale, 3) << " | "
-      << estimate(s.pose_run, a, scale, "pdr_step_scale_sd", 3) << " | "
-      << estimate(s.uniform_run, a, scale, "pdr_step_scale_sd", 3) << " | "
-      << fixed(s.truth_heading_bias_deg, 1) << " | "
-      << estimate(s.pose_run, a, bias, "pdr_heading_bias_sd_deg", 1) << " | "
-      << estimate(s.uniform_run, a, bias, "pdr_heading_bias_sd_deg", 1) << " |\n";
+      << shown(scale(s.pose_run), 3) << " | " << shown(scale(s.uniform_run), 3) << " | "
+      << fixed(s.truth_heading_bias_deg, 1) << " | " << shown(bias(s.pose_run), 1) << " | "
+      << shown(bias(s.uniform_run), 1) << " |\n";
     for (const auto* run : {&s.pose_run, &s.uniform_run}) {
-      const int in_scale = within_2sd(*run, a, scale, "pdr_step_scale_sd", s.truth_step_scale);
-      if (in_scale < 0) continue;
+      const auto sc = scale(*run), b = bias(*run);
+      if (!sc || !b) continue;
       ++estimates;
-      scale_in += in_scale;
-      bias_in += within_2sd(*run, a, bias, "pdr_heading_bias_sd_deg", s.truth_heading_bias_deg);
+      scale_in += sc->within_2sd_of(s.truth_step_scale);
+      bias_in += b->within_2sd_of(s.truth_heading_bias_deg);
     }
   }
   o << "\nwithin two standard deviations of the truth (runs converged at the end): step scale "
