@@ -54,7 +54,8 @@ struct LoopWalk {
 LoopWalk loop_walk(const LiveParams& params, const std::vector<double>& side_error_deg) {
   const double dt = 0.01, walk_start = 20.0, side_s = 22.0;
   LiveHeading live(params, SmoothedParams{}, FusedParams{}, FieldCalibration{},
-                   FieldReference{kField.norm(), 60.0 * kDeg}, 0.0, kT0 + walk_start, GridParams{});
+                   FieldReference{kField.norm(), 60.0 * kDeg}, 0.0, kT0 + walk_start, kT0,
+                   GridParams{});
   LoopWalk w;
   double psi = 20.0 * kDeg, next_step = walk_start + 0.5;
   for (int i = 0; i <= static_cast<int>((walk_start + 8 * side_s) / dt); ++i) {
@@ -134,6 +135,37 @@ TEST(LiveHeading, WhatItGaveIsFinal) {
   }
   EXPECT_GT(same, 8000u);
   EXPECT_GT(differ, 0u);  // the continuation was seen
+}
+
+// A level sensor standing at 20 deg for 30 s before walking. During the first 10 s, the
+// calibration motion, its field reads 60-120 deg off (a tumble defeats the tilt compensation,
+// and its errors do not cancel); after it, right. The heading's error 2 s after the motion,
+// with the motion ending at calibration_end_s [deg].
+double error_after_calibration_deg(double calibration_end_s) {
+  LiveHeading live(LiveParams{}, SmoothedParams{}, FusedParams{}, FieldCalibration{},
+                   FieldReference{kField.norm(), 60.0 * kDeg}, 0.0, kT0 + 30.0, calibration_end_s);
+  const double psi = 20.0 * kDeg;
+  for (int i = 0; i <= 1200; ++i) {
+    const double since = i * 0.01;
+    const double error = since < 10.0 ? (90.0 + 30.0 * std::sin(since)) * kDeg : 0.0;
+    BodySample s;
+    s.t_s = kT0 + since;
+    s.has_acc = s.has_gyr = s.has_mag = true;
+    s.acc_mps2 = {0.0, 0.0, 9.81};
+    s.gyr_radps = Eigen::Vector3d::Zero();
+    s.mag_uT = Eigen::AngleAxisd(psi, Eigen::Vector3d::UnitZ()).inverse() *
+               (Eigen::AngleAxisd(error, Eigen::Vector3d::UnitZ()) * kField);
+    live.update(s);
+  }
+  const auto h = live.heading_rad();
+  return h ? std::abs(core::wrap_pi(*h - psi)) / kDeg : 180.0;
+}
+
+TEST(LiveHeading, BeforeWalkingItTakesTheFieldAfterTheCalibrationMotion) {
+  EXPECT_LT(error_after_calibration_deg(kT0 + 10.0), 1.0);
+  // Told that the calibration ended at the first sample, its line takes the motion's fields
+  // too (100 of them against 20, at the fit's 10 a second) and is far off. Measured: 0 and 91.
+  EXPECT_GT(error_after_calibration_deg(kT0), 30.0);
 }
 
 TEST(LiveParams, LoadsAndRejects) {

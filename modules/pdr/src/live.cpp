@@ -29,11 +29,13 @@ bool straight_so_far(const std::deque<StepHeading>& recent, const GridParams& p)
 LiveHeading::LiveHeading(const LiveParams& params, const SmoothedParams& line,
                          const FusedParams& gyro, const FieldCalibration& calibration,
                          const FieldReference& reference, double declination_rad,
-                         double walk_start_s, std::optional<GridParams> grid)
+                         double walk_start_s, double calibration_end_s,
+                         std::optional<GridParams> grid)
     : params_(params),
       line_params_(line),
       grid_(params.snap ? grid : std::nullopt),
       walk_start_s_(walk_start_s),
+      calibration_end_s_(calibration_end_s),
       prototype_(FusedHeading(gyro, calibration, reference, declination_rad),
                  FieldOffsets::hold_from_s(line, walk_start_s)),
       state_(prototype_) {}
@@ -57,7 +59,7 @@ void LiveHeading::update(const BodySample& sample) {
 void LiveHeading::fit_line(double t_s) {
   State& st = state_;
   st.last_fit_t_s = t_s;
-  const OffsetSample* first = st.field.first_fitted(walk_start_s_);
+  const OffsetSample* first = st.field.first_fitted(walk_start_s_, calibration_end_s_);
   const OffsetSample* last = st.field.offsets.data() + st.field.offsets.size();
   const bool drift = line_params_.drift && (last - 1)->t_s - first->t_s >= params_.drift_after_s;
   if (const auto line =

@@ -99,9 +99,14 @@ void FieldOffsets::update(const BodySample& sample, double max_rate_hz) {
   offsets.push_back({sample.t_s, core::wrap_pi(psi - *gyro_heading_rad())});
 }
 
-const OffsetSample* FieldOffsets::first_fitted(double walk_start_s) const {
-  const auto it = std::lower_bound(offsets.begin(), offsets.end(), walk_start_s,
-                                   [](const OffsetSample& s, double t_s) { return s.t_s < t_s; });
+const OffsetSample* FieldOffsets::first_fitted(double walk_start_s,
+                                               double before_walk_from_s) const {
+  const auto from = [this](double t) {
+    return std::lower_bound(offsets.begin(), offsets.end(), t,
+                            [](const OffsetSample& s, double t_s) { return s.t_s < t_s; });
+  };
+  auto it = from(walk_start_s);
+  if (it == offsets.end()) it = from(before_walk_from_s);
   return offsets.data() + (it == offsets.end() ? 0 : it - offsets.begin());
 }
 

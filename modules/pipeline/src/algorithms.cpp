@@ -41,7 +41,7 @@ BuiltEstimator field_estimator(Algorithm a, const RunConfig& cfg, const Calibrat
   else if (a == Algorithm::live)
     b.estimator = std::make_unique<pdr::LiveHeading>(
         cfg.live, cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,
-        c.walk.walk_start_s, cfg.gridded);
+        c.walk.walk_start_s, c.walk.calibration_end_s, cfg.gridded);
   else
     b.batch_estimator = std::make_unique<pdr::SmoothedHeading>(
         cfg.smoothed, cfg.fused, field.calibration, *field.reference, declination_rad,

@@ -200,6 +200,7 @@ WalkWindows find_walk_windows(const MotionData& d, const SpinCalibration& spin,
     w.motion_s = std::make_pair(m->start_s - t0_s, m->end_s - t0_s);
   double calibration_end_s = spin.end_s > spin.start_s ? spin.end_s : 0.0;
   if (w.motion_s) calibration_end_s = std::max(calibration_end_s, w.motion_s->second);
+  w.calibration_end_s = t0_s + calibration_end_s;
   if (const auto bout = pdr::walking_bout_start_s(steps, t0_s + calibration_end_s, walk)) {
     w.walk_start_s = *bout;
     w.walk_start_source = "walking_bout";

@@ -49,9 +49,12 @@ bool straight_so_far(const std::deque<StepHeading>& recent, const GridParams& p)
 /// correction is held rather than interpolated to the next one.
 class LiveHeading : public HeadingEstimator {
  public:
+  /// Before walk_start_s its line is fitted to the field from calibration_end_s on: the
+  /// calibration motion turns the sensor through every attitude, where the tilt compensation,
+  /// and with it the field's heading, is not to be trusted.
   LiveHeading(const LiveParams& params, const SmoothedParams& line, const FusedParams& gyro,
               const FieldCalibration& calibration, const FieldReference& reference,
-              double declination_rad, double walk_start_s,
+              double declination_rad, double walk_start_s, double calibration_end_s,
               std::optional<GridParams> grid = std::nullopt);
   void reset() override;
   void update(const BodySample& sample) override;
@@ -87,6 +90,7 @@ class LiveHeading : public HeadingEstimator {
   SmoothedParams line_params_;
   std::optional<GridParams> grid_;
   double walk_start_s_;
+  double calibration_end_s_;
   FieldOffsets prototype_;
   State state_;
 };

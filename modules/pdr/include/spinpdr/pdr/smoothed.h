@@ -78,9 +78,11 @@ struct FieldOffsets {
   /// The gyro heading since the first magnetic heading; nullopt before it.
   std::optional<double> gyro_heading_rad() const;
   /// What the line is fitted to: the offsets from the first at or after walk_start_s (the
-  /// walk's field), or all of them when none comes after it (the standing spot's). Offsets
-  /// are kept in time order.
-  const OffsetSample* first_fitted(double walk_start_s) const;
+  /// walk's field); when none comes after it, those from before_walk_from_s on (the standing
+  /// spot's), or all of them when none comes after that either. Offsets are kept in time
+  /// order.
+  const OffsetSample* first_fitted(double walk_start_s,
+                                   double before_walk_from_s = -HUGE_VAL) const;
 
   FusedHeading fused;  ///< for its gyro heading and its magnetic headings
   double hold_bias_from_s;

@@ -79,6 +79,9 @@ struct FieldCalibration3d {
 struct WalkWindows {
   std::optional<std::pair<double, double>> motion_s;  ///< from the first sample
   double walk_start_s = 0.0;                          ///< absolute (UNIX) time
+  /// The end of the spin or of the calibration motion, whichever is later; the first sample's
+  /// time without either. Absolute (UNIX) time.
+  double calibration_end_s = 0.0;
   std::string walk_start_source;  ///< "walking_bout" | "calibration_end" | "first_sample"
 };
 
