@@ -124,6 +124,20 @@ WalkErrors level_walk(const SmoothedParams& params, double walking_bias_dps, dou
   return e;
 }
 
+TEST(FieldOffsets, FitsTheWalksFieldOrBeforeItTheStandingSpots) {
+  FieldOffsets f(FusedHeading(FusedParams{}, FieldCalibration{}, FieldReference{40.0, 1.0}, 0.0),
+                 HUGE_VAL);
+  f.offsets = line_samples(0.0, 0.0, 9.95);  // kT0 .. kT0 + 9.9, 10 a second
+  const OffsetSample* all = f.offsets.data();
+  EXPECT_EQ(f.first_fitted(kT0 + 2.95), all + 30);  // walking: the walk's field only
+  EXPECT_EQ(f.first_fitted(kT0 + 2.95, kT0 + 4.95), all + 30);
+  // Not yet walking: the standing spot's, from the calibration's end; all of them without one,
+  // or when none comes after it.
+  EXPECT_EQ(f.first_fitted(kT0 + 20.0, kT0 + 4.95), all + 50);
+  EXPECT_EQ(f.first_fitted(kT0 + 20.0), all);
+  EXPECT_EQ(f.first_fitted(kT0 + 20.0, kT0 + 15.0), all);
+}
+
 TEST(SmoothedHeading, FitsTheGyroDriftLeftAfterStanding) {
   // Walking, the bias is 0.65 deg/s, not the 0.5 learnt: the gyro heading drifts by 17 deg
   // over the 115 s. The line takes all of it: the gyro is otherwise exact here, and so is
