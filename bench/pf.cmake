@@ -7,3 +7,5 @@ target_include_directories(pf_study PRIVATE ${PROJECT_SOURCE_DIR}/tests/mapmatch
 spinpdr_bench(pf_deaths LIBS spinpdr::mapmatch spinpdr::io)
 # The filter's two heaviest modes on one run against the truth: where a true mode was lost.
 spinpdr_bench(pf_modes LIBS spinpdr::eval spinpdr::io)
+# The PDR's step lengths against the walker's, by the true step's length.
+spinpdr_bench(pf_steps LIBS spinpdr::io)
