@@ -52,7 +52,7 @@ struct Bin {
 }  // namespace
 
 int main(int argc, char** argv) try {
-  if (argc < 3 || (argc != 3 && argc != 5)) {
+  if (argc != 3 && argc != 5) {
     std::cerr << "usage: pf_steps TRACK TRUE_STEPS [--within S]\n";
     return 2;
   }
