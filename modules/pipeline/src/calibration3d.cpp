@@ -201,11 +201,11 @@ WalkWindows find_walk_windows(const MotionData& d, const SpinCalibration& spin,
   double calibration_end_s = spin.end_s > spin.start_s ? spin.end_s : 0.0;
   if (w.motion_s) calibration_end_s = std::max(calibration_end_s, w.motion_s->second);
   w.calibration_end_s = t0_s + calibration_end_s;
-  if (const auto bout = pdr::walking_bout_start_s(steps, t0_s + calibration_end_s, walk)) {
+  if (const auto bout = pdr::walking_bout_start_s(steps, w.calibration_end_s, walk)) {
     w.walk_start_s = *bout;
     w.walk_start_source = "walking_bout";
   } else {
-    w.walk_start_s = t0_s + calibration_end_s;
+    w.walk_start_s = w.calibration_end_s;
     w.walk_start_source = calibration_end_s > 0.0 ? "calibration_end" : "first_sample";
   }
   return w;
