@@ -12,37 +12,13 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <iostream>
 #include <map>
-#include <sstream>
 #include <string>
-#include <vector>
 
 #include "spinpdr/io/text_files.h"
 
 namespace {
-
-struct TrueStep {
-  double t_s = 0.0, length_m = 0.0;
-};
-
-std::vector<TrueStep> read_true_steps(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw std::runtime_error(path + ": cannot open");
-  std::vector<TrueStep> steps;
-  std::string line;
-  for (long n = 1; std::getline(in, line); ++n) {
-    if (line.empty() || line[0] == '#') continue;
-    std::istringstream f(line);
-    TrueStep s;
-    if (!(f >> s.t_s >> s.length_m))
-      throw std::runtime_error(path + ":" + std::to_string(n) + ": expected t_s length_m");
-    steps.push_back(s);
-  }
-  if (steps.empty()) throw std::runtime_error(path + ": no steps");
-  return steps;
-}
 
 struct Bin {
   long count = 0;
@@ -63,7 +39,8 @@ int main(int argc, char** argv) try {
     within_s = std::stod(argv[4]);
   }
   const auto track = spinpdr::io::read_track(argv[1]);
-  const auto truth = read_true_steps(argv[2]);
+  const auto truth = spinpdr::io::read_steps(argv[2]);
+  if (truth.empty()) throw std::runtime_error(std::string(argv[2]) + ": no steps");
   std::map<long, Bin> bins;  // by the true length in 0.1 m
   Bin all;
   long unpaired = 0;
@@ -71,20 +48,23 @@ int main(int argc, char** argv) try {
     const double t = track[k].t_s;
     const double len = std::hypot(track[k].pose.x() - track[k - 1].pose.x(),
                                   track[k].pose.y() - track[k - 1].pose.y());
-    const auto it = std::lower_bound(truth.begin(), truth.end(), t,
-                                     [](const TrueStep& s, double t_s) { return s.t_s < t_s; });
-    const TrueStep* best = nullptr;
+    const auto it =
+        std::lower_bound(truth.begin(), truth.end(), t,
+                         [](const spinpdr::core::TrueStep& s, double t_s) { return s.t_s < t_s; });
+    const spinpdr::core::TrueStep* best = nullptr;
     for (auto c : {it, it == truth.begin() ? it : it - 1})
       if (c != truth.end() && (!best || std::abs(c->t_s - t) < std::abs(best->t_s - t))) best = &*c;
-    if (!best || std::abs(best->t_s - t) > within_s || !(best->length_m > 0.0)) {
+    // A true step without its length (the file's second column is optional) pairs with none.
+    if (!best || std::abs(best->t_s - t) > within_s || !(best->length_m.value_or(0.0) > 0.0)) {
       ++unpaired;
       continue;
     }
-    for (Bin* b : {&bins[std::lround(std::floor(best->length_m * 10.0))], &all}) {
+    const double true_m = *best->length_m;
+    for (Bin* b : {&bins[std::lround(std::floor(true_m * 10.0))], &all}) {
       ++b->count;
-      b->ratio_sum += len / best->length_m;
+      b->ratio_sum += len / true_m;
       b->pdr_m += len;
-      b->true_m += best->length_m;
+      b->true_m += true_m;
     }
   }
   std::printf("| true step m | steps | mean PDR / true | PDR m / true m |\n|---|---:|---:|---:|\n");
