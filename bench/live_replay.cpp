@@ -45,12 +45,12 @@ struct Costs {
 
 constexpr double kAgree_deg = 10.0;
 
-// The standing before the walk: its samples, and per method those at which its heading was
-// within kAgree_deg of spincal3d's.
+// The standing before the walk: its samples, and per method (kMethods' order) those at which
+// its heading was within kAgree_deg of spincal3d's.
 struct Standing {
   double from_s = 0.0, to_s = 0.0;
   std::uint64_t samples = 0;
-  std::map<std::string, std::uint64_t> agree;
+  std::vector<std::uint64_t> agree = std::vector<std::uint64_t>(kMethods.size(), 0);
 };
 
 // One sample's headings, in kMethods' order (spincal3d's first), into `st` when it falls in
@@ -61,8 +61,7 @@ void check_standing(double t_s, const std::vector<std::optional<double>>& headin
   const auto& ref = headings.front();
   for (std::size_t i = 1; i < headings.size(); ++i) {
     const auto& h = headings[i];
-    st.agree[name(kMethods[i])] +=
-        ref && h && std::abs(core::wrap_pi(*h - *ref)) <= kAgree_deg * core::kDegToRad;
+    st.agree[i] += ref && h && std::abs(core::wrap_pi(*h - *ref)) <= kAgree_deg * core::kDegToRad;
   }
 }
 
@@ -170,12 +169,11 @@ int main(int argc, char** argv) try {
     const Standing& st = standings[i];
     std::printf("| %s | %.1f |", spec.runs[i].name.c_str(), st.to_s - st.from_s);
     for (std::size_t m = 1; m < kMethods.size(); ++m) {
-      const auto it = st.agree.find(name(kMethods[m]));
-      if (st.samples == 0 || it == st.agree.end())
+      if (st.samples == 0)
         std::printf(" - |");
       else
         std::printf(" %.0f |",
-                    100.0 * static_cast<double>(it->second) / static_cast<double>(st.samples));
+                    100.0 * static_cast<double>(st.agree[m]) / static_cast<double>(st.samples));
     }
     std::printf("\n");
   }
